@@ -1,0 +1,1 @@
+# Inference and filtering binaries come with the inference issue.

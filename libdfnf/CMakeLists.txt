@@ -1,0 +1,43 @@
+# Geometry layer: IO, ground truth, noise, patches and datasets. No Torch.
+add_library(dfnf_geometry STATIC
+  core/atomic_file.cpp
+  core/config_node.cpp
+  core/point_cloud.cpp
+  core/runtime.cpp
+  core/threads.cpp
+  core/triangle_mesh.cpp
+  io/ply_format.cpp
+  io/point_cloud_io.cpp
+  io/read_mesh.cpp
+  io/text_reader.cpp
+  geometry/average_spacing.cpp
+  geometry/kd_tree.cpp
+  geometry/mesh_normals.cpp
+  geometry/pca_frame.cpp
+  ground_truth/point_labels.cpp
+  ground_truth/sample_mesh.cpp
+  ground_truth/sharp_set.cpp
+  noise/gaussian_noise.cpp
+  patch/height_map.cpp
+  patch/patch_frame_labels.cpp
+  patch/resize_maps.cpp
+  data/build_dataset.cpp
+  data/dataset_config.cpp
+  data/labeled_cloud.cpp
+  data/labeled_cloud_io.cpp
+  data/manifest.cpp
+)
+target_include_directories(dfnf_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dfnf_geometry
+  PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX
+  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+set_target_properties(dfnf_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Learning layer: LibTorch.
+if(DFNF_BUILD_LEARNING)
+  add_library(dfnf_learning STATIC
+    nn/torch_runtime.cpp
+  )
+  target_link_libraries(dfnf_learning PUBLIC dfnf_geometry ${TORCH_LIBRARIES})
+  target_include_directories(dfnf_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

@@ -1,0 +1,161 @@
+#include "core/config_node.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace dfnf {
+
+struct ConfigNode::State {
+  std::string origin;
+  std::set<std::string> consumed;  // full key paths that some struct read
+};
+
+struct ConfigNode::Impl {
+  YAML::Node node;
+  std::string path;  // "" for the root, else "a.b"
+};
+
+namespace {
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string line_of(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? " (line " + std::to_string(mark.line + 1) + ")" : "";
+}
+
+template <class T>
+void read_scalar(const YAML::Node& parent, const std::string& key, T& value, const std::string& what,
+                 const std::string& origin, const std::string& full) {
+  const YAML::Node child = parent[key];
+  try {
+    if (!child.IsScalar()) throw YAML::BadConversion(child.Mark());
+    value = child.as<T>();
+  } catch (const YAML::Exception&) {
+    throw Error(origin + ": key '" + full + "'" + line_of(child) + " must be " + what);
+  }
+}
+
+}  // namespace
+
+ConfigNode::ConfigNode(std::shared_ptr<State> state, std::shared_ptr<Impl> impl)
+    : state_(std::move(state)), impl_(std::move(impl)) {}
+ConfigNode::ConfigNode(const ConfigNode&) = default;
+ConfigNode& ConfigNode::operator=(const ConfigNode&) = default;
+ConfigNode::~ConfigNode() = default;
+
+ConfigNode ConfigNode::parse(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw Error(origin + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw Error(origin + ": the top level must be a mapping of sections");
+  auto state = std::make_shared<State>();
+  state->origin = origin;
+  return ConfigNode(state, std::make_shared<Impl>(Impl{root, ""}));
+}
+
+ConfigNode ConfigNode::load(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path);
+}
+
+bool ConfigNode::has(const std::string& key) const { return impl_->node.IsMap() && impl_->node[key]; }
+
+std::string ConfigNode::where(const std::string& key) const {
+  const std::string full = join(impl_->path, key);
+  return state_->origin + ": key '" + full + "'" + (has(key) ? line_of(impl_->node[key]) : "");
+}
+
+ConfigNode ConfigNode::section(const std::string& key) const {
+  const std::string full = join(impl_->path, key);
+  state_->consumed.insert(full);
+  YAML::Node child;
+  if (has(key)) {
+    child = impl_->node[key];
+    if (child.IsNull()) child = YAML::Node(YAML::NodeType::Map);
+    if (!child.IsMap()) throw Error(where(key) + " must be a mapping (a section of keys)");
+  } else {
+    child = YAML::Node(YAML::NodeType::Map);
+  }
+  return ConfigNode(state_, std::make_shared<Impl>(Impl{child, full}));
+}
+
+#define DFNF_READ_SCALAR(T, WHAT)                                                                    \
+  void ConfigNode::read(const std::string& key, T& value) const {                                   \
+    const std::string full = join(impl_->path, key);                                                \
+    state_->consumed.insert(full);                                                                  \
+    if (has(key)) read_scalar(impl_->node, key, value, WHAT, state_->origin, full);                 \
+  }
+DFNF_READ_SCALAR(int, "an integer")
+DFNF_READ_SCALAR(long, "an integer")
+DFNF_READ_SCALAR(unsigned long, "a non-negative integer")
+DFNF_READ_SCALAR(double, "a number")
+DFNF_READ_SCALAR(float, "a number")
+DFNF_READ_SCALAR(bool, "true or false")
+DFNF_READ_SCALAR(std::string, "a string")
+#undef DFNF_READ_SCALAR
+
+namespace {
+template <class T>
+void read_list(const YAML::Node& node, const std::string& what, const std::string& origin, const std::string& full,
+               std::vector<T>& value) {
+  if (!node.IsSequence()) throw Error(origin + ": key '" + full + "'" + line_of(node) + " must be a list of " + what);
+  std::vector<T> out;
+  for (const auto& item : node) {
+    try {
+      if (!item.IsScalar()) throw YAML::BadConversion(item.Mark());
+      out.push_back(item.as<T>());
+    } catch (const YAML::Exception&) {
+      throw Error(origin + ": key '" + full + "'" + line_of(item) + " must be a list of " + what);
+    }
+  }
+  value = std::move(out);
+}
+}  // namespace
+
+void ConfigNode::read(const std::string& key, std::vector<double>& value) const {
+  const std::string full = join(impl_->path, key);
+  state_->consumed.insert(full);
+  if (has(key)) read_list(impl_->node[key], "numbers", state_->origin, full, value);
+}
+
+void ConfigNode::read(const std::string& key, std::vector<std::string>& value) const {
+  const std::string full = join(impl_->path, key);
+  state_->consumed.insert(full);
+  if (has(key)) read_list(impl_->node[key], "strings", state_->origin, full, value);
+}
+
+void ConfigNode::finish() const {
+  std::string unknown;
+  // Walks the mapping tree; a key is known if its full path was read or sectioned.
+  std::function<void(const YAML::Node&, const std::string&)> walk = [&](const YAML::Node& node,
+                                                                         const std::string& path) {
+    if (!node.IsMap()) return;
+    for (const auto& kv : node) {
+      const std::string full = join(path, kv.first.as<std::string>());
+      if (!state_->consumed.count(full)) {
+        unknown += (unknown.empty() ? "" : ", ") + ("'" + full + "'" + line_of(kv.first));
+      } else {
+        walk(kv.second, full);
+      }
+    }
+  };
+  walk(impl_->node, impl_->path);
+  if (!unknown.empty())
+    throw Error(state_->origin + ": unknown key " + unknown + "; check the spelling against configs/ and the README");
+}
+
+}  // namespace dfnf

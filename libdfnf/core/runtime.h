@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// Process start-up settings that every dfnf binary applies first thing in main().
+#include <string>
+
+namespace dfnf {
+
+/// Keeps glibc from returning large buffers to the kernel on every free. Without this,
+/// LibTorch runs 6-10x slower here (every activation buffer is re-faulted page by page; see
+/// shared/TOOLCHAIN.md). Call before any tensor or large buffer exists.
+void tune_allocator();
+
+/// Which BLAS libblas.so.3 resolves to in this process: "OpenBLAS 0.3.21 ... (openmp)",
+/// "reference BLAS (/usr/lib/.../libblas.so.3)", or "none loaded". Found from the loaded
+/// libraries, so it reports what is live, not what is installed.
+std::string describe_live_blas();
+
+/// True when the live BLAS is the slow reference implementation.
+bool live_blas_is_reference();
+
+}  // namespace dfnf

@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// The dataset builder: for each mesh of a split and each noise level, writes
+///   OUTPUT/MESH/clean.ply              clean samples + GT (face) normals + `face` index
+///   OUTPUT/MESH/noise_LEVEL.ply        noisy cloud + labels (data/labeled_cloud_io.h)
+///   OUTPUT/manifest.tsv                one row per noisy cloud (data/manifest.h)
+///   OUTPUT/dataset.yaml                the resolved config
+/// Height maps are not stored: training makes them on the fly.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "data/dataset_config.h"
+#include "data/manifest.h"
+
+namespace dfnf {
+
+/// Called after each noisy cloud is written: (entry, done, total).
+using DatasetProgress = std::function<void(const ManifestEntry&, size_t, size_t)>;
+
+/// Throws dfnf::Error naming the mesh file for a missing or malformed mesh; files already
+/// written stay valid (each is written atomically) and the manifest is written last.
+std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const DatasetProgress& progress = {});
+
+/// "noise_0.01.ply": the file name of one level.
+std::string noisy_file_name(double level);
+
+/// The resolved config as YAML text (saved beside outputs).
+std::string dataset_config_to_yaml(const DatasetConfig& config);
+
+}  // namespace dfnf

@@ -1,0 +1,75 @@
+#include "data/dataset_config.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <utility>
+
+#include "core/config_node.h"
+#include "core/error.h"
+
+namespace dfnf {
+
+DatasetConfig load_dataset_config(const std::string& path) {
+  DatasetConfig config;
+  const ConfigNode root = ConfigNode::load(path);
+  const ConfigNode d = root.section("dataset");
+  d.read("meshes_dir", config.meshes_dir);
+  d.read("split", config.split);
+  d.read("output", config.output);
+  d.read("noise_levels", config.noise_levels);
+  d.read("seed", config.seed);
+  d.read("ascii", config.ascii);
+  d.read("threads", config.ground_truth.threads);
+  d.read("rotate", config.ground_truth.rotate);
+  const ConfigNode s = root.section("sampling");
+  s.read("num_points", config.ground_truth.sampling.num_points);
+  const ConfigNode g = root.section("ground_truth");
+  g.read("sharp_angle_deg", config.ground_truth.sharp.angle_deg);
+  g.read("spacing_k", config.ground_truth.spacing.k);
+  g.read("patch_radius", config.ground_truth.labels.patch_radius);
+  g.read("feature_band", config.ground_truth.labels.feature_band);
+  g.read("sigma_f", config.ground_truth.labels.sigma_f);
+  g.read("balance_threshold", config.ground_truth.labels.balance_threshold);
+  root.finish();
+
+  if (config.noise_levels.empty()) throw Error(d.where("noise_levels") + " must list at least one level");
+  for (double level : config.noise_levels)
+    if (!(level >= 0 && level < 1)) throw Error(d.where("noise_levels") + " must hold fractions of the diagonal in [0, 1)");
+  if (config.ground_truth.sampling.num_points < 16) throw Error(s.where("num_points") + " must be at least 16");
+  if (config.ground_truth.threads < 0) throw Error(d.where("threads") + " must be 0 (all cores) or positive");
+  if (config.ground_truth.spacing.k < 1) throw Error(g.where("spacing_k") + " must be at least 1");
+  const auto& l = config.ground_truth.labels;
+  const std::pair<const char*, double> positive[] = {
+      {"patch_radius", l.patch_radius}, {"feature_band", l.feature_band}, {"sigma_f", l.sigma_f}};
+  for (const auto& [key, value] : positive)
+    if (!(value > 0)) throw Error(g.where(key) + " must be positive");
+  if (!(config.ground_truth.sharp.angle_deg > 0 && config.ground_truth.sharp.angle_deg < 90))
+    throw Error(g.where("sharp_angle_deg") + " must be in (0, 90)");
+  return config;
+}
+
+std::string default_meshes_dir() {
+  if (const char* cache = std::getenv("DFNF_CACHE"); cache && *cache) return std::string(cache) + "/data/meshes";
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::string(xdg) + "/dfnf/data/meshes";
+  const char* home = std::getenv("HOME");
+  return std::string(home ? home : ".") + "/.cache/dfnf/data/meshes";
+}
+
+std::vector<std::string> read_split(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open split list");
+  std::vector<std::string> names;
+  std::string line;
+  while (std::getline(in, line)) {
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    const size_t b = line.find_first_not_of(" \t\r");
+    if (b == std::string::npos) continue;
+    const size_t e = line.find_last_not_of(" \t\r");
+    names.push_back(line.substr(b, e - b + 1));
+  }
+  if (names.empty()) throw Error(path + ": split list names no meshes");
+  return names;
+}
+
+}  // namespace dfnf

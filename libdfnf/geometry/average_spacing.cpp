@@ -1,0 +1,46 @@
+#include "geometry/average_spacing.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/threads.h"
+#include "geometry/kd_tree.h"
+
+namespace dfnf {
+
+double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params) {
+  const long n = static_cast<long>(points.size());
+  if (params.k < 1) throw Error("average spacing: k must be at least 1");
+  if (n <= params.k)
+    throw Error("the cloud has " + std::to_string(n) + " points; computing r_avg needs more than k = " +
+                std::to_string(params.k));
+  std::vector<double> per_point(static_cast<size_t>(n));
+  const int threads = resolve_threads(params.threads);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Neighbor> neighbors;
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      tree.knn_search(points[i], static_cast<size_t>(params.k) + 1, neighbors);  // +1: the point itself
+      double sum = 0;
+      int count = 0;
+      for (const Neighbor& nb : neighbors) {
+        if (nb.first == static_cast<size_t>(i)) continue;
+        if (count == params.k) break;
+        sum += std::sqrt(nb.second);
+        ++count;
+      }
+      per_point[i] = count ? sum / count : 0.0;
+    }
+  }
+  // Summed in index order so that the result does not depend on the thread count.
+  double total = 0;
+  for (double d : per_point) total += d;
+  const double r_avg = total / static_cast<double>(n);
+  if (!(r_avg > 0)) throw Error("all points of the cloud coincide; r_avg is 0");
+  return r_avg;
+}
+
+}  // namespace dfnf

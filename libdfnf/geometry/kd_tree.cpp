@@ -1,0 +1,63 @@
+#include "geometry/kd_tree.h"
+
+#include <nanoflann.hpp>
+
+#include "core/error.h"
+
+namespace dfnf {
+
+namespace {
+
+struct PointsAdaptor {
+  const Points& points;
+  size_t kdtree_get_point_count() const { return points.size(); }
+  double kdtree_get_pt(size_t i, size_t dim) const { return points[i][static_cast<int>(dim)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
+};
+
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>, PointsAdaptor, 3, size_t>;
+
+}  // namespace
+
+struct KdTree::Impl {
+  explicit Impl(const Points& points) : adaptor{points}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {
+    tree.buildIndex();
+  }
+  PointsAdaptor adaptor;
+  Tree tree;
+};
+
+KdTree::KdTree(const Points& points) {
+  if (points.empty()) throw Error("cannot build a kd-tree over an empty point set");
+  impl_ = std::make_unique<Impl>(points);
+}
+
+KdTree::~KdTree() = default;
+
+size_t KdTree::size() const { return impl_->adaptor.points.size(); }
+
+void KdTree::radius_search(const Vec3& query, double radius, std::vector<Neighbor>& out) const {
+  out.clear();
+  nanoflann::SearchParams params(32, 0.0f, /*sorted=*/false);
+  impl_->tree.radiusSearch(query.data(), radius * radius, out, params);
+}
+
+void KdTree::knn_search(const Vec3& query, size_t k, std::vector<Neighbor>& out) const {
+  k = std::min(k, size());
+  std::vector<size_t> indices(k);
+  std::vector<double> distances(k);
+  const size_t found = impl_->tree.knnSearch(query.data(), k, indices.data(), distances.data());
+  out.resize(found);
+  for (size_t i = 0; i < found; ++i) out[i] = {indices[i], distances[i]};
+}
+
+size_t KdTree::nearest(const Vec3& query, double* distance2) const {
+  size_t index = 0;
+  double d2 = 0;
+  impl_->tree.knnSearch(query.data(), 1, &index, &d2);
+  if (distance2) *distance2 = d2;
+  return index;
+}
+
+}  // namespace dfnf

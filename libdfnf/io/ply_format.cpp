@@ -1,0 +1,344 @@
+#include "io/ply_format.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "core/error.h"
+#include "io/text_reader.h"
+
+namespace dfnf {
+
+namespace {
+
+enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+
+bool parse_type(std::string_view name, PlyType& type) {
+  static const struct {
+    const char* name;
+    PlyType type;
+  } kTypes[] = {{"char", PlyType::Int8},     {"int8", PlyType::Int8},      {"uchar", PlyType::UInt8},
+                {"uint8", PlyType::UInt8},   {"short", PlyType::Int16},    {"int16", PlyType::Int16},
+                {"ushort", PlyType::UInt16}, {"uint16", PlyType::UInt16},  {"int", PlyType::Int32},
+                {"int32", PlyType::Int32},   {"uint", PlyType::UInt32},    {"uint32", PlyType::UInt32},
+                {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64},
+                {"float64", PlyType::Float64}};
+  for (const auto& t : kTypes)
+    if (name == t.name) {
+      type = t.type;
+      return true;
+    }
+  return false;
+}
+
+size_t type_size(PlyType type) {
+  switch (type) {
+    case PlyType::Int8: case PlyType::UInt8: return 1;
+    case PlyType::Int16: case PlyType::UInt16: return 2;
+    case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
+    case PlyType::Float64: return 8;
+  }
+  return 0;
+}
+
+struct PropertySpec {
+  std::string name;
+  PlyType type = PlyType::Float32;
+  bool is_list = false;
+  PlyType count_type = PlyType::UInt8;
+};
+
+struct ElementSpec {
+  std::string name;
+  size_t count = 0;
+  std::vector<PropertySpec> properties;
+};
+
+enum class Format { Ascii, BinaryLittle, BinaryBig };
+
+template <class T>
+T load(const char* bytes, bool swap) {
+  char buf[sizeof(T)];
+  std::memcpy(buf, bytes, sizeof(T));
+  if (swap)
+    for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(buf[i], buf[sizeof(T) - 1 - i]);
+  T value;
+  std::memcpy(&value, buf, sizeof(T));
+  return value;
+}
+
+double decode(const char* bytes, PlyType type, bool swap) {
+  switch (type) {
+    case PlyType::Int8: return load<int8_t>(bytes, swap);
+    case PlyType::UInt8: return load<uint8_t>(bytes, swap);
+    case PlyType::Int16: return load<int16_t>(bytes, swap);
+    case PlyType::UInt16: return load<uint16_t>(bytes, swap);
+    case PlyType::Int32: return load<int32_t>(bytes, swap);
+    case PlyType::UInt32: return load<uint32_t>(bytes, swap);
+    case PlyType::Float32: return load<float>(bytes, swap);
+    case PlyType::Float64: return load<double>(bytes, swap);
+  }
+  return 0;
+}
+
+// Reads the body of one element in binary.
+void read_binary_element(std::istream& in, const std::string& file, const ElementSpec& spec, bool swap,
+                         PlyElementData& data) {
+  std::vector<int> slot(spec.properties.size());
+  for (size_t p = 0; p < spec.properties.size(); ++p)
+    slot[p] = spec.properties[p].is_list ? data.list_index(spec.properties[p].name)
+                                         : data.scalar_index(spec.properties[p].name);
+  char buf[8];
+  auto fail_truncated = [&](size_t record) {
+    throw Error(fmt::format("{}: truncated binary PLY: element '{}' ends at record {} of {}", file, spec.name,
+                            record, spec.count));
+  };
+  for (size_t r = 0; r < spec.count; ++r) {
+    for (size_t p = 0; p < spec.properties.size(); ++p) {
+      const PropertySpec& prop = spec.properties[p];
+      if (!prop.is_list) {
+        if (!in.read(buf, type_size(prop.type))) fail_truncated(r);
+        data.scalar_values[slot[p]][r] = decode(buf, prop.type, swap);
+        continue;
+      }
+      if (!in.read(buf, type_size(prop.count_type))) fail_truncated(r);
+      const double count = decode(buf, prop.count_type, swap);
+      if (count < 0 || count > 1e6)
+        throw Error(fmt::format("{}: element '{}' record {}: list length {} is invalid", file, spec.name, r, count));
+      auto& values = data.list_values[slot[p]];
+      for (long k = 0; k < static_cast<long>(count); ++k) {
+        if (!in.read(buf, type_size(prop.type))) fail_truncated(r);
+        values.push_back(static_cast<long>(decode(buf, prop.type, swap)));
+      }
+      data.list_offsets[slot[p]].push_back(values.size());
+    }
+  }
+}
+
+// ASCII bodies: one record per line, as every writer we know produces.
+void read_ascii_element(TextReader& text, const ElementSpec& spec, PlyElementData& data) {
+  for (size_t r = 0; r < spec.count; ++r) {
+    if (!text.next_line(false))
+      throw Error(fmt::format("{}: PLY ends early: element '{}' has {} of {} records", text.file(), spec.name, r,
+                              spec.count));
+    size_t t = 0;
+    for (const PropertySpec& prop : spec.properties) {
+      if (!prop.is_list) {
+        data.scalar_values[data.scalar_index(prop.name)][r] = text.number(t++, prop.name.c_str(), false);
+        continue;
+      }
+      const long count = text.integer(t++, "list length");
+      if (count < 0) text.fail("negative list length");
+      const int slot = data.list_index(prop.name);
+      for (long k = 0; k < count; ++k) data.list_values[slot].push_back(text.integer(t++, prop.name.c_str()));
+      data.list_offsets[slot].push_back(data.list_values[slot].size());
+    }
+    if (t != text.tokens().size())
+      text.fail(fmt::format("element '{}' record has {} values, the header declares {}", spec.name, text.tokens().size(), t));
+  }
+}
+
+}  // namespace
+
+int PlyElementData::scalar_index(const std::string& n) const {
+  for (size_t i = 0; i < scalar_names.size(); ++i)
+    if (scalar_names[i] == n) return static_cast<int>(i);
+  return -1;
+}
+
+int PlyElementData::list_index(const std::string& n) const {
+  for (size_t i = 0; i < list_names.size(); ++i)
+    if (list_names[i] == n) return static_cast<int>(i);
+  return -1;
+}
+
+const PlyElementData* PlyData::find(const std::string& n) const {
+  for (const auto& e : elements)
+    if (e.name == n) return &e;
+  return nullptr;
+}
+
+PlyData read_ply(std::istream& in, const std::string& file) {
+  TextReader header(in, file);
+  if (!header.next_line(false) || header.tokens()[0] != "ply")
+    throw Error(file + ":1: not a PLY file (the first line must be 'ply')");
+  Format format = Format::Ascii;
+  bool have_format = false;
+  std::vector<ElementSpec> specs;
+  for (;;) {
+    if (!header.next_line(false)) header.fail("PLY header has no 'end_header'");
+    const auto& t = header.tokens();
+    if (t[0] == "end_header") break;
+    if (t[0] == "comment" || t[0] == "obj_info") continue;
+    if (t[0] == "format") {
+      if (t.size() < 2) header.fail("'format' needs a value");
+      if (t[1] == "ascii") format = Format::Ascii;
+      else if (t[1] == "binary_little_endian") format = Format::BinaryLittle;
+      else if (t[1] == "binary_big_endian") format = Format::BinaryBig;
+      else header.fail("unknown PLY format '" + std::string(t[1]) + "'");
+      have_format = true;
+    } else if (t[0] == "element") {
+      long count = 0;
+      if (t.size() != 3 || !parse_integer(t[2], count) || count < 0) header.fail("expected 'element NAME COUNT'");
+      specs.push_back({std::string(t[1]), static_cast<size_t>(count), {}});
+    } else if (t[0] == "property") {
+      if (specs.empty()) header.fail("'property' before any 'element'");
+      PropertySpec prop;
+      if (t.size() == 5 && t[1] == "list") {
+        prop.is_list = true;
+        if (!parse_type(t[2], prop.count_type) || !parse_type(t[3], prop.type)) header.fail("unknown list property type");
+        prop.name = std::string(t[4]);
+      } else if (t.size() == 3) {
+        if (!parse_type(t[1], prop.type)) header.fail("unknown property type '" + std::string(t[1]) + "'");
+        prop.name = std::string(t[2]);
+      } else {
+        header.fail("expected 'property TYPE NAME' or 'property list COUNT_TYPE TYPE NAME'");
+      }
+      specs.back().properties.push_back(prop);
+    } else {
+      header.fail("unknown PLY header keyword '" + std::string(t[0]) + "'");
+    }
+  }
+  if (!have_format) throw Error(file + ": PLY header has no 'format' line");
+
+  PlyData ply;
+  for (const ElementSpec& spec : specs) {
+    PlyElementData data;
+    data.name = spec.name;
+    data.count = spec.count;
+    for (const PropertySpec& prop : spec.properties) {
+      if (prop.is_list) {
+        data.list_names.push_back(prop.name);
+        data.list_offsets.emplace_back(1, 0);
+        data.list_values.emplace_back();
+      } else {
+        data.scalar_names.push_back(prop.name);
+        data.scalar_values.emplace_back(spec.count);
+      }
+    }
+    if (format == Format::Ascii)
+      read_ascii_element(header, spec, data);
+    else
+      read_binary_element(in, file, spec, format == Format::BinaryBig, data);
+    ply.elements.push_back(std::move(data));
+  }
+  return ply;
+}
+
+PointCloud ply_to_point_cloud(const PlyData& ply, const std::string& file) {
+  const PlyElementData* vertex = ply.find("vertex");
+  if (!vertex) throw Error(file + ": PLY has no 'vertex' element");
+  const int ix = vertex->scalar_index("x"), iy = vertex->scalar_index("y"), iz = vertex->scalar_index("z");
+  if (ix < 0 || iy < 0 || iz < 0) throw Error(file + ": PLY vertex element lacks x, y or z");
+  const int inx = vertex->scalar_index("nx"), iny = vertex->scalar_index("ny"), inz = vertex->scalar_index("nz");
+  const bool normals = inx >= 0 && iny >= 0 && inz >= 0;
+  PointCloud cloud;
+  cloud.points.resize(vertex->count);
+  if (normals) cloud.normals.resize(vertex->count);
+  for (size_t i = 0; i < vertex->count; ++i) {
+    cloud.points[i] = {vertex->scalar_values[ix][i], vertex->scalar_values[iy][i], vertex->scalar_values[iz][i]};
+    if (!cloud.points[i].allFinite())
+      throw Error(fmt::format("{}: vertex {} has a non-finite coordinate ({}, {}, {})", file, i, cloud.points[i].x(),
+                              cloud.points[i].y(), cloud.points[i].z()));
+    if (normals)
+      cloud.normals[i] = {vertex->scalar_values[inx][i], vertex->scalar_values[iny][i], vertex->scalar_values[inz][i]};
+  }
+  for (size_t s = 0; s < vertex->scalar_names.size(); ++s) {
+    const int si = static_cast<int>(s);
+    if (si == ix || si == iy || si == iz || (normals && (si == inx || si == iny || si == inz))) continue;
+    std::vector<float> values(vertex->scalar_values[s].begin(), vertex->scalar_values[s].end());
+    cloud.scalars.push_back({vertex->scalar_names[s], std::move(values)});
+  }
+  return cloud;
+}
+
+TriangleMesh ply_to_mesh(const PlyData& ply, const std::string& file) {
+  TriangleMesh mesh;
+  mesh.vertices = ply_to_point_cloud(ply, file).points;
+  const PlyElementData* face = ply.find("face");
+  if (!face) throw Error(file + ": PLY has no 'face' element; read it as a point cloud instead");
+  int list = face->list_index("vertex_indices");
+  if (list < 0) list = face->list_index("vertex_index");
+  if (list < 0) throw Error(file + ": PLY face element has no 'vertex_indices' list");
+  const auto& offsets = face->list_offsets[list];
+  const auto& values = face->list_values[list];
+  const long nv = static_cast<long>(mesh.vertices.size());
+  for (size_t f = 0; f + 1 < offsets.size(); ++f) {
+    const size_t begin = offsets[f], end = offsets[f + 1];
+    if (end - begin < 3) throw Error(fmt::format("{}: face {} has {} vertices; a face needs 3", file, f, end - begin));
+    for (size_t k = begin; k < end; ++k)
+      if (values[k] < 0 || values[k] >= nv)
+        throw Error(fmt::format("{}: face {} uses vertex index {}, but there are {} vertices", file, f, values[k], nv));
+    for (size_t k = begin + 1; k + 1 < end; ++k)
+      mesh.faces.push_back({static_cast<int>(values[begin]), static_cast<int>(values[k]), static_cast<int>(values[k + 1])});
+  }
+  return mesh;
+}
+
+namespace {
+
+template <class T>
+void put(std::ostream& out, T value) {
+  out.write(reinterpret_cast<const char*>(&value), sizeof(T));  // x86-64 is little-endian
+}
+
+void write_vertex_header(std::ostream& out, size_t n, bool normals, const std::vector<ScalarField>& scalars,
+                         bool binary) {
+  out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment written by dfnf\n";
+  out << "element vertex " << n << "\nproperty double x\nproperty double y\nproperty double z\n";
+  if (normals) out << "property double nx\nproperty double ny\nproperty double nz\n";
+  for (const auto& field : scalars) out << "property float " << field.name << "\n";
+}
+
+}  // namespace
+
+void write_ply_point_cloud(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions& options) {
+  const size_t n = cloud.size();
+  if (cloud.has_normals() && cloud.normals.size() != n)
+    throw Error(fmt::format("cannot write PLY: {} normals for {} points", cloud.normals.size(), n));
+  for (const auto& field : cloud.scalars)
+    if (field.values.size() != n)
+      throw Error(fmt::format("cannot write PLY: scalar '{}' has {} values for {} points", field.name, field.values.size(), n));
+  write_vertex_header(out, n, cloud.has_normals(), cloud.scalars, options.binary);
+  out << "end_header\n";
+  if (options.binary) {
+    for (size_t i = 0; i < n; ++i) {
+      for (int k = 0; k < 3; ++k) put<double>(out, cloud.points[i][k]);
+      if (cloud.has_normals())
+        for (int k = 0; k < 3; ++k) put<double>(out, cloud.normals[i][k]);
+      for (const auto& field : cloud.scalars) put<float>(out, field.values[i]);
+    }
+    return;
+  }
+  fmt::memory_buffer line;
+  for (size_t i = 0; i < n; ++i) {
+    line.clear();
+    // {} is the shortest representation that parses back to the same double: exact round trips.
+    fmt::format_to(std::back_inserter(line), "{} {} {}", cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z());
+    if (cloud.has_normals())
+      fmt::format_to(std::back_inserter(line), " {} {} {}", cloud.normals[i].x(), cloud.normals[i].y(), cloud.normals[i].z());
+    for (const auto& field : cloud.scalars) fmt::format_to(std::back_inserter(line), " {}", field.values[i]);
+    line.push_back('\n');
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
+  }
+}
+
+void write_ply_mesh(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions& options) {
+  write_vertex_header(out, mesh.vertices.size(), false, {}, options.binary);
+  out << "element face " << mesh.faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  if (options.binary) {
+    for (const Vec3& v : mesh.vertices)
+      for (int k = 0; k < 3; ++k) put<double>(out, v[k]);
+    for (const auto& f : mesh.faces) {
+      put<uint8_t>(out, 3);
+      for (int k = 0; k < 3; ++k) put<int32_t>(out, f[k]);
+    }
+    return;
+  }
+  for (const Vec3& v : mesh.vertices) out << fmt::format("{} {} {}\n", v.x(), v.y(), v.z());
+  for (const auto& f : mesh.faces) out << fmt::format("3 {} {} {}\n", f[0], f[1], f[2]);
+}
+
+}  // namespace dfnf

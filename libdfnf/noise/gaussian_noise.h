@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// Synthetic corruption of a clean cloud: isotropic Gaussian noise and a random rotation.
+#include <cstdint>
+
+#include "core/types.h"
+
+namespace dfnf {
+
+/// Returns points + N(0, σ²I) with σ = `sigma`, the same for the same seed.
+/// The paper's levels are σ = 0.5, 1, 1.5, 2 % of the bounding-box diagonal.
+/// Throws dfnf::Error if σ is negative or not finite.
+Points add_gaussian_noise(const Points& points, double sigma, uint64_t seed);
+
+/// A rotation drawn uniformly from SO(3) (a normalized 4-D Gaussian quaternion).
+Mat3 random_rotation(uint64_t seed);
+
+/// p ↦ R p for every point (or normal).
+Points rotate(const Points& points, const Mat3& rotation);
+
+}  // namespace dfnf

@@ -1,0 +1,35 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+# Geometry-layer tests: no Torch, so they build and start fast.
+add_executable(dfnf_geometry_tests
+  test_main.cpp
+  fixtures.cpp
+  core/config_node_test.cpp
+  io/point_cloud_io_test.cpp
+  io/read_mesh_test.cpp
+  geometry/average_spacing_test.cpp
+  geometry/pca_frame_test.cpp
+  ground_truth/sample_mesh_test.cpp
+  ground_truth/sharp_set_test.cpp
+  ground_truth/point_labels_test.cpp
+  noise/gaussian_noise_test.cpp
+  patch/height_map_test.cpp
+  patch/resize_maps_test.cpp
+  patch/patch_frame_labels_test.cpp
+  data/build_dataset_test.cpp
+)
+target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)
+target_compile_definitions(dfnf_geometry_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(dfnf_geometry_tests)
+
+if(DFNF_BUILD_LEARNING)
+  add_executable(dfnf_learning_tests
+    test_main.cpp
+    nn/torch_runtime_test.cpp
+  )
+  target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2)
+  catch_discover_tests(dfnf_learning_tests)
+endif()

@@ -1,0 +1,103 @@
+#include "data/build_dataset.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "core/error.h"
+#include "data/labeled_cloud_io.h"
+#include "fixtures.h"
+#include "io/point_cloud_io.h"
+
+using namespace dfnf;
+using Catch::Matchers::Contains;
+
+namespace {
+DatasetConfig small_config(const test::TempDir& dir) {
+  DatasetConfig config;
+  test::write_text(dir.file("split.txt"), "# two small real training meshes\ntetrahedron\n\ndragknob  # a knob\n");
+  config.split = dir.file("split.txt");
+  config.output = dir.file("out");
+  config.meshes_dir = std::filesystem::path(test::real_mesh_path("tetrahedron")).parent_path().string();
+  config.noise_levels = {0.005, 0.02};
+  config.ground_truth.sampling.num_points = 3000;
+  return config;
+}
+}  // namespace
+
+TEST_CASE("the dataset builder writes clean, noisy and labeled clouds for two real meshes", "[data]") {
+  test::TempDir dir;
+  const DatasetConfig config = small_config(dir);
+  const std::vector<ManifestEntry> entries = build_dataset(config);
+  REQUIRE(entries.size() == 4);
+  const std::vector<ManifestEntry> manifest = read_manifest(dir.file("out/manifest.tsv"));
+  REQUIRE(manifest.size() == 4);
+  CHECK(manifest[0].mesh == "tetrahedron");
+  CHECK(manifest[3].mesh == "dragknob");
+  for (const ManifestEntry& e : manifest) {
+    INFO(e.mesh << " " << e.level);
+    CHECK(e.sigma == Approx(e.level * e.diagonal));
+    CHECK(e.points == 3000);
+    CHECK(e.feature > 0);         // both are CAD-like
+    CHECK(e.feature < e.points);
+    CHECK(e.balance < e.feature);
+    CHECK((e.rotation.transpose() * e.rotation - Mat3::Identity()).norm() < 1e-12);
+    Points noisy;
+    PointLabels labels;
+    read_labeled_cloud(dir.file("out/" + e.noisy), noisy, labels);
+    REQUIRE(noisy.size() == e.points);
+    size_t features = 0;
+    for (uint8_t f : labels.feature) features += f;
+    CHECK(features == e.feature);
+    const PointCloud clean = read_point_cloud(dir.file("out/" + e.clean));
+    REQUIRE(clean.size() == e.points);
+    // The noise level shows in the data: RMS displacement ≈ √3 σ.
+    double sum2 = 0;
+    for (size_t i = 0; i < noisy.size(); ++i) sum2 += (noisy[i] - clean.points[i]).squaredNorm();
+    CHECK(std::sqrt(sum2 / noisy.size()) == Approx(std::sqrt(3.0) * e.sigma).epsilon(0.05));
+  }
+  // The same config gives the same data.
+  test::TempDir again;
+  DatasetConfig config2 = config;
+  config2.output = again.file("out");
+  const std::vector<ManifestEntry> entries2 = build_dataset(config2);
+  for (size_t k = 0; k < entries.size(); ++k) {
+    CHECK(entries2[k].r_avg == entries[k].r_avg);
+    CHECK(entries2[k].feature == entries[k].feature);
+  }
+}
+
+TEST_CASE("a split naming a missing mesh fails before writing anything", "[data][errors]") {
+  test::TempDir dir;
+  DatasetConfig config = small_config(dir);
+  test::write_text(dir.file("split.txt"), "tetrahedron\nno-such-mesh\n");
+  REQUIRE_THROWS_WITH(build_dataset(config), Contains("no-such-mesh") && Contains("get_meshes.sh"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
+TEST_CASE("the manifest round-trips exactly", "[data]") {
+  test::TempDir dir;
+  ManifestEntry e;
+  e.mesh = "fandisk";
+  e.level = 0.015;
+  e.sigma = 0.1 / 3;
+  e.diagonal = 2.0 / 3;
+  e.r_avg = 1e-3 / 7;
+  e.points = 20000;
+  e.feature = 1234;
+  e.balance = 321;
+  e.sharp = 99;
+  e.seed = 18446744073709551557ull;
+  e.rotation << 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 1.0 / 3;
+  e.clean = "fandisk/clean.ply";
+  e.noisy = "fandisk/noise_0.015.ply";
+  write_manifest(dir.file("m.tsv"), {e, e});
+  const auto back = read_manifest(dir.file("m.tsv"));
+  REQUIRE(back.size() == 2);
+  CHECK(back[1].sigma == e.sigma);
+  CHECK(back[1].r_avg == e.r_avg);
+  CHECK(back[1].seed == e.seed);
+  CHECK(back[1].rotation == e.rotation);
+  CHECK(back[1].noisy == e.noisy);
+  test::write_text(dir.file("bad.tsv"), "# dfnf dataset manifest v1\nfandisk\t0.01\n");
+  REQUIRE_THROWS_WITH(read_manifest(dir.file("bad.tsv")), Contains("bad.tsv:2") && Contains("13"));
+}

@@ -1,0 +1,32 @@
+#pragma once
+// Analytic shapes and helpers shared by the tests.
+#include <filesystem>
+#include <string>
+
+#include "core/triangle_mesh.h"
+
+namespace dfnf::test {
+
+/// The axis-aligned square [-s, s]² at z = 0, as 2 triangles.
+TriangleMesh make_square(double s = 1.0);
+/// The cube [-s, s]³, 12 triangles, outward normals.
+TriangleMesh make_cube(double s = 1.0);
+/// A unit icosphere with `subdivisions` rounds of 4-to-1 splits (3: 1280 faces).
+TriangleMesh make_icosphere(int subdivisions = 3, double radius = 1.0);
+
+/// A fresh, empty folder under the system temp dir, removed when the object dies.
+struct TempDir {
+  TempDir();
+  ~TempDir();
+  std::string file(const std::string& name) const { return (path / name).string(); }
+  std::filesystem::path path;
+};
+
+/// Writes `text` to `path` as is.
+void write_text(const std::string& path, const std::string& text);
+
+/// The libcgal-demo mesh folder (datasets/get_meshes.sh); a test that needs it fails with a
+/// message saying how to get it.
+std::string real_mesh_path(const std::string& name);
+
+}  // namespace dfnf::test

@@ -1,0 +1,93 @@
+#include "ground_truth/point_labels.h"
+
+#include <catch2/catch.hpp>
+
+#include "data/labeled_cloud.h"
+#include "fixtures.h"
+
+using namespace dfnf;
+
+namespace {
+GroundTruthParams unrotated() {
+  GroundTruthParams params;
+  params.rotate = false;
+  params.sampling.num_points = 20000;
+  return params;
+}
+}  // namespace
+
+TEST_CASE("g(theta) at 0, 30 and 90 degrees", "[ground_truth]") {
+  CHECK(classifier_weight(0.0) == Approx(std::exp(-1.0 / 3.0)));
+  CHECK(classifier_weight(M_PI / 6) == Approx(1.0));
+  CHECK(classifier_weight(M_PI / 2) == Approx(std::exp(1.0)));
+}
+
+TEST_CASE("a plane and a sphere have no feature points", "[ground_truth]") {
+  for (const TriangleMesh& mesh : {test::make_square(), test::make_icosphere(3)}) {
+    const MeshGroundTruth truth = prepare_mesh_ground_truth("shape", mesh, 1, unrotated());
+    const LabeledCloud cloud = make_labeled_cloud(truth, 0.01, 2, unrotated());
+    size_t features = 0;
+    for (uint8_t f : cloud.labels.feature) features += f;
+    CHECK(features == 0);
+    CHECK(cloud.sharp_points == 0);
+  }
+}
+
+TEST_CASE("a cube's feature band has width 2 r_avg along every edge", "[ground_truth]") {
+  const MeshGroundTruth truth = prepare_mesh_ground_truth("cube", test::make_cube(), 1, unrotated());
+  const LabeledCloud cloud = make_labeled_cloud(truth, 0.0, 2, unrotated());  // noise-free
+  const double band = 2 * cloud.r_avg;
+  size_t features = 0, mismatched = 0;
+  for (size_t i = 0; i < cloud.noisy.size(); ++i) {
+    features += cloud.labels.feature[i];
+    // Distance to the nearest edge, within the point's own face: the second-largest |coordinate|.
+    Vec3 a = cloud.noisy[i].cwiseAbs();
+    std::sort(a.data(), a.data() + 3);
+    const double to_edge = 1.0 - a[1];
+    // Ψ is sampled at ≤ r_avg/2, so the band's border is exact to r_avg/4 along the edge.
+    if (to_edge < band - 0.05 * band) mismatched += !cloud.labels.feature[i];
+    if (to_edge > band + 1e-9) mismatched += cloud.labels.feature[i];
+  }
+  CHECK(mismatched == 0);
+  const double side = 2.0, expected_fraction = 1.0 - std::pow((side - 2 * band) / side, 2);
+  CHECK(static_cast<double>(features) / cloud.noisy.size() == Approx(expected_fraction).epsilon(0.05));
+}
+
+TEST_CASE("n1 and n2 of a cube edge point are its two face normals, dominant first", "[ground_truth]") {
+  const MeshGroundTruth truth = prepare_mesh_ground_truth("cube", test::make_cube(), 1, unrotated());
+  const LabeledCloud cloud = make_labeled_cloud(truth, 0.0, 2, unrotated());
+  const PointLabels& l = cloud.labels;
+  size_t checked = 0, dominant_checked = 0, dominant_right = 0;
+  for (size_t i = 0; i < cloud.noisy.size(); ++i) {
+    const Vec3& p = cloud.noisy[i];
+    // Points near the middle of the edge x = 1, y = 1.
+    if (!(p.x() > 0.99 || p.y() > 0.99) || std::abs(p.z()) > 0.8 || !l.feature[i]) continue;
+    if (1 - std::min(p.x(), p.y()) > 2 * cloud.r_avg) continue;
+    const bool pair = (l.n1[i] - Vec3::UnitX()).norm() < 1e-9 ? (l.n2[i] - Vec3::UnitY()).norm() < 1e-9
+                                                               : (l.n1[i] - Vec3::UnitY()).norm() < 1e-9 &&
+                                                                     (l.n2[i] - Vec3::UnitX()).norm() < 1e-9;
+    CHECK(pair);
+    CHECK(l.theta[i] == Approx(M_PI / 2));
+    CHECK(l.weight[i] == Approx(std::exp(1.0)));
+    CHECK(l.w1[i] >= l.w2[i]);
+    ++checked;
+    // Far enough from the crease, the dominant normal is that of the face the point lies on.
+    if (1 - std::min(p.x(), p.y()) > 1.5 * cloud.r_avg) {
+      const Vec3 own = p.x() > 0.999999 ? Vec3::UnitX() : Vec3::UnitY();
+      dominant_right += (l.n1[i] - own).norm() < 1e-9 && !l.balance[i];
+      ++dominant_checked;
+    }
+  }
+  CHECK(checked > 50);
+  REQUIRE(dominant_checked > 20);
+  CHECK(dominant_right >= 0.95 * dominant_checked);
+}
+
+TEST_CASE("non-feature labels take the nearest clean sample's normal", "[ground_truth]") {
+  const MeshGroundTruth truth = prepare_mesh_ground_truth("sphere", test::make_icosphere(3), 1, unrotated());
+  const LabeledCloud cloud = make_labeled_cloud(truth, 0.01, 2, unrotated());
+  for (size_t i = 0; i < cloud.noisy.size(); i += 97) {
+    CHECK(cloud.labels.normal[i] == truth.clean.normals[cloud.labels.nearest_clean[i]]);
+    CHECK(cloud.labels.normal[i].dot(cloud.noisy[i].normalized()) > 0.95);  // roughly radial
+  }
+}

@@ -1,0 +1,60 @@
+// dfnf-dataset: builds a labeled dataset from a split of meshes (see libdfnf/data/build_dataset.h).
+//
+//   dfnf-dataset --config configs/dataset.yaml [--split FILE] [--output DIR] [--meshes DIR]
+//                [--num-points N] [--levels 0.005,0.01] [--threads N]
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/error.h"
+#include "core/runtime.h"
+#include "data/build_dataset.h"
+
+int main(int argc, char** argv) {
+  dfnf::tune_allocator();
+  CLI::App app{"dfnf-dataset: clean samples, noisy clouds and per-point labels from meshes"};
+  std::string config_path = "configs/dataset.yaml", split, output, meshes;
+  long num_points = -1;
+  int threads = -1;
+  std::vector<double> levels;
+  app.add_option("-c,--config", config_path, "YAML config")->capture_default_str();
+  app.add_option("--split", split, "split list (overrides dataset.split)");
+  app.add_option("-o,--output", output, "output folder (overrides dataset.output)");
+  app.add_option("--meshes", meshes, "folder of NAME.off meshes (overrides dataset.meshes_dir)");
+  app.add_option("-n,--num-points", num_points, "samples per mesh (overrides sampling.num_points)");
+  app.add_option("--levels", levels, "noise levels as fractions of the diagonal")->delimiter(',');
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    dfnf::DatasetConfig config = dfnf::load_dataset_config(config_path);
+    if (!split.empty()) config.split = split;
+    if (!output.empty()) config.output = output;
+    if (!meshes.empty()) config.meshes_dir = meshes;
+    if (num_points > 0) config.ground_truth.sampling.num_points = static_cast<size_t>(num_points);
+    if (!levels.empty()) config.noise_levels = levels;
+    if (threads >= 0) config.ground_truth.threads = threads;
+    spdlog::info("dfnf-dataset: split {} -> {}", config.split, config.output);
+
+    const auto start = std::chrono::steady_clock::now();
+    const auto entries = dfnf::build_dataset(config, [&](const dfnf::ManifestEntry& e, size_t done, size_t total) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      spdlog::info("[{}/{}] {:<22} level {:<6} r_avg {:.4g}  feature {:5.1f} %  balance {:4.1f} %  ({:.1f} s)", done,
+                   total, e.mesh, e.level, e.r_avg, 100.0 * e.feature / e.points, 100.0 * e.balance / e.points, s);
+    });
+    std::printf("\n%-22s %7s %8s %10s %9s %9s %8s  %s\n", "mesh", "level", "points", "r_avg", "feature", "balance",
+                "|Psi|", "noisy cloud");
+    for (const auto& e : entries)
+      std::printf("%-22s %7.4g %8zu %10.4g %9zu %9zu %8zu  %s/%s\n", e.mesh.c_str(), e.level, e.points, e.r_avg,
+                  e.feature, e.balance, e.sharp, config.output.c_str(), e.noisy.c_str());
+    std::printf("\nwrote %zu noisy clouds, their clean samples and %s/manifest.tsv\n", entries.size(),
+                config.output.c_str());
+    return 0;
+  } catch (const dfnf::Error& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}
