@@ -19,7 +19,7 @@ find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
-find_package(CLI11 QUIET)
+find_package(CLI11 REQUIRED)
 # Learning layer.
 if(DFNF_BUILD_LEARNING)
   find_package(Torch 1.13 REQUIRED)

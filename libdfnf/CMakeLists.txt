@@ -14,6 +14,7 @@ add_library(dfnf_geometry STATIC
   geometry/kd_tree.cpp
   geometry/mesh_normals.cpp
   geometry/pca_frame.cpp
+  geometry/weld_vertices.cpp
   ground_truth/point_labels.cpp
   ground_truth/sample_mesh.cpp
   ground_truth/sharp_set.cpp

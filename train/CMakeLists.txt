@@ -1,5 +1,2 @@
 add_executable(dfnf-dataset build_dataset_main.cpp)
-target_link_libraries(dfnf-dataset PRIVATE dfnf_geometry)
-if(TARGET CLI11::CLI11)
-  target_link_libraries(dfnf-dataset PRIVATE CLI11::CLI11)
-endif()
+target_link_libraries(dfnf-dataset PRIVATE dfnf_geometry CLI11::CLI11)

@@ -1,7 +1,6 @@
 #include "core/runtime.h"
 
 #include <dlfcn.h>
-#include <link.h>
 #include <malloc.h>
 
 #include <climits>
@@ -18,36 +17,30 @@ void tune_allocator() {
 
 namespace {
 
-int find_libblas(struct dl_phdr_info* info, size_t, void* out) {
-  if (info->dlpi_name && std::strstr(info->dlpi_name, "libblas.so")) {
-    *static_cast<std::string*>(out) = info->dlpi_name;
-    return 1;
-  }
-  return 0;
-}
-
-std::string loaded_libblas_path() {
-  std::string path;
-  dl_iterate_phdr(find_libblas, &path);
-  if (path.empty()) return path;
+// The file that provides sgemm_ to this process: the BLAS that LibTorch's calls land in.
+// (openblas_get_config alone is not proof: LAPACK's alternative can load libopenblas while
+// libblas.so.3 still points at the reference BLAS.)
+std::string sgemm_provider() {
+  void* symbol = dlsym(RTLD_DEFAULT, "sgemm_");
+  Dl_info info;
+  if (!symbol || !dladdr(symbol, &info) || !info.dli_fname) return "";
   char resolved[PATH_MAX];
-  return ::realpath(path.c_str(), resolved) ? std::string(resolved) : path;
+  return ::realpath(info.dli_fname, resolved) ? std::string(resolved) : std::string(info.dli_fname);
 }
 
 }  // namespace
 
 std::string describe_live_blas() {
-  // OpenBLAS announces itself through openblas_get_config(); the reference BLAS has no such symbol.
-  using ConfigFn = char* (*)();
-  if (auto fn = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"))) {
-    std::string text = std::string("OpenBLAS ") + fn();
-    const std::string path = loaded_libblas_path();
-    if (!path.empty()) text += " (" + path + ")";
-    return text;
-  }
-  const std::string path = loaded_libblas_path();
+  const std::string path = sgemm_provider();
   if (path.empty()) return "none loaded";
-  return "reference BLAS (" + path + ")";
+  if (path.find("openblas") == std::string::npos) return "reference BLAS (" + path + ")";
+  using ConfigFn = char* (*)();
+  std::string text = "OpenBLAS";
+  if (auto fn = reinterpret_cast<ConfigFn>(dlsym(RTLD_DEFAULT, "openblas_get_config"))) {
+    text = fn();
+    if (text.rfind("OpenBLAS", 0) != 0) text = "OpenBLAS " + text;
+  }
+  return text + " (" + path + ")";
 }
 
 bool live_blas_is_reference() { return describe_live_blas().rfind("reference", 0) == 0; }

@@ -10,7 +10,7 @@ namespace dfnf {
 /// shared/TOOLCHAIN.md). Call before any tensor or large buffer exists.
 void tune_allocator();
 
-/// Which BLAS libblas.so.3 resolves to in this process: "OpenBLAS 0.3.21 ... (openmp)",
+/// Which BLAS serves sgemm_ in this process: "OpenBLAS 0.3.21 ... (path)",
 /// "reference BLAS (/usr/lib/.../libblas.so.3)", or "none loaded". Found from the loaded
 /// libraries, so it reports what is live, not what is installed.
 std::string describe_live_blas();

@@ -1,6 +1,7 @@
 #include "data/labeled_cloud.h"
 
 #include "core/error.h"
+#include "geometry/weld_vertices.h"
 #include "noise/gaussian_noise.h"
 
 namespace dfnf {
@@ -19,6 +20,7 @@ MeshGroundTruth prepare_mesh_ground_truth(const std::string& name, TriangleMesh 
   MeshGroundTruth truth;
   truth.name = name;
   truth.seed = seed;
+  weld_coincident_vertices(mesh);
   truth.diagonal = bounding_box_diagonal(mesh.vertices);
   if (!(truth.diagonal > 0)) throw Error(name + ": the mesh's bounding box is empty");
   if (params.rotate) {

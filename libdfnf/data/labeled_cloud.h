@@ -3,7 +3,7 @@
 /// One training (or test) cloud made from a mesh: the clean samples, the noisy cloud and the
 /// labels of every noisy point (DESIGN.md "Ground truth").
 ///
-/// Pipeline, per mesh:  rotate the mesh by a random R → sample N points by area (GT normal =
+/// Pipeline, per mesh:  weld coincident vertices (polygon soups) → rotate the mesh by a random R → sample N points by area (GT normal =
 /// face normal) → detect sharp vertices and edges.  Per noise level:  add N(0, σ²I) with
 /// σ = level·D, D = the bounding-box diagonal of the *unrotated* mesh (the diagonal of a
 /// rotated box would change with R) → r_avg of the noisy cloud → Ψ sampled at r_avg/2 →

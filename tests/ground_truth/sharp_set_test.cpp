@@ -4,6 +4,7 @@
 
 #include "fixtures.h"
 #include "geometry/kd_tree.h"
+#include "geometry/weld_vertices.h"
 #include "io/read_mesh.h"
 
 using namespace dfnf;
@@ -47,4 +48,21 @@ TEST_CASE("the octahedron's sharp set is its 6 corners and 12 edges", "[ground_t
   const SharpFeatures f = detect_sharp_features(read_mesh(test::real_mesh_path("octahedron")));
   CHECK(f.vertices.size() == 6);
   CHECK(f.edges.size() == 12);
+}
+
+TEST_CASE("a polygon-soup mesh gets its sharp set once welded", "[ground_truth][data]") {
+  TriangleMesh soup;
+  const TriangleMesh cube = test::make_cube();
+  for (const auto& f : cube.faces) {  // every face with its own copies of its corners
+    const int base = static_cast<int>(soup.vertices.size());
+    for (int c = 0; c < 3; ++c) soup.vertices.push_back(cube.vertices[f[c]]);
+    soup.faces.push_back({base, base + 1, base + 2});
+  }
+  CHECK(detect_sharp_features(soup).edges.empty());
+  CHECK(weld_coincident_vertices(soup) == 36 - 8);
+  CHECK(soup.faces.size() == 12);
+  CHECK(detect_sharp_features(soup).edges.size() == 12);
+  TriangleMesh boeing = read_mesh(test::real_mesh_path("boeing"));
+  CHECK(weld_coincident_vertices(boeing) > 1000);
+  CHECK(detect_sharp_features(boeing).edges.size() > 100);
 }
