@@ -1,0 +1,71 @@
+#include "nn/resnet_regressor.h"
+
+#include "core/error.h"
+
+namespace dfnf {
+
+namespace nn = torch::nn;
+
+namespace {
+nn::Conv2d conv3x3(int in, int out, int stride) {
+  return nn::Conv2d(nn::Conv2dOptions(in, out, /*kernel_size=*/3).stride(stride).padding(1).bias(false));
+}
+}  // namespace
+
+void validate(const ResNetOptions& o) {
+  if (o.stem != "cifar" && o.stem != "imagenet")
+    throw Error("resnet stem '" + o.stem + "' is unknown: use 'cifar' (the paper's) or 'imagenet'");
+  if (o.width < 1) throw Error("resnet width must be at least 1");
+  if (o.input_size != 48 && o.input_size != 32) throw Error("resnet input_size must be 48 or 32");
+  if (o.outputs != 3 && o.outputs != 6) throw Error("resnet outputs must be 3 (non-feature) or 6 (feature)");
+}
+
+BasicBlockImpl::BasicBlockImpl(int in_channels, int out_channels, int stride) {
+  conv1_ = register_module("conv1", conv3x3(in_channels, out_channels, stride));
+  bn1_ = register_module("bn1", nn::BatchNorm2d(out_channels));
+  conv2_ = register_module("conv2", conv3x3(out_channels, out_channels, 1));
+  bn2_ = register_module("bn2", nn::BatchNorm2d(out_channels));
+  if (stride != 1 || in_channels != out_channels) {
+    downsample_ = register_module(
+        "downsample",
+        nn::Sequential(nn::Conv2d(nn::Conv2dOptions(in_channels, out_channels, /*kernel_size=*/1).stride(stride).bias(false)),
+                       nn::BatchNorm2d(out_channels)));
+  }
+}
+
+torch::Tensor BasicBlockImpl::forward(torch::Tensor x) {
+  torch::Tensor out = torch::relu(bn1_(conv1_(x)));
+  out = bn2_(conv2_(out));
+  return torch::relu(out + (downsample_ ? downsample_->forward(x) : x));
+}
+
+ResNetRegressorImpl::ResNetRegressorImpl(const ResNetOptions& options) : options_(options) {
+  validate(options);
+  const int w = options.width;
+  if (options.stem == "cifar")
+    conv1_ = register_module("conv1", conv3x3(1, w, 1));
+  else
+    conv1_ = register_module(
+        "conv1", nn::Conv2d(nn::Conv2dOptions(1, w, /*kernel_size=*/7).stride(2).padding(3).bias(false)));
+  bn1_ = register_module("bn1", nn::BatchNorm2d(w));
+  auto layer = [](int in, int out, int stride) { return nn::Sequential(BasicBlock(in, out, stride), BasicBlock(out, out, 1)); };
+  layer1_ = register_module("layer1", layer(w, w, 1));
+  layer2_ = register_module("layer2", layer(w, 2 * w, 2));
+  layer3_ = register_module("layer3", layer(2 * w, 4 * w, 2));
+  layer4_ = register_module("layer4", layer(4 * w, 8 * w, 2));
+  fc_ = register_module("fc", nn::Linear(8 * w, options.outputs));
+}
+
+torch::Tensor ResNetRegressorImpl::forward(torch::Tensor x) {
+  const int s = options_.input_size;
+  if (x.dim() != 4 || x.size(1) != 1 || x.size(2) != s || x.size(3) != s)
+    throw Error("ResNet regressor expects B×1×" + std::to_string(s) + "×" + std::to_string(s) + " height maps, got " +
+                c10::str(x.sizes()));
+  x = torch::relu(bn1_(conv1_(x)));
+  if (options_.stem == "imagenet") x = torch::max_pool2d(x, /*kernel_size=*/3, /*stride=*/2, /*padding=*/1);
+  x = layer4_->forward(layer3_->forward(layer2_->forward(layer1_->forward(x))));
+  x = torch::adaptive_avg_pool2d(x, {1, 1}).flatten(1);
+  return fc_(x);
+}
+
+}  // namespace dfnf

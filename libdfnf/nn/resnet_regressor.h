@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// The normal regressors (paper §6): ResNet18 (BasicBlock ×[2,2,2,2]) on 1-channel height maps
+/// with a linear head: 6 outputs (dominant and secondary normal) for feature points, 3 for
+/// non-feature points, in the patch's eigen-space.
+///
+/// Options: the stem ("cifar": the paper's 3×3 stride-1 conv; "imagenet": 7×7 stride-2 conv
+/// and a 3×3 stride-2 max-pool, 16× fewer activations), the base width (64 in the paper) and
+/// the input size (48 in the paper; 32 resizes the maps first). The head is a global average
+/// pool: for a 32×32 input with the CIFAR stem it equals the paper's 4×4 pool.
+/// Module names follow torchvision (conv1, bn1, layer1..4, fc) and are the checkpoint format.
+#include <torch/torch.h>
+
+#include <string>
+
+namespace dfnf {
+
+struct ResNetOptions {
+  std::string stem = "cifar";  ///< "cifar" or "imagenet"
+  int width = 64;              ///< channels of layer1; layers 2-4 double it
+  int input_size = 48;         ///< 48 or 32 (the loader resizes)
+  int outputs = 3;             ///< 6 for feature points, 3 for non-feature points
+};
+
+/// Throws dfnf::Error for an unknown stem, a width < 1, or outputs other than 3 or 6.
+void validate(const ResNetOptions& options);
+
+class BasicBlockImpl : public torch::nn::Module {
+ public:
+  BasicBlockImpl(int in_channels, int out_channels, int stride);
+  torch::Tensor forward(torch::Tensor x);
+
+ private:
+  torch::nn::Conv2d conv1_{nullptr}, conv2_{nullptr};
+  torch::nn::BatchNorm2d bn1_{nullptr}, bn2_{nullptr};
+  torch::nn::Sequential downsample_{nullptr};
+};
+TORCH_MODULE(BasicBlock);
+
+class ResNetRegressorImpl : public torch::nn::Module {
+ public:
+  explicit ResNetRegressorImpl(const ResNetOptions& options = {});
+  /// x: B×1×S×S (S = input_size) → B×outputs.
+  torch::Tensor forward(torch::Tensor x);
+  const ResNetOptions& options() const { return options_; }
+
+ private:
+  ResNetOptions options_;
+  torch::nn::Conv2d conv1_{nullptr};
+  torch::nn::BatchNorm2d bn1_{nullptr};
+  torch::nn::Sequential layer1_{nullptr}, layer2_{nullptr}, layer3_{nullptr}, layer4_{nullptr};
+  torch::nn::Linear fc_{nullptr};
+};
+TORCH_MODULE(ResNetRegressor);
+
+}  // namespace dfnf
