@@ -11,9 +11,6 @@
 #include "data/dataset_config.h"
 #include "geometry/average_spacing.h"
 #include "geometry/kd_tree.h"
-#include "ground_truth/sample_mesh.h"
-#include "io/read_mesh.h"
-#include "noise/gaussian_noise.h"
 #include "patch/height_map.h"
 #include "patch/resize_maps.h"
 
@@ -34,9 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--batch", batch);
   CLI11_PARSE(app, argc, argv);
   try {
-    const TriangleMesh mesh = read_mesh(mesh_path);
-    const Points cloud =
-        add_gaussian_noise(sample_mesh_by_area(mesh, {points, 1}).points, level * bounding_box_diagonal(mesh.vertices), 2);
+    const Points cloud = bench::make_noisy_cloud(mesh_path, points, level);
     const KdTree tree(cloud);
     const double r_avg = compute_average_spacing(cloud, tree);
     std::printf("cloud: %zu points of %s, noise %.2f %% of the diagonal, r_avg %.4g\n", cloud.size(), mesh_path.c_str(),

@@ -1,6 +1,7 @@
 # Geometry layer: IO, ground truth, noise, patches and datasets. No Torch.
 add_library(dfnf_geometry STATIC
   core/atomic_file.cpp
+  core/canvas.cpp
   core/config_node.cpp
   core/point_cloud.cpp
   core/runtime.cpp
@@ -27,6 +28,8 @@ add_library(dfnf_geometry STATIC
   data/labeled_cloud.cpp
   data/labeled_cloud_io.cpp
   data/manifest.cpp
+  data/patch_augment.cpp
+  data/patch_dataset.cpp
 )
 target_include_directories(dfnf_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry
@@ -34,11 +37,22 @@ target_link_libraries(dfnf_geometry
   PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
 set_target_properties(dfnf_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# Learning layer: LibTorch.
+# Learning layer: LibTorch. A precompiled <torch/torch.h> halves its build time.
 if(DFNF_BUILD_LEARNING)
   add_library(dfnf_learning STATIC
+    nn/lenet.cpp
+    nn/losses.cpp
+    nn/model.cpp
+    nn/resnet_regressor.cpp
     nn/torch_runtime.cpp
+    train/checkpoint.cpp
+    train/distributed.cpp
+    train/loss_plot.cpp
+    train/progress_bar.cpp
+    train/train_config.cpp
+    train/trainer.cpp
   )
-  target_link_libraries(dfnf_learning PUBLIC dfnf_geometry ${TORCH_LIBRARIES})
+  target_link_libraries(dfnf_learning PUBLIC dfnf_geometry ${TORCH_LIBRARIES} PRIVATE yaml-cpp)
   target_include_directories(dfnf_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_precompile_headers(dfnf_learning PRIVATE <torch/torch.h>)
 endif()

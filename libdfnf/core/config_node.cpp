@@ -16,9 +16,16 @@ struct ConfigNode::State {
   std::set<std::string> consumed;  // full key paths that some struct read
 };
 
+// A stack of mapping layers, first match wins (one layer unless over() made more).
 struct ConfigNode::Impl {
-  YAML::Node node;
-  std::string path;  // "" for the root, else "a.b"
+  std::vector<YAML::Node> nodes;
+  std::vector<std::string> paths;  // "" for the root, else "a.b"
+  // The layer holding `key`, or -1.
+  int layer_of(const std::string& key) const {
+    for (size_t l = 0; l < nodes.size(); ++l)
+      if (nodes[l].IsMap() && nodes[l][key]) return static_cast<int>(l);
+    return -1;
+  }
 };
 
 namespace {
@@ -61,7 +68,7 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& origin)
   if (!root.IsMap()) throw Error(origin + ": the top level must be a mapping of sections");
   auto state = std::make_shared<State>();
   state->origin = origin;
-  return ConfigNode(state, std::make_shared<Impl>(Impl{root, ""}));
+  return ConfigNode(state, std::make_shared<Impl>(Impl{{root}, {""}}));
 }
 
 ConfigNode ConfigNode::load(const std::string& path) {
@@ -72,32 +79,56 @@ ConfigNode ConfigNode::load(const std::string& path) {
   return parse(text.str(), path);
 }
 
-bool ConfigNode::has(const std::string& key) const { return impl_->node.IsMap() && impl_->node[key]; }
+const std::string& ConfigNode::origin() const { return state_->origin; }
+
+bool ConfigNode::has(const std::string& key) const { return impl_->layer_of(key) >= 0; }
 
 std::string ConfigNode::where(const std::string& key) const {
-  const std::string full = join(impl_->path, key);
-  return state_->origin + ": key '" + full + "'" + (has(key) ? line_of(impl_->node[key]) : "");
+  const int l = impl_->layer_of(key);
+  const std::string full = join(impl_->paths[l < 0 ? 0 : l], key);
+  return state_->origin + ": key '" + full + "'" + (l >= 0 ? line_of(impl_->nodes[l][key]) : "");
 }
 
+namespace {
+// Marks `key` as known in every layer and returns the full path of the layer that holds it.
+std::string consume(const std::vector<std::string>& paths, int layer, const std::string& key, std::set<std::string>& consumed) {
+  for (const auto& p : paths) consumed.insert(join(p, key));
+  return join(paths[layer < 0 ? 0 : layer], key);
+}
+}  // namespace
+
 ConfigNode ConfigNode::section(const std::string& key) const {
-  const std::string full = join(impl_->path, key);
-  state_->consumed.insert(full);
-  YAML::Node child;
-  if (has(key)) {
-    child = impl_->node[key];
-    if (child.IsNull()) child = YAML::Node(YAML::NodeType::Map);
-    if (!child.IsMap()) throw Error(where(key) + " must be a mapping (a section of keys)");
-  } else {
-    child = YAML::Node(YAML::NodeType::Map);
+  auto child = std::make_shared<Impl>();
+  for (size_t l = 0; l < impl_->nodes.size(); ++l) {
+    const std::string full = join(impl_->paths[l], key);
+    state_->consumed.insert(full);
+    YAML::Node node;
+    if (impl_->nodes[l].IsMap() && impl_->nodes[l][key]) {
+      node = impl_->nodes[l][key];
+      if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
+      if (!node.IsMap())
+        throw Error(state_->origin + ": key '" + full + "'" + line_of(node) + " must be a mapping (a section of keys)");
+    } else {
+      node = YAML::Node(YAML::NodeType::Map);
+    }
+    child->nodes.push_back(node);
+    child->paths.push_back(full);
   }
-  return ConfigNode(state_, std::make_shared<Impl>(Impl{child, full}));
+  return ConfigNode(state_, child);
+}
+
+ConfigNode ConfigNode::over(const ConfigNode& base) const {
+  auto layered = std::make_shared<Impl>(*impl_);
+  layered->nodes.insert(layered->nodes.end(), base.impl_->nodes.begin(), base.impl_->nodes.end());
+  layered->paths.insert(layered->paths.end(), base.impl_->paths.begin(), base.impl_->paths.end());
+  return ConfigNode(state_, layered);
 }
 
 #define DFNF_READ_SCALAR(T, WHAT)                                                                    \
   void ConfigNode::read(const std::string& key, T& value) const {                                   \
-    const std::string full = join(impl_->path, key);                                                \
-    state_->consumed.insert(full);                                                                  \
-    if (has(key)) read_scalar(impl_->node, key, value, WHAT, state_->origin, full);                 \
+    const int l = impl_->layer_of(key);                                                             \
+    const std::string full = consume(impl_->paths, l, key, state_->consumed);                      \
+    if (l >= 0) read_scalar(impl_->nodes[l], key, value, WHAT, state_->origin, full);               \
   }
 DFNF_READ_SCALAR(int, "an integer")
 DFNF_READ_SCALAR(long, "an integer")
@@ -127,15 +158,15 @@ void read_list(const YAML::Node& node, const std::string& what, const std::strin
 }  // namespace
 
 void ConfigNode::read(const std::string& key, std::vector<double>& value) const {
-  const std::string full = join(impl_->path, key);
-  state_->consumed.insert(full);
-  if (has(key)) read_list(impl_->node[key], "numbers", state_->origin, full, value);
+  const int l = impl_->layer_of(key);
+  const std::string full = consume(impl_->paths, l, key, state_->consumed);
+  if (l >= 0) read_list(impl_->nodes[l][key], "numbers", state_->origin, full, value);
 }
 
 void ConfigNode::read(const std::string& key, std::vector<std::string>& value) const {
-  const std::string full = join(impl_->path, key);
-  state_->consumed.insert(full);
-  if (has(key)) read_list(impl_->node[key], "strings", state_->origin, full, value);
+  const int l = impl_->layer_of(key);
+  const std::string full = consume(impl_->paths, l, key, state_->consumed);
+  if (l >= 0) read_list(impl_->nodes[l][key], "strings", state_->origin, full, value);
 }
 
 void ConfigNode::finish() const {
@@ -153,7 +184,7 @@ void ConfigNode::finish() const {
       }
     }
   };
-  walk(impl_->node, impl_->path);
+  for (size_t l = 0; l < impl_->nodes.size(); ++l) walk(impl_->nodes[l], impl_->paths[l]);
   if (!unknown.empty())
     throw Error(state_->origin + ": unknown key " + unknown + "; check the spelling against configs/ and the README");
 }

@@ -41,8 +41,15 @@ class ConfigNode {
   void read(const std::string& key, std::vector<double>& value) const;
   void read(const std::string& key, std::vector<std::string>& value) const;
 
+  /// A view that reads each key from this section when it has it, and from `base` otherwise:
+  /// per-model override sections over shared defaults. Reads mark the key as known in both.
+  ConfigNode over(const ConfigNode& base) const;
+
   /// Throws dfnf::Error listing every key below this node that was never read.
   void finish() const;
+
+  /// The file (or text origin) this config came from.
+  const std::string& origin() const;
 
   /// "file: key 'a.b' (line 3)": for messages about a value that parsed but is out of range.
   std::string where(const std::string& key) const;

@@ -11,13 +11,6 @@
 
 namespace dfnf {
 
-struct HeightMapGenerator::Workspace {
-  std::vector<Neighbor> neighbors;
-  std::vector<float> best_abs;     // |height| of the point kept in each cell; ∞ when empty
-  std::vector<float> numerator, denominator;
-  std::vector<int> filled;         // cells holding a point
-};
-
 HeightMapGenerator::HeightMapGenerator(const Points& cloud, const KdTree& tree, double r_avg,
                                        const HeightMapParams& params)
     : cloud_(cloud), tree_(tree), params_(params), radius_(params.radius_scale * r_avg) {

@@ -61,13 +61,22 @@ class HeightMapGenerator {
   void compute_into(const Vec3* centers, size_t count, float* maps, Mat3* frames, uint8_t* valid) const;
   void compute_into(const Index* indices, size_t count, float* maps, Mat3* frames, uint8_t* valid) const;
 
+  /// Per-thread scratch space for compute_one(); reuse it across calls.
+  struct Workspace {
+    std::vector<std::pair<size_t, double>> neighbors;
+    std::vector<float> best_abs;  // |height| kept in each cell; ∞ = empty
+    std::vector<float> numerator, denominator;
+    std::vector<int> filled;
+  };
+  /// One map into `map` (m×m) and its frame; false for an invalid (too sparse) patch.
+  /// For callers that run their own parallel loop over maps of several clouds.
+  bool compute_one(const Vec3& center, float* map, Mat3& frame, Workspace& ws) const;
+
   double radius() const { return radius_; }
   int size() const { return params_.size; }
   const Points& cloud() const { return cloud_; }
 
  private:
-  struct Workspace;
-  bool compute_one(const Vec3& center, float* map, Mat3& frame, Workspace& ws) const;
   template <class CenterAt>
   void run_parallel(size_t count, CenterAt center_at, float* maps, Mat3* frames, uint8_t* valid) const;
 

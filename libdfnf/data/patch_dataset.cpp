@@ -1,0 +1,182 @@
+#include "data/patch_dataset.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include "core/error.h"
+#include "core/threads.h"
+#include "data/labeled_cloud.h"
+#include "data/labeled_cloud_io.h"
+#include "data/manifest.h"
+#include "data/patch_augment.h"
+#include "geometry/kd_tree.h"
+#include "patch/patch_frame_labels.h"
+#include "patch/resize_maps.h"
+
+namespace dfnf {
+
+struct PatchDataset::Cloud {
+  std::string mesh;
+  Points noisy;
+  PointLabels labels;
+  std::unique_ptr<KdTree> tree;
+  std::unique_ptr<HeightMapGenerator> maps;
+  std::vector<uint32_t> train_points, validation_points;  // eligible for the task
+};
+
+namespace {
+
+bool eligible(PatchTask task, const PointLabels& labels, size_t i) {
+  switch (task) {
+    case PatchTask::Classify: return true;
+    case PatchTask::FeatureNormals: return labels.feature[i] && !labels.balance[i];
+    case PatchTask::NonFeatureNormals: return !labels.feature[i];
+  }
+  return false;
+}
+
+// A uniform draw in [0, 1) from a hash, for the per-point hold-out.
+double unit_hash(uint64_t seed, const std::string& mesh, size_t i) {
+  return static_cast<double>(derive_seed(seed, mesh, 1000003ull + i) >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+int PatchDataset::targets_per_sample() const {
+  return params_.task == PatchTask::Classify ? 2 : params_.task == PatchTask::FeatureNormals ? 6 : 3;
+}
+
+PatchDataset::~PatchDataset() = default;
+
+PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
+  if (params.input_size != 48 && params.input_size != 32) throw Error("patch dataset: input_size must be 48 or 32");
+  const std::vector<ManifestEntry> entries = read_manifest(params.manifest);
+  if (entries.empty()) throw Error(params.manifest + ": the manifest lists no clouds");
+  const std::filesystem::path root = std::filesystem::path(params.manifest).parent_path();
+  for (const std::string& name : params.validation_meshes)
+    if (std::none_of(entries.begin(), entries.end(), [&](const ManifestEntry& e) { return e.mesh == name; }))
+      throw Error(params.manifest + ": validation mesh '" + name + "' is not in this dataset");
+  const bool hold_out_meshes = !params.validation_meshes.empty();
+  std::map<std::string, uint32_t> mesh_index;
+  std::vector<std::vector<uint32_t>> validation_clouds_of_mesh;
+  for (const ManifestEntry& e : entries) {
+    auto cloud = std::make_unique<Cloud>();
+    cloud->mesh = e.mesh;
+    read_labeled_cloud((root / e.noisy).string(), cloud->noisy, cloud->labels);
+    cloud->tree = std::make_unique<KdTree>(cloud->noisy);
+    cloud->maps = std::make_unique<HeightMapGenerator>(cloud->noisy, *cloud->tree, e.r_avg, params.height_map);
+    const bool validation_mesh = hold_out_meshes && std::count(params.validation_meshes.begin(),
+                                                               params.validation_meshes.end(), e.mesh);
+    for (size_t i = 0; i < cloud->noisy.size(); ++i) {
+      if (!eligible(params.task, cloud->labels, i)) continue;
+      const bool held_out = validation_mesh || (!hold_out_meshes && unit_hash(params.seed, e.mesh, i) < params.validation_fraction);
+      (held_out ? cloud->validation_points : cloud->train_points).push_back(static_cast<uint32_t>(i));
+    }
+    const uint32_t index = static_cast<uint32_t>(clouds_.size());
+    auto [it, inserted] = mesh_index.emplace(e.mesh, static_cast<uint32_t>(mesh_index.size()));
+    if (inserted) {
+      training_clouds_of_mesh_.emplace_back();
+      validation_clouds_of_mesh.emplace_back();
+    }
+    if (!cloud->train_points.empty()) training_clouds_of_mesh_[it->second].push_back(index);
+    if (!cloud->validation_points.empty()) validation_clouds_of_mesh[it->second].push_back(index);
+    clouds_.push_back(std::move(cloud));
+  }
+  training_mesh_count_ = std::count_if(training_clouds_of_mesh_.begin(), training_clouds_of_mesh_.end(),
+                                       [](const auto& v) { return !v.empty(); });
+  if (training_mesh_count_ == 0)
+    throw Error(params.manifest + ": no training point is eligible for this model (all meshes held out, or no " +
+                (params.task == PatchTask::FeatureNormals ? std::string("non-balance feature") : std::string("such")) +
+                " points)");
+  // The validation set: fixed once, from its own seed.
+  std::mt19937_64 rng(derive_seed(params.seed, "validation", 0));
+  for (const auto& clouds : validation_clouds_of_mesh) {
+    if (clouds.empty()) continue;
+    for (size_t s = 0; s < params.validation_patches_per_mesh; ++s) {
+      const uint32_t c = clouds[rng() % clouds.size()];
+      const auto& points = clouds_[c]->validation_points;
+      validation_.push_back({c, points[rng() % points.size()]});
+    }
+  }
+}
+
+std::vector<PatchRef> PatchDataset::epoch_patches(int epoch) const {
+  std::mt19937_64 rng(derive_seed(params_.seed, "epoch", static_cast<uint64_t>(epoch)));
+  std::vector<PatchRef> refs;
+  refs.reserve(training_mesh_count_ * params_.patches_per_mesh);
+  for (const auto& clouds : training_clouds_of_mesh_) {
+    if (clouds.empty()) continue;
+    for (size_t s = 0; s < params_.patches_per_mesh; ++s) {
+      const uint32_t c = clouds[rng() % clouds.size()];
+      const auto& points = clouds_[c]->train_points;
+      refs.push_back({c, points[rng() % points.size()]});
+    }
+  }
+  std::shuffle(refs.begin(), refs.end(), rng);
+  return refs;
+}
+
+void PatchDataset::make_batch(const PatchRef* refs, size_t count, bool augment, uint64_t salt, PatchBatch& out) const {
+  constexpr int kMap = 48;
+  const int size = params_.input_size;
+  const int k = targets_per_sample();
+  out.count = count;
+  out.size = size;
+  out.targets_per_sample = k;
+  out.maps.resize(count * size * size);
+  out.targets.resize(count * k);
+  out.weights.resize(count);
+  const int threads = resolve_threads(params_.threads);
+  const long n = static_cast<long>(count);
+#pragma omp parallel num_threads(threads)
+  {
+    HeightMapGenerator::Workspace ws;
+    std::vector<float> map(kMap * kMap);
+#pragma omp for schedule(dynamic, 8)
+    for (long b = 0; b < n; ++b) {
+      const Cloud& cloud = *clouds_[refs[b].cloud];
+      const size_t i = refs[b].point;
+      Mat3 frame;
+      cloud.maps->compute_one(cloud.noisy[i], map.data(), frame, ws);
+      FrameAugmentation aug;
+      if (augment)
+        aug = draw_frame_augmentation(derive_seed(params_.seed, "augment", salt * 1000003ull + b), params_.swap_axes,
+                                      params_.flip_axes);
+      augment_map(aug, map.data(), kMap);
+      float* dst = out.maps.data() + b * size * size;
+      if (size == kMap)
+        std::copy(map.begin(), map.end(), dst);
+      else
+        resize_maps(map.data(), 1, kMap, size, dst);
+      float* target = out.targets.data() + b * k;
+      const PointLabels& l = cloud.labels;
+      switch (params_.task) {
+        case PatchTask::Classify:
+          target[0] = l.feature[i] ? 1.0f : 0.0f;
+          target[1] = l.feature[i] ? 0.0f : 1.0f;
+          out.weights[b] = l.weight[i];
+          break;
+        case PatchTask::FeatureNormals: {
+          const Vec3 a = augment_label(aug, normal_to_patch_label(frame, l.n1[i]));
+          const Vec3 c = augment_label(aug, normal_to_patch_label(frame, l.n2[i]));
+          for (int d = 0; d < 3; ++d) {
+            target[d] = static_cast<float>(a[d]);
+            target[3 + d] = static_cast<float>(c[d]);
+          }
+          out.weights[b] = 1.0f;
+          break;
+        }
+        case PatchTask::NonFeatureNormals: {
+          const Vec3 a = augment_label(aug, normal_to_patch_label(frame, l.normal[i]));
+          for (int d = 0; d < 3; ++d) target[d] = static_cast<float>(a[d]);
+          out.weights[b] = 1.0f;
+          break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace dfnf

@@ -1,0 +1,83 @@
+#pragma once
+/// \file
+/// Patches for training, sampled on the fly from the labeled clouds of a dataset manifest
+/// (data/build_dataset.h). Height maps are made per batch, in memory, on all threads, and
+/// never stored.
+///
+/// Which points a model trains on: the classifier all points; the feature net feature points
+/// that are not balance points; the non-feature net non-feature points.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "ground_truth/point_labels.h"
+#include "patch/height_map.h"
+
+namespace dfnf {
+
+class KdTree;
+
+enum class PatchTask { Classify, FeatureNormals, NonFeatureNormals };
+
+struct PatchDatasetParams {
+  std::string manifest;
+  PatchTask task = PatchTask::Classify;
+  HeightMapParams height_map;
+  int input_size = 48;             ///< 48, or 32 (bilinear resize)
+  size_t patches_per_mesh = 2000;  ///< per training mesh per epoch
+  std::vector<std::string> validation_meshes;
+  double validation_fraction = 0.1;  ///< used when validation_meshes is empty
+  size_t validation_patches_per_mesh = 500;
+  bool swap_axes = true, flip_axes = true;
+  uint64_t seed = 1;
+  int threads = 0;
+};
+
+struct PatchRef {
+  uint32_t cloud = 0;
+  uint32_t point = 0;
+};
+
+/// One batch: maps B×1×S×S, targets B×K, weights B (g(θ) for the classifier, else 1), all
+/// float and contiguous, ready to wrap as tensors.
+struct PatchBatch {
+  size_t count = 0;
+  int size = 0, targets_per_sample = 0;
+  std::vector<float> maps, targets, weights;
+};
+
+class PatchDataset {
+ public:
+  /// Loads every cloud of the manifest. Throws dfnf::Error naming the manifest or cloud file
+  /// when one is missing or malformed, a validation mesh is not in the manifest, or no
+  /// training point is eligible for the task.
+  explicit PatchDataset(const PatchDatasetParams& params);
+  ~PatchDataset();
+
+  /// The shuffled patches of one epoch: patches_per_mesh for every training mesh that has
+  /// eligible points, each from a uniformly drawn noise level. A function of (seed, epoch).
+  std::vector<PatchRef> epoch_patches(int epoch) const;
+  /// A fixed set, validation_patches_per_mesh per validation mesh (or per mesh, held-out points).
+  const std::vector<PatchRef>& validation_patches() const { return validation_; }
+
+  /// Maps and labels of `count` patches. With `augment`, frame augmentations are drawn from
+  /// (seed, salt, position in the batch), so a batch is reproducible.
+  void make_batch(const PatchRef* refs, size_t count, bool augment, uint64_t salt, PatchBatch& out) const;
+
+  size_t training_meshes() const { return training_mesh_count_; }
+  size_t clouds() const { return clouds_.size(); }
+  int targets_per_sample() const;
+  const PatchDatasetParams& params() const { return params_; }
+
+ private:
+  struct Cloud;
+  PatchDatasetParams params_;
+  std::vector<std::unique_ptr<Cloud>> clouds_;
+  std::vector<std::vector<uint32_t>> training_clouds_of_mesh_;  ///< per training mesh: its cloud indices
+  size_t training_mesh_count_ = 0;
+  std::vector<PatchRef> validation_;
+};
+
+}  // namespace dfnf

@@ -1,0 +1,135 @@
+#include "train/train_config.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/config_node.h"
+#include "core/error.h"
+
+namespace dfnf {
+
+int TrainConfig::input_size() const { return kind == ModelKind::Classifier ? 32 : resnet.input_size; }
+int TrainConfig::outputs() const {
+  return kind == ModelKind::Classifier ? 2 : kind == ModelKind::FeatureNormals ? 6 : 3;
+}
+
+namespace {
+
+TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_final) {
+  TrainConfig c;
+  c.kind = kind;
+  const ConfigNode model = root.section("model");
+  model.read("stem", c.resnet.stem);
+  model.read("width", c.resnet.width);
+  model.read("input_size", c.resnet.input_size);
+
+  const ConfigNode hm = root.section("height_map");
+  hm.read("radius_scale", c.height_map.radius_scale);
+
+  const ConfigNode data = root.section("data");
+  data.read("manifest", c.data.manifest);
+  data.read("patches_per_mesh", c.data.patches_per_mesh);
+  data.read("validation_meshes", c.data.validation_meshes);
+  data.read("validation_fraction", c.data.validation_fraction);
+  data.read("validation_patches_per_mesh", c.data.validation_patches_per_mesh);
+
+  const ConfigNode aug = root.section("augment");
+  aug.read("swap_axes", c.augment.swap_axes);
+  aug.read("flip_axes", c.augment.flip_axes);
+
+  const ConfigNode opt = root.section("optimizer");
+  opt.read("lr", c.optimizer.lr);
+  opt.read("beta1", c.optimizer.beta1);
+  opt.read("beta2", c.optimizer.beta2);
+  opt.read("weight_decay", c.optimizer.weight_decay);
+  opt.read("lr_decay", c.optimizer.lr_decay);
+  opt.read("lr_decay_every", c.optimizer.lr_decay_every);
+
+  const ConfigNode run = root.section("run");
+  run.read("output", c.run.output);
+  run.read("epochs", c.run.epochs);
+  run.read("batch_size", c.run.batch_size);
+  run.read("seed", c.run.seed);
+  run.read("threads", c.run.threads);
+  run.read("max_steps", c.run.max_steps);
+  run.read("max_minutes", c.run.max_minutes);
+  if (!output_is_final) c.run.output += "/" + model_kind_name(kind);
+
+  c.resnet.outputs = c.outputs() == 2 ? 3 : c.outputs();
+  if (c.kind != ModelKind::Classifier) {
+    try {
+      validate(c.resnet);
+    } catch (const Error& e) {
+      throw Error(root.origin() + ": model (" + model_kind_name(kind) + "): " + e.what());
+    }
+  }
+  auto positive = [&](const ConfigNode& node, const char* key, double value) {
+    if (!(value > 0)) throw Error(node.where(key) + " must be positive");
+  };
+  positive(hm, "radius_scale", c.height_map.radius_scale);
+  positive(data, "patches_per_mesh", static_cast<double>(c.data.patches_per_mesh));
+  positive(opt, "lr", c.optimizer.lr);
+  positive(opt, "lr_decay", c.optimizer.lr_decay);
+  positive(opt, "lr_decay_every", c.optimizer.lr_decay_every);
+  positive(run, "epochs", c.run.epochs);
+  positive(run, "batch_size", c.run.batch_size);
+  if (!(c.data.validation_fraction >= 0 && c.data.validation_fraction < 1))
+    throw Error(data.where("validation_fraction") + " must be in [0, 1)");
+  if (c.run.threads < 0) throw Error(run.where("threads") + " must be 0 (all cores) or positive");
+  if (c.run.max_steps < 0) throw Error(run.where("max_steps") + " must be 0 (no limit) or positive");
+  return c;
+}
+
+}  // namespace
+
+std::vector<TrainConfig> parse_train_configs(const std::string& yaml, const std::string& origin) {
+  const ConfigNode root = ConfigNode::parse(yaml, origin);
+  std::vector<std::string> names{"classifier"};
+  root.read("models", names);
+  bool output_is_final = false;  // set by train_config_to_yaml for a single resolved model
+  root.read("output_is_final", output_is_final);
+  if (names.empty()) throw Error(root.where("models") + " must name at least one of classifier, feature, nonfeature");
+  std::vector<TrainConfig> configs;
+  for (const std::string& name : names) {
+    ModelKind kind;
+    try {
+      kind = parse_model_kind(name);
+    } catch (const Error& e) {
+      throw Error(root.where("models") + ": " + e.what());
+    }
+    configs.push_back(parse_one(root.section(name).over(root), kind, output_is_final));
+  }
+  root.finish();
+  return configs;
+}
+
+std::vector<TrainConfig> load_train_configs(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open config file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_train_configs(text.str(), path);
+}
+
+std::string train_config_to_yaml(const TrainConfig& c) {
+  std::string val;
+  for (const auto& m : c.data.validation_meshes) val += fmt::format("{}\"{}\"", val.empty() ? "" : ", ", m);
+  return fmt::format(
+      "models: [{}]\noutput_is_final: true\nmodel:\n  stem: {}\n  width: {}\n  input_size: {}\n"
+      "height_map:\n  radius_scale: {}\n"
+      "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
+      "  validation_patches_per_mesh: {}\n"
+      "augment:\n  swap_axes: {}\n  flip_axes: {}\n"
+      "optimizer:\n  lr: {}\n  beta1: {}\n  beta2: {}\n  weight_decay: {}\n  lr_decay: {}\n  lr_decay_every: {}\n"
+      "run:\n  output: \"{}\"\n  epochs: {}\n  batch_size: {}\n  seed: {}\n  threads: {}\n  max_steps: {}\n"
+      "  max_minutes: {}\n",
+      model_kind_name(c.kind), c.resnet.stem, c.resnet.width, c.resnet.input_size, c.height_map.radius_scale,
+      c.data.manifest, c.data.patches_per_mesh, val, c.data.validation_fraction, c.data.validation_patches_per_mesh,
+      c.augment.swap_axes, c.augment.flip_axes, c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,
+      c.optimizer.weight_decay, c.optimizer.lr_decay, c.optimizer.lr_decay_every, c.run.output, c.run.epochs,
+      c.run.batch_size, c.run.seed, c.run.threads, c.run.max_steps, c.run.max_minutes);
+}
+
+}  // namespace dfnf

@@ -1,0 +1,255 @@
+#include "train/trainer.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/threads.h"
+#include "data/patch_dataset.h"
+#include "nn/losses.h"
+#include "train/distributed.h"
+#include "train/loss_plot.h"
+#include "train/progress_bar.h"
+
+namespace dfnf {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kFeatureThreshold = 0.85;  // ϖ_t, paper §5
+
+PatchTask task_of(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::Classifier: return PatchTask::Classify;
+    case ModelKind::FeatureNormals: return PatchTask::FeatureNormals;
+    case ModelKind::NonFeatureNormals: return PatchTask::NonFeatureNormals;
+  }
+  return PatchTask::Classify;
+}
+
+PatchDatasetParams dataset_params(const TrainConfig& c) {
+  PatchDatasetParams p;
+  p.manifest = c.data.manifest;
+  p.task = task_of(c.kind);
+  p.height_map = c.height_map;
+  p.height_map.threads = c.run.threads;
+  p.input_size = c.input_size();
+  p.patches_per_mesh = c.data.patches_per_mesh;
+  p.validation_meshes = c.data.validation_meshes;
+  p.validation_fraction = c.data.validation_fraction;
+  p.validation_patches_per_mesh = c.data.validation_patches_per_mesh;
+  p.swap_axes = c.augment.swap_axes;
+  p.flip_axes = c.augment.flip_axes;
+  p.seed = c.run.seed;
+  p.threads = c.run.threads;
+  return p;
+}
+
+struct Tensors {
+  torch::Tensor maps, targets, weights;
+};
+
+// Views of the batch's buffers; valid while `batch` lives.
+Tensors as_tensors(PatchBatch& batch) {
+  const int64_t b = static_cast<int64_t>(batch.count);
+  return {torch::from_blob(batch.maps.data(), {b, 1, batch.size, batch.size}),
+          torch::from_blob(batch.targets.data(), {b, batch.targets_per_sample}),
+          torch::from_blob(batch.weights.data(), {b})};
+}
+
+torch::Tensor loss_of(ModelKind kind, const torch::Tensor& output, const Tensors& t) {
+  return kind == ModelKind::Classifier ? weighted_l2_loss(output, t.targets, t.weights) : normal_l2_loss(output, t.targets);
+}
+
+ValidationResult validate_model(Model& model, const PatchDataset& data, int batch_size) {
+  ValidationResult r;
+  const auto& refs = data.validation_patches();
+  if (refs.empty()) return r;
+  torch::NoGradGuard no_grad;
+  model.module().eval();
+  PatchBatch batch;
+  double loss_sum = 0, angle2_sum = 0;
+  size_t tp = 0, fp = 0, fn = 0;
+  for (size_t begin = 0; begin < refs.size(); begin += batch_size) {
+    const size_t count = std::min<size_t>(batch_size, refs.size() - begin);
+    data.make_batch(refs.data() + begin, count, /*augment=*/false, 0, batch);
+    const Tensors t = as_tensors(batch);
+    const torch::Tensor out = model.forward(t.maps);
+    loss_sum += loss_of(model.kind(), out, t).item<double>() * count;
+    if (model.kind() == ModelKind::Classifier) {
+      const torch::Tensor predicted = LeNetImpl::score(out) > kFeatureThreshold;
+      const torch::Tensor actual = t.targets.select(1, 0) > 0.5;
+      tp += (predicted & actual).sum().item<int64_t>();
+      fp += (predicted & ~actual).sum().item<int64_t>();
+      fn += (~predicted & actual).sum().item<int64_t>();
+    } else {
+      const torch::Tensor n = torch::nn::functional::normalize(out.slice(1, 0, 3), torch::nn::functional::NormalizeFuncOptions().dim(1));
+      const torch::Tensor cos = (n * t.targets.slice(1, 0, 3)).sum(1).abs().clamp(0, 1);
+      angle2_sum += torch::acos(cos).pow(2).sum().item<double>();
+    }
+  }
+  model.module().train();
+  r.count = refs.size();
+  r.loss = loss_sum / r.count;
+  r.precision = tp + fp ? static_cast<double>(tp) / (tp + fp) : 0.0;
+  r.recall = tp + fn ? static_cast<double>(tp) / (tp + fn) : 0.0;
+  r.rms_angle_deg = std::sqrt(angle2_sum / r.count) * 180.0 / M_PI;
+  return r;
+}
+
+void set_lr(torch::optim::Adam& adam, double lr) {
+  for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
+}  // namespace
+
+TrainResult train_model(const TrainConfig& config, const TrainOptions& options) {
+  Distributed single;
+  Distributed& dist = options.distributed ? *options.distributed : single;
+  const int world = dist.world_size();
+  if (config.run.batch_size % world != 0)
+    throw Error(fmt::format("run.batch_size {} must be a multiple of WORLD_SIZE {}", config.run.batch_size, world));
+  const int local_batch = config.run.batch_size / world;
+  torch::set_num_threads(resolve_threads(config.run.threads));
+  torch::manual_seed(config.run.seed);
+
+  const std::string dir = config.run.output;
+  const std::string checkpoint_path = dir + "/checkpoint.pt";
+  const std::string config_yaml = train_config_to_yaml(config);
+  const std::string kind = model_kind_name(config.kind);
+  const PatchDataset data(dataset_params(config));
+  Model model(config.kind, config.resnet);
+  torch::optim::Adam adam(model.module().parameters(), torch::optim::AdamOptions(config.optimizer.lr)
+                                                            .betas({config.optimizer.beta1, config.optimizer.beta2})
+                                                            .weight_decay(config.optimizer.weight_decay));
+  TrainResult result;
+  TrainState& state = result.state;
+  if (options.resume && std::filesystem::exists(checkpoint_path)) {
+    std::string saved_yaml;
+    load_checkpoint(checkpoint_path, model, adam, state, saved_yaml);
+    if (dist.is_main())
+      spdlog::info("{}: resumed from {} at epoch {}, step {}", kind, checkpoint_path, state.epoch + 1, state.step_in_epoch);
+  } else if (dist.is_main()) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+  }
+  dist.broadcast_parameters(model.module());
+  if (dist.is_main()) {
+    write_file_atomically(dir + "/config.yaml", [&](std::ostream& out) { out << config_yaml; });
+    spdlog::info("{}: {} training meshes, {} clouds, {} validation patches; {} patches per epoch; batch {} ({} per rank, {} ranks)",
+                 kind, data.training_meshes(), data.clouds(), data.validation_patches().size(),
+                 data.training_meshes() * config.data.patches_per_mesh, config.run.batch_size, local_batch, world);
+  }
+
+  const auto run_start = Clock::now();
+  const double seconds_before = state.seconds;
+  auto elapsed = [&] { return seconds_before + std::chrono::duration<double>(Clock::now() - run_start).count(); };
+  auto save = [&] {
+    state.seconds = elapsed();
+    if (!dist.is_main()) return;
+    save_checkpoint(checkpoint_path, model, adam, state, config_yaml);
+    result.checkpoint = checkpoint_path;
+  };
+  long steps_this_run = 0;
+  auto should_stop = [&] {
+    return (options.stop && options.stop->load()) || (config.run.max_steps > 0 && steps_this_run >= config.run.max_steps) ||
+           (config.run.max_minutes > 0 && elapsed() >= config.run.max_minutes * 60);
+  };
+  PatchBatch batch;
+  model.module().train();
+
+  for (int epoch = state.epoch; epoch < config.run.epochs; ++epoch) {
+    const double lr = config.optimizer.lr * std::pow(config.optimizer.lr_decay, epoch / config.optimizer.lr_decay_every);
+    set_lr(adam, lr);
+    const std::vector<PatchRef> refs = data.epoch_patches(epoch);
+    const int steps = static_cast<int>(refs.size() / config.run.batch_size);
+    if (steps == 0) throw Error(fmt::format("{}: an epoch has {} patches, fewer than one batch of {}", kind, refs.size(), config.run.batch_size));
+    ProgressBar bar(fmt::format("{} epoch {}/{}", kind, epoch + 1, config.run.epochs), steps, options.progress && dist.is_main());
+    double loss_sum = 0, loader_seconds = 0;
+    const auto epoch_start = Clock::now();
+    int steps_done = 0;
+    std::vector<PatchRef> local(local_batch);
+    for (int step = state.step_in_epoch; step < steps; ++step) {
+      // Rank r takes every world-th patch of the global batch: disjoint shards.
+      for (int k = 0; k < local_batch; ++k) local[k] = refs[static_cast<size_t>(step) * config.run.batch_size + k * world + dist.rank()];
+      const auto load_start = Clock::now();
+      data.make_batch(local.data(), local.size(), /*augment=*/true,
+                      static_cast<uint64_t>(epoch) * 1000003ull + static_cast<uint64_t>(step) * world + dist.rank(), batch);
+      loader_seconds += std::chrono::duration<double>(Clock::now() - load_start).count();
+      const Tensors t = as_tensors(batch);
+      adam.zero_grad();
+      const torch::Tensor loss = loss_of(config.kind, model.forward(t.maps), t);
+      loss.backward();
+      dist.average_gradients(model.module());
+      adam.step();
+      const double global_loss = dist.sum(loss.item<double>()) / world;
+      loss_sum += global_loss;
+      ++steps_done;
+      ++steps_this_run;
+      ++state.global_step;
+      state.step_in_epoch = step + 1;
+      if (options.on_step) options.on_step(state.global_step, global_loss);
+      const double epoch_seconds = std::chrono::duration<double>(Clock::now() - epoch_start).count();
+      const double rate = steps_done * config.run.batch_size / epoch_seconds;
+      const double remaining_steps = (steps - step - 1) + static_cast<double>(config.run.epochs - epoch - 1) * steps;
+      bar.update(step + 1, rate, loss_sum / steps_done, remaining_steps * config.run.batch_size / rate);
+      if (step + 1 < steps && should_stop()) {
+        save();
+        bar.finish(fmt::format("stopped at step {}/{}", step + 1, steps));
+        if (dist.is_main())
+          spdlog::info("{}: stopped at epoch {} step {}/{}; checkpoint {} (resume with --resume)", kind, epoch + 1, step + 1,
+                       steps, checkpoint_path);
+        result.interrupted = true;
+        return result;
+      }
+    }
+    // End of epoch: validate, record, save.
+    EpochMetrics m;
+    m.epoch = epoch + 1;
+    m.lr = lr;
+    m.train_loss = steps_done ? loss_sum / steps_done : 0;
+    const double epoch_seconds = std::chrono::duration<double>(Clock::now() - epoch_start).count();
+    m.samples_per_s = steps_done * config.run.batch_size / epoch_seconds;
+    m.loader_share = loader_seconds / epoch_seconds;
+    const ValidationResult v = dist.is_main() ? validate_model(model, data, 256) : ValidationResult{};
+    m.val_loss = v.loss;
+    m.precision = v.precision;
+    m.recall = v.recall;
+    m.rms_angle_deg = v.rms_angle_deg;
+    state.epoch = epoch + 1;
+    state.step_in_epoch = 0;
+    m.seconds = elapsed();
+    state.history.push_back(m);
+    const bool best = v.count > 0 && (!state.has_best || v.loss < state.best_val_loss);
+    if (best) {
+      state.best_val_loss = v.loss;
+      state.has_best = true;
+    }
+    save();
+    if (dist.is_main()) {
+      if (best) save_weights(dir + "/best.pt", model, config_yaml);
+      write_file_atomically(dir + "/metrics.csv", [&](std::ostream& out) { out << metrics_csv(state.history); });
+      const std::string metric = config.kind == ModelKind::Classifier
+                                     ? fmt::format("precision {:.3f} recall {:.3f}", v.precision, v.recall)
+                                     : fmt::format("RMS angle {:.2f} deg", v.rms_angle_deg);
+      write_loss_plot(dir + "/loss.png", state.history, fmt::format("{}  {}", kind, metric));
+      const std::string summary = fmt::format("loss {:.4g}  val {:.4g}  {}  {:.0f} samples/s  loader {:.0f} %{}", m.train_loss,
+                                              m.val_loss, metric, m.samples_per_s, 100 * m.loader_share, best ? "  *best" : "");
+      bar.finish(summary);
+      spdlog::info("{} epoch {}/{}: {}", kind, epoch + 1, config.run.epochs, summary);
+    }
+    if (epoch + 1 < config.run.epochs && should_stop()) {
+      result.interrupted = true;
+      return result;
+    }
+  }
+  result.finished = true;
+  return result;
+}
+
+}  // namespace dfnf

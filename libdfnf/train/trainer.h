@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// The training loop for one model (paper §5-6; DESIGN.md "Networks and training").
+///
+/// Each epoch draws patches_per_mesh patches per training mesh (data/patch_dataset.h), makes
+/// their height maps on the fly, in batches, with frame augmentation, and takes Adam steps on
+/// the model's loss: the weighted l2 loss for the classifier, the l2 loss on eigen-space
+/// labels for the normal nets. The lr is multiplied by lr_decay every lr_decay_every epochs.
+/// After each epoch: validation (precision/recall at ϖ > 0.85, or RMS angle of the dominant
+/// normal), then in run.output: checkpoint.pt (resume point), best.pt (best validation loss),
+/// metrics.csv, loss.png and config.yaml.
+///
+/// Resume is exact: an epoch's patches and augmentations are functions of (seed, epoch, step),
+/// and the checkpoint holds the step within the epoch, so an interrupted run continues with
+/// the very batch it would have taken next.
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "train/checkpoint.h"
+#include "train/train_config.h"
+
+namespace dfnf {
+
+class Distributed;
+
+struct TrainOptions {
+  bool resume = false;                          ///< continue from run.output/checkpoint.pt if present
+  Distributed* distributed = nullptr;           ///< null: a single process
+  const std::atomic<bool>* stop = nullptr;      ///< set (e.g. by SIGINT) to checkpoint and return
+  bool progress = true;                         ///< draw a progress bar on a terminal
+  std::function<void(long step, double loss)> on_step;  ///< after every optimizer step (global loss)
+};
+
+struct TrainResult {
+  TrainState state;
+  bool finished = false;     ///< all epochs done
+  bool interrupted = false;  ///< stopped by the stop flag, max_steps or max_minutes
+  std::string checkpoint;    ///< path of the last checkpoint written (rank 0)
+};
+
+/// Throws dfnf::Error for a bad dataset, an unreadable checkpoint, or one whose config does
+/// not match (a different model kind or network shape).
+TrainResult train_model(const TrainConfig& config, const TrainOptions& options = {});
+
+/// The evaluation the trainer runs after each epoch, over the validation patches.
+struct ValidationResult {
+  double loss = 0, precision = 0, recall = 0, rms_angle_deg = 0;
+  size_t count = 0;
+};
+
+}  // namespace dfnf

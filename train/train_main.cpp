@@ -1,0 +1,78 @@
+// dfnf-train: trains the classifier and the two normal nets from a YAML config.
+//
+//   dfnf-train --config configs/cpu.yaml [--models classifier,feature] [--resume]
+//              [--output DIR] [--epochs N] [--max-steps N] [--threads N]
+//
+// Data-parallel across processes or machines when WORLD_SIZE > 1 (MASTER_ADDR, MASTER_PORT,
+// RANK, WORLD_SIZE, as with torchrun; see scripts/train_distributed.sh). Ctrl-C saves a
+// checkpoint and exits; --resume continues from it.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+
+#include "core/error.h"
+#include "core/runtime.h"
+#include "nn/torch_runtime.h"
+#include "train/distributed.h"
+#include "train/trainer.h"
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_signal(int) {
+  g_stop = true;
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends at once
+  std::signal(SIGTERM, SIG_DFL);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  dfnf::tune_allocator();
+  CLI::App app{"dfnf-train: train the dfnf networks from a YAML config"};
+  std::string config_path = "configs/cpu.yaml", output;
+  std::vector<std::string> models;
+  bool resume = false;
+  int epochs = 0, max_steps = -1, threads = -1;
+  app.add_option("-c,--config", config_path, "YAML config")->capture_default_str();
+  app.add_option("--models", models, "train only these of the config's models")->delimiter(',');
+  app.add_flag("--resume", resume, "continue from OUTPUT/MODEL/checkpoint.pt where present");
+  app.add_option("-o,--output", output, "run folder (overrides run.output)");
+  app.add_option("--epochs", epochs, "epochs (overrides run.epochs)");
+  app.add_option("--max-steps", max_steps, "stop after this many steps per model (overrides run.max_steps)");
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides run.threads)");
+  CLI11_PARSE(app, argc, argv);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  try {
+    std::vector<dfnf::TrainConfig> configs = dfnf::load_train_configs(config_path);
+    const auto distributed = dfnf::Distributed::from_environment();
+    if (!distributed->is_main()) spdlog::set_level(spdlog::level::warn);
+    for (dfnf::TrainConfig& config : configs) {
+      const std::string kind = dfnf::model_kind_name(config.kind);
+      if (!models.empty() && std::find(models.begin(), models.end(), kind) == models.end()) continue;
+      if (!output.empty()) config.run.output = output + "/" + kind;
+      if (epochs > 0) config.run.epochs = epochs;
+      if (max_steps >= 0) config.run.max_steps = max_steps;
+      if (threads >= 0) config.run.threads = threads;
+      dfnf::configure_torch_runtime(config.run.threads);
+      dfnf::TrainOptions options;
+      options.resume = resume;
+      options.distributed = distributed.get();
+      options.stop = &g_stop;
+      const dfnf::TrainResult result = dfnf::train_model(config, options);
+      if (result.interrupted && g_stop) {
+        spdlog::info("interrupted; rerun with --resume to continue");
+        return 130;
+      }
+      if (distributed->is_main())
+        spdlog::info("{}: {} after {} epochs; weights in {}/best.pt", kind, result.finished ? "done" : "stopped",
+                     result.state.epoch, config.run.output);
+    }
+    return 0;
+  } catch (const dfnf::Error& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}
