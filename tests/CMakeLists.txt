@@ -18,6 +18,8 @@ add_executable(dfnf_geometry_tests
   patch/resize_maps_test.cpp
   patch/patch_frame_labels_test.cpp
   data/build_dataset_test.cpp
+  data/patch_augment_test.cpp
+  data/patch_dataset_test.cpp
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)
@@ -25,11 +27,27 @@ target_compile_definitions(dfnf_geometry_tests PRIVATE DFNF_SOURCE_DIR="${PROJEC
 catch_discover_tests(dfnf_geometry_tests)
 
 if(DFNF_BUILD_LEARNING)
+  add_executable(dfnf_distributed_helper train/distributed_helper.cpp)
+  target_include_directories(dfnf_distributed_helper PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(dfnf_distributed_helper PRIVATE dfnf_learning)
+  target_compile_definitions(dfnf_distributed_helper PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_precompile_headers(dfnf_distributed_helper REUSE_FROM dfnf_learning)
+
   add_executable(dfnf_learning_tests
     test_main.cpp
+    fixtures.cpp
     nn/torch_runtime_test.cpp
+    nn/losses_test.cpp
+    nn/model_test.cpp
+    train/train_config_test.cpp
+    train/trainer_test.cpp
+    train/distributed_test.cpp
   )
   target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2)
+  target_compile_definitions(dfnf_learning_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DFNF_DISTRIBUTED_HELPER="$<TARGET_FILE:dfnf_distributed_helper>")
+  target_precompile_headers(dfnf_learning_tests REUSE_FROM dfnf_learning)
+  add_dependencies(dfnf_learning_tests dfnf_distributed_helper)
   catch_discover_tests(dfnf_learning_tests)
 endif()

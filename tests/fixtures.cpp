@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "data/build_dataset.h"
 #include "data/dataset_config.h"
 
 namespace dfnf::test {
@@ -80,6 +81,21 @@ std::string real_mesh_path(const std::string& name) {
   if (!std::filesystem::exists(path))
     throw std::runtime_error(path + " not found: run datasets/get_meshes.sh (scripts/test.sh does)");
   return path;
+}
+
+}  // namespace dfnf::test
+
+namespace dfnf::test {
+
+std::string build_tiny_dataset(const std::string& folder, size_t points) {
+  DatasetConfig config;
+  config.split = std::string(DFNF_SOURCE_DIR) + "/datasets/splits/tiny.txt";
+  config.output = folder;
+  config.meshes_dir = std::filesystem::path(real_mesh_path("tetrahedron")).parent_path().string();
+  config.noise_levels = {0.01};
+  config.ground_truth.sampling.num_points = points;
+  build_dataset(config);
+  return folder + "/manifest.tsv";
 }
 
 }  // namespace dfnf::test

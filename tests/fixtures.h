@@ -25,6 +25,10 @@ struct TempDir {
 /// Writes `text` to `path` as is.
 void write_text(const std::string& path, const std::string& text);
 
+/// Builds a small real dataset (tetrahedron and dragknob, `points` samples, 1 % noise) into
+/// `folder` and returns its manifest path.
+std::string build_tiny_dataset(const std::string& folder, size_t points = 3000);
+
 /// The libcgal-demo mesh folder (datasets/get_meshes.sh); a test that needs it fails with a
 /// message saying how to get it.
 std::string real_mesh_path(const std::string& name);

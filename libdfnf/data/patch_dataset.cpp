@@ -118,7 +118,7 @@ std::vector<PatchRef> PatchDataset::epoch_patches(int epoch) const {
   return refs;
 }
 
-void PatchDataset::make_batch(const PatchRef* refs, size_t count, bool augment, uint64_t salt, PatchBatch& out) const {
+void PatchDataset::make_batch(const PatchRef* refs, size_t count, const uint64_t* augment_keys, PatchBatch& out) const {
   constexpr int kMap = 48;
   const int size = params_.input_size;
   const int k = targets_per_sample();
@@ -141,8 +141,8 @@ void PatchDataset::make_batch(const PatchRef* refs, size_t count, bool augment, 
       Mat3 frame;
       cloud.maps->compute_one(cloud.noisy[i], map.data(), frame, ws);
       FrameAugmentation aug;
-      if (augment)
-        aug = draw_frame_augmentation(derive_seed(params_.seed, "augment", salt * 1000003ull + b), params_.swap_axes,
+      if (augment_keys)
+        aug = draw_frame_augmentation(derive_seed(params_.seed, "augment", augment_keys[b]), params_.swap_axes,
                                       params_.flip_axes);
       augment_map(aug, map.data(), kMap);
       float* dst = out.maps.data() + b * size * size;

@@ -62,9 +62,10 @@ class PatchDataset {
   /// A fixed set, validation_patches_per_mesh per validation mesh (or per mesh, held-out points).
   const std::vector<PatchRef>& validation_patches() const { return validation_; }
 
-  /// Maps and labels of `count` patches. With `augment`, frame augmentations are drawn from
-  /// (seed, salt, position in the batch), so a batch is reproducible.
-  void make_batch(const PatchRef* refs, size_t count, bool augment, uint64_t salt, PatchBatch& out) const;
+  /// Maps and labels of `count` patches. With `augment_keys` (count of them), patch b gets
+  /// the frame augmentation drawn from (seed, augment_keys[b]): give each patch of an epoch
+  /// its own key, so that a batch is the same however it is split across ranks. Null: none.
+  void make_batch(const PatchRef* refs, size_t count, const uint64_t* augment_keys, PatchBatch& out) const;
 
   size_t training_meshes() const { return training_mesh_count_; }
   size_t clouds() const { return clouds_.size(); }

@@ -22,13 +22,18 @@ HeightMapGenerator::HeightMapGenerator(const Points& cloud, const KdTree& tree, 
     throw Error("the cloud has " + std::to_string(cloud.size()) + " points; a height-map patch needs at least " +
                 std::to_string(params.min_points));
   const double sigma = params.eta_cells / params.sigma_ratio;
-  const int reach = static_cast<int>(std::ceil(params.eta_cells));
-  for (int dy = -reach; dy <= reach; ++dy)
-    for (int dx = -reach; dx <= reach; ++dx) {
+  reach_ = static_cast<int>(std::ceil(params.eta_cells));
+  for (int dy = -reach_; dy <= reach_; ++dy) {
+    KernelRow row{dy, -1, std::vector<float>(2 * reach_ + 1, 0.0f)};
+    for (int dx = -reach_; dx <= reach_; ++dx) {
       const double d2 = dx * dx + dy * dy;
-      if (d2 < params.eta_cells * params.eta_cells)  // ‖c_i − c_k‖ < η, strictly
-        kernel_.push_back({dx, dy, static_cast<float>(std::exp(-d2 / (sigma * sigma)))});
+      if (d2 < params.eta_cells * params.eta_cells) {  // ‖c_i − c_k‖ < η, strictly
+        row.weights[dx + reach_] = static_cast<float>(std::exp(-d2 / (sigma * sigma)));
+        row.half_width = std::max(row.half_width, std::abs(dx));
+      }
     }
+    if (row.half_width >= 0) kernel_.push_back(std::move(row));
+  }
 }
 
 bool HeightMapGenerator::compute_one(const Vec3& center, float* map, Mat3& frame, Workspace& ws) const {
@@ -66,12 +71,17 @@ bool HeightMapGenerator::compute_one(const Vec3& center, float* map, Mat3& frame
   for (int cell : ws.filled) {
     const int row = cell / m, col = cell % m;
     const float value = map[cell];
-    for (const KernelTap& tap : kernel_) {
-      const int r = row + tap.dy, c = col + tap.dx;
-      if (r < 0 || r >= m || c < 0 || c >= m) continue;
-      const int target = r * m + c;
-      ws.numerator[target] += tap.weight * value;
-      ws.denominator[target] += tap.weight;
+    for (const KernelRow& k : kernel_) {
+      const int r = row + k.dy;
+      if (r < 0 || r >= m) continue;
+      const int c0 = std::max(0, col - k.half_width), c1 = std::min(m - 1, col + k.half_width);
+      const float* __restrict w = k.weights.data() + reach_ - col;  // w[c] is the weight of column c
+      float* __restrict num = ws.numerator.data() + r * m;
+      float* __restrict den = ws.denominator.data() + r * m;
+      for (int c = c0; c <= c1; ++c) {
+        num[c] += w[c] * value;
+        den[c] += w[c];
+      }
     }
   }
   for (int cell = 0; cell < cells; ++cell)

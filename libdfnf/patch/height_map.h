@@ -80,15 +80,18 @@ class HeightMapGenerator {
   template <class CenterAt>
   void run_parallel(size_t count, CenterAt center_at, float* maps, Mat3* frames, uint8_t* valid) const;
 
-  struct KernelTap {
-    int dx, dy;
-    float weight;
+  /// The Gaussian kernel as one row span per dy: columns −half_width..half_width, weights
+  /// stored from dx = −reach, so that the splat's inner loop runs over contiguous cells.
+  struct KernelRow {
+    int dy, half_width;
+    std::vector<float> weights;  ///< 2·reach + 1, zero beyond half_width
   };
+  int reach_ = 0;
   const Points& cloud_;
   const KdTree& tree_;
   HeightMapParams params_;
   double radius_;
-  std::vector<KernelTap> kernel_;
+  std::vector<KernelRow> kernel_;
 };
 
 }  // namespace dfnf

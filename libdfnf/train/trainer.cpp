@@ -77,7 +77,7 @@ ValidationResult validate_model(Model& model, const PatchDataset& data, int batc
   size_t tp = 0, fp = 0, fn = 0;
   for (size_t begin = 0; begin < refs.size(); begin += batch_size) {
     const size_t count = std::min<size_t>(batch_size, refs.size() - begin);
-    data.make_batch(refs.data() + begin, count, /*augment=*/false, 0, batch);
+    data.make_batch(refs.data() + begin, count, /*augment_keys=*/nullptr, batch);
     const Tensors t = as_tensors(batch);
     const torch::Tensor out = model.forward(t.maps);
     loss_sum += loss_of(model.kind(), out, t).item<double>() * count;
@@ -174,12 +174,17 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
     const auto epoch_start = Clock::now();
     int steps_done = 0;
     std::vector<PatchRef> local(local_batch);
+    std::vector<uint64_t> keys(local_batch);
     for (int step = state.step_in_epoch; step < steps; ++step) {
       // Rank r takes every world-th patch of the global batch: disjoint shards.
-      for (int k = 0; k < local_batch; ++k) local[k] = refs[static_cast<size_t>(step) * config.run.batch_size + k * world + dist.rank()];
+      // Augmentation keys are the patch's position in the whole run, whatever the split.
+      for (int k = 0; k < local_batch; ++k) {
+        const size_t position = static_cast<size_t>(step) * config.run.batch_size + k * world + dist.rank();
+        local[k] = refs[position];
+        keys[k] = static_cast<uint64_t>(epoch) * refs.size() + position;
+      }
       const auto load_start = Clock::now();
-      data.make_batch(local.data(), local.size(), /*augment=*/true,
-                      static_cast<uint64_t>(epoch) * 1000003ull + static_cast<uint64_t>(step) * world + dist.rank(), batch);
+      data.make_batch(local.data(), local.size(), keys.data(), batch);
       loader_seconds += std::chrono::duration<double>(Clock::now() - load_start).count();
       const Tensors t = as_tensors(batch);
       adam.zero_grad();
@@ -205,6 +210,7 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
           spdlog::info("{}: stopped at epoch {} step {}/{}; checkpoint {} (resume with --resume)", kind, epoch + 1, step + 1,
                        steps, checkpoint_path);
         result.interrupted = true;
+        if (options.on_done) options.on_done(model);
         return result;
       }
     }
@@ -245,10 +251,12 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
     }
     if (epoch + 1 < config.run.epochs && should_stop()) {
       result.interrupted = true;
+      if (options.on_done) options.on_done(model);
       return result;
     }
   }
   result.finished = true;
+  if (options.on_done) options.on_done(model);
   return result;
 }
 

@@ -30,6 +30,7 @@ struct TrainOptions {
   const std::atomic<bool>* stop = nullptr;      ///< set (e.g. by SIGINT) to checkpoint and return
   bool progress = true;                         ///< draw a progress bar on a terminal
   std::function<void(long step, double loss)> on_step;  ///< after every optimizer step (global loss)
+  std::function<void(Model& model)> on_done;            ///< with the trained model, before returning
 };
 
 struct TrainResult {

@@ -1,0 +1,33 @@
+# The CPU default: what scripts/demo.sh and the shipped models use. Chosen by the study in
+# the README ("Choosing the CPU default", scripts/network_study.sh): the ImageNet stem
+# (7x7/2 conv + max-pool) at width 16 on 48x48 maps trains 53x faster than the paper's
+# CIFAR-stem width-64 form here and reached a lower validation angle in the same 4 minutes.
+# Everything else follows the paper (configs/paper.yaml).
+# Train with:  build/train/dfnf-train --config configs/cpu.yaml
+models: [classifier, feature, nonfeature]
+model:
+  stem: imagenet
+  width: 16
+  input_size: 48
+height_map:
+  radius_scale: 5.0
+data:
+  manifest: build/datasets/train/manifest.tsv
+  patches_per_mesh: 2000
+  validation_meshes: [dragknob, cow]   # held-out training meshes, never test meshes
+  validation_patches_per_mesh: 500
+augment:
+  swap_axes: true
+  flip_axes: true
+optimizer:
+  lr: 0.001
+  beta1: 0.9
+  beta2: 0.999
+  lr_decay: 0.9
+  lr_decay_every: 100
+run:
+  output: build/runs/cpu
+  epochs: 100
+  batch_size: 64
+  seed: 1
+  threads: 0

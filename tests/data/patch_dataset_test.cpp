@@ -1,0 +1,80 @@
+#include "data/patch_dataset.h"
+
+#include <catch2/catch.hpp>
+#include <set>
+
+#include "core/error.h"
+#include "data/labeled_cloud_io.h"
+#include "fixtures.h"
+
+using namespace dfnf;
+using Catch::Matchers::Contains;
+
+namespace {
+PatchDatasetParams params_for(const std::string& manifest, PatchTask task) {
+  PatchDatasetParams p;
+  p.manifest = manifest;
+  p.task = task;
+  p.patches_per_mesh = 100;
+  p.validation_fraction = 0.2;
+  p.validation_patches_per_mesh = 50;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("patches are drawn per mesh, reproducibly, from the right points", "[data]") {
+  test::TempDir dir;
+  const std::string manifest = test::build_tiny_dataset(dir.file("ds"));
+  Points noisy[2];
+  PointLabels labels[2];
+  read_labeled_cloud(dir.file("ds/tetrahedron/noise_0.01.ply"), noisy[0], labels[0]);
+  read_labeled_cloud(dir.file("ds/dragknob/noise_0.01.ply"), noisy[1], labels[1]);
+  for (PatchTask task : {PatchTask::Classify, PatchTask::FeatureNormals, PatchTask::NonFeatureNormals}) {
+    const PatchDataset data(params_for(manifest, task));
+    const std::vector<PatchRef> epoch = data.epoch_patches(3);
+    REQUIRE(epoch.size() == 200);  // 100 per mesh
+    const std::vector<PatchRef> again = data.epoch_patches(3);
+    CHECK(std::equal(epoch.begin(), epoch.end(), again.begin(), [](auto a, auto b) { return a.cloud == b.cloud && a.point == b.point; }));
+    std::set<std::pair<uint32_t, uint32_t>> train_points;
+    for (const PatchRef& r : epoch) {
+      const PointLabels& l = labels[r.cloud];
+      if (task == PatchTask::FeatureNormals) REQUIRE((l.feature[r.point] && !l.balance[r.point]));
+      if (task == PatchTask::NonFeatureNormals) REQUIRE_FALSE(l.feature[r.point]);
+      train_points.insert({r.cloud, r.point});
+    }
+    for (const PatchRef& r : data.validation_patches()) CHECK(train_points.count({r.cloud, r.point}) == 0);
+    std::vector<uint64_t> keys(16);
+    for (size_t k = 0; k < keys.size(); ++k) keys[k] = 100 + k;
+    PatchBatch batch;
+    data.make_batch(epoch.data(), 16, keys.data(), batch);
+    CHECK(batch.maps.size() == 16u * 48 * 48);
+    CHECK(batch.targets.size() == 16u * data.targets_per_sample());
+    for (size_t b = 0; b < 16; ++b) {
+      const float* t = batch.targets.data() + b * data.targets_per_sample();
+      if (task == PatchTask::Classify) {
+        CHECK(t[0] + t[1] == 1.0f);
+        CHECK(batch.weights[b] == Approx(labels[epoch[b].cloud].weight[epoch[b].point]));
+      } else {
+        for (int h = 0; h < data.targets_per_sample(); h += 3) {
+          CHECK(t[h + 2] >= 0);  // each normal flipped to z ≥ 0
+          CHECK(std::sqrt(t[h] * t[h] + t[h + 1] * t[h + 1] + t[h + 2] * t[h + 2]) == Approx(1.0f));
+        }
+      }
+    }
+    PatchBatch same;
+    data.make_batch(epoch.data(), 16, keys.data(), same);
+    CHECK(same.maps == batch.maps);
+  }
+}
+
+TEST_CASE("patch datasets check their inputs", "[data][errors]") {
+  test::TempDir dir;
+  const std::string manifest = test::build_tiny_dataset(dir.file("ds"), 1000);
+  PatchDatasetParams p = params_for(manifest, PatchTask::Classify);
+  p.validation_meshes = {"fandisk"};
+  REQUIRE_THROWS_WITH(PatchDataset(p), Contains("'fandisk'") && Contains("not in this dataset"));
+  p.validation_meshes = {"tetrahedron", "dragknob"};
+  REQUIRE_THROWS_WITH(PatchDataset(p), Contains("no training point"));
+  p = params_for(dir.file("missing/manifest.tsv"), PatchTask::Classify);
+  REQUIRE_THROWS_WITH(PatchDataset(p), Contains("missing/manifest.tsv"));
+}

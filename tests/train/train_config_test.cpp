@@ -1,0 +1,56 @@
+#include <torch/torch.h>  // before Catch: glog's CHECK must not replace Catch's
+
+#include "train/train_config.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+
+using namespace dfnf;
+using Catch::Matchers::Contains;
+
+TEST_CASE("a config names its models, with shared sections and per-model overrides", "[train][config]") {
+  const auto configs = parse_train_configs(
+      "models: [classifier, feature]\nmodel: {stem: imagenet, width: 16}\nrun: {epochs: 100, output: out}\n"
+      "feature:\n  run: {epochs: 300}\n  model: {width: 32}\n",
+      "t.yaml");
+  REQUIRE(configs.size() == 2);
+  CHECK(configs[0].kind == ModelKind::Classifier);
+  CHECK(configs[0].run.epochs == 100);
+  CHECK(configs[0].run.output == "out/classifier");
+  CHECK(configs[1].kind == ModelKind::FeatureNormals);
+  CHECK(configs[1].run.epochs == 300);
+  CHECK(configs[1].resnet.width == 32);
+  CHECK(configs[1].resnet.stem == "imagenet");
+  CHECK(configs[1].outputs() == 6);
+  // The resolved YAML reads back to the same config.
+  const auto back = parse_train_configs(train_config_to_yaml(configs[1]), "resolved");
+  REQUIRE(back.size() == 1);
+  CHECK(back[0].run.output == "out/feature");
+  CHECK(back[0].resnet.width == 32);
+  CHECK(back[0].run.epochs == 300);
+}
+
+TEST_CASE("bad training configs give errors naming the key", "[train][config][errors]") {
+  REQUIRE_THROWS_WITH(parse_train_configs("run:\n  epoch: 3\n", "t.yaml"), Contains("'run.epoch'") && Contains("line 2"));
+  REQUIRE_THROWS_WITH(parse_train_configs("models: [classifier]\nfeature: {run: {epochs: 3}}\n", "t.yaml"),
+                      Contains("'feature'"));
+  REQUIRE_THROWS_WITH(parse_train_configs("run: {batch_size: many}\n", "t.yaml"), Contains("'run.batch_size'") && Contains("integer"));
+  REQUIRE_THROWS_WITH(parse_train_configs("models: [classifer]\n", "t.yaml"), Contains("classifer"));
+  REQUIRE_THROWS_WITH(parse_train_configs("models: [feature]\nmodel: {stem: vgg}\n", "t.yaml"), Contains("vgg"));
+  REQUIRE_THROWS_WITH(parse_train_configs("optimizer: {lr: -1}\n", "t.yaml"), Contains("'optimizer.lr'"));
+}
+
+TEST_CASE("the shipped configs load", "[train][config]") {
+  for (const char* name : {"tiny", "paper", "cpu"}) {
+    INFO(name);
+    const auto configs = load_train_configs(std::string(DFNF_SOURCE_DIR) + "/configs/" + name + ".yaml");
+    CHECK(configs.size() == 3);
+  }
+  const auto paper = load_train_configs(std::string(DFNF_SOURCE_DIR) + "/configs/paper.yaml");
+  CHECK(paper[0].run.epochs == 100);
+  CHECK(paper[1].run.epochs == 300);
+  CHECK(paper[1].resnet.stem == "cifar");
+  CHECK(paper[1].resnet.width == 64);
+  CHECK(paper[2].resnet.input_size == 48);
+}
