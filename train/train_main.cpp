@@ -66,9 +66,12 @@ int main(int argc, char** argv) {
         spdlog::info("interrupted; rerun with --resume to continue");
         return 130;
       }
-      if (distributed->is_main())
-        spdlog::info("{}: {} after {} epochs; weights in {}/best.pt", kind, result.finished ? "done" : "stopped",
-                     result.state.epoch, config.run.output);
+      if (!distributed->is_main()) continue;
+      if (result.finished)
+        spdlog::info("{}: done, {} epochs; best weights in {}/best.pt", kind, result.state.epoch, config.run.output);
+      else
+        spdlog::info("{}: stopped at epoch {}, step {}; rerun with --resume to continue", kind, result.state.epoch + 1,
+                     result.state.step_in_epoch);
     }
     return 0;
   } catch (const dfnf::Error& e) {
