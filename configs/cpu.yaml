@@ -31,3 +31,7 @@ run:
   batch_size: 64
   seed: 1
   threads: 0
+# LeNet alone is cheap: a background loader on 1 thread hides the height maps (measured:
+# 10,790 against 9,563 samples/s, loader share 1 % against 35 %, README "Measured training speed").
+classifier:
+  run: {loader_threads: 1}

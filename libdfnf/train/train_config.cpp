@@ -53,6 +53,7 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   run.read("batch_size", c.run.batch_size);
   run.read("seed", c.run.seed);
   run.read("threads", c.run.threads);
+  run.read("loader_threads", c.run.loader_threads);
   run.read("max_steps", c.run.max_steps);
   run.read("max_minutes", c.run.max_minutes);
   if (!output_is_final) c.run.output += "/" + model_kind_name(kind);
@@ -78,6 +79,7 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   if (!(c.data.validation_fraction >= 0 && c.data.validation_fraction < 1))
     throw Error(data.where("validation_fraction") + " must be in [0, 1)");
   if (c.run.threads < 0) throw Error(run.where("threads") + " must be 0 (all cores) or positive");
+  if (c.run.loader_threads < 0) throw Error(run.where("loader_threads") + " must be 0 (no background loader) or positive");
   if (c.run.max_steps < 0) throw Error(run.where("max_steps") + " must be 0 (no limit) or positive");
   return c;
 }
@@ -123,13 +125,13 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       "  validation_patches_per_mesh: {}\n"
       "augment:\n  swap_axes: {}\n  flip_axes: {}\n"
       "optimizer:\n  lr: {}\n  beta1: {}\n  beta2: {}\n  weight_decay: {}\n  lr_decay: {}\n  lr_decay_every: {}\n"
-      "run:\n  output: \"{}\"\n  epochs: {}\n  batch_size: {}\n  seed: {}\n  threads: {}\n  max_steps: {}\n"
+      "run:\n  output: \"{}\"\n  epochs: {}\n  batch_size: {}\n  seed: {}\n  threads: {}\n  loader_threads: {}\n  max_steps: {}\n"
       "  max_minutes: {}\n",
       model_kind_name(c.kind), c.resnet.stem, c.resnet.width, c.resnet.input_size, c.height_map.radius_scale,
       c.data.manifest, c.data.patches_per_mesh, val, c.data.validation_fraction, c.data.validation_patches_per_mesh,
       c.augment.swap_axes, c.augment.flip_axes, c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,
       c.optimizer.weight_decay, c.optimizer.lr_decay, c.optimizer.lr_decay_every, c.run.output, c.run.epochs,
-      c.run.batch_size, c.run.seed, c.run.threads, c.run.max_steps, c.run.max_minutes);
+      c.run.batch_size, c.run.seed, c.run.threads, c.run.loader_threads, c.run.max_steps, c.run.max_minutes);
 }
 
 }  // namespace dfnf

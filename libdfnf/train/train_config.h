@@ -48,6 +48,10 @@ struct RunParams {
   int batch_size = 64;   ///< the global batch; with W ranks each takes batch_size / W
   uint64_t seed = 1;
   int threads = 0;       ///< torch and loader threads, 0 = all cores
+  /// 0: each batch's height maps are made in the training thread, on all `threads`, between
+  /// steps. k > 0: a background loader makes the next batch on k threads while torch trains
+  /// on the remaining threads − k, hiding the loader when the net alone is cheap (LeNet).
+  int loader_threads = 0;
   int max_steps = 0;     ///< stop after this many steps in total (0 = no limit); for tests and studies
   double max_minutes = 0;  ///< stop (with a checkpoint) after this wall-clock time (0 = no limit)
 };

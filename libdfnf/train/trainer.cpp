@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -34,10 +35,11 @@ PatchTask task_of(ModelKind kind) {
 
 PatchDatasetParams dataset_params(const TrainConfig& c) {
   PatchDatasetParams p;
+  const int loader_threads = c.run.loader_threads > 0 ? c.run.loader_threads : c.run.threads;
   p.manifest = c.data.manifest;
   p.task = task_of(c.kind);
   p.height_map = c.height_map;
-  p.height_map.threads = c.run.threads;
+  p.height_map.threads = loader_threads;
   p.input_size = c.input_size();
   p.patches_per_mesh = c.data.patches_per_mesh;
   p.validation_meshes = c.data.validation_meshes;
@@ -46,7 +48,7 @@ PatchDatasetParams dataset_params(const TrainConfig& c) {
   p.swap_axes = c.augment.swap_axes;
   p.flip_axes = c.augment.flip_axes;
   p.seed = c.run.seed;
-  p.threads = c.run.threads;
+  p.threads = loader_threads;
   return p;
 }
 
@@ -115,7 +117,9 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
   if (config.run.batch_size % world != 0)
     throw Error(fmt::format("run.batch_size {} must be a multiple of WORLD_SIZE {}", config.run.batch_size, world));
   const int local_batch = config.run.batch_size / world;
-  torch::set_num_threads(resolve_threads(config.run.threads));
+  const int threads = resolve_threads(config.run.threads);
+  const bool prefetch = config.run.loader_threads > 0;
+  torch::set_num_threads(prefetch ? std::max(1, threads - config.run.loader_threads) : threads);
   torch::manual_seed(config.run.seed);
 
   const std::string dir = config.run.output;
@@ -173,19 +177,28 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
     double loss_sum = 0, loader_seconds = 0;
     const auto epoch_start = Clock::now();
     int steps_done = 0;
-    std::vector<PatchRef> local(local_batch);
-    std::vector<uint64_t> keys(local_batch);
-    for (int step = state.step_in_epoch; step < steps; ++step) {
-      // Rank r takes every world-th patch of the global batch: disjoint shards.
-      // Augmentation keys are the patch's position in the whole run, whatever the split.
+    // Rank r takes every world-th patch of the global batch: disjoint shards. Augmentation
+    // keys are the patch's position in the whole run, whatever the split.
+    auto load = [&, epoch](int step) {
+      std::vector<PatchRef> local(local_batch);
+      std::vector<uint64_t> keys(local_batch);
       for (int k = 0; k < local_batch; ++k) {
         const size_t position = static_cast<size_t>(step) * config.run.batch_size + k * world + dist.rank();
         local[k] = refs[position];
         keys[k] = static_cast<uint64_t>(epoch) * refs.size() + position;
       }
+      PatchBatch b;
+      data.make_batch(local.data(), local.size(), keys.data(), b);
+      return b;
+    };
+    std::future<PatchBatch> next;
+    if (prefetch) next = std::async(std::launch::async, load, state.step_in_epoch);
+    for (int step = state.step_in_epoch; step < steps; ++step) {
+      // The loader's cost is the time the step waits for its batch.
       const auto load_start = Clock::now();
-      data.make_batch(local.data(), local.size(), keys.data(), batch);
+      batch = prefetch ? next.get() : load(step);
       loader_seconds += std::chrono::duration<double>(Clock::now() - load_start).count();
+      if (prefetch && step + 1 < steps) next = std::async(std::launch::async, load, step + 1);
       const Tensors t = as_tensors(batch);
       adam.zero_grad();
       const torch::Tensor loss = loss_of(config.kind, model.forward(t.maps), t);

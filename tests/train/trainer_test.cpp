@@ -84,3 +84,20 @@ TEST_CASE("a checkpoint of another model kind is refused", "[train][errors]") {
   options.resume = true;
   REQUIRE_THROWS_WITH(train_model(other, options), Contains("checkpoint.pt") && Contains("classifier"));
 }
+
+TEST_CASE("the background loader trains on exactly the same batches", "[train]") {
+  test::TempDir dir;
+  const std::string manifest = test::build_tiny_dataset(dir.file("ds"), 2000);
+  std::vector<double> losses[2];
+  for (int loader_threads : {0, 1}) {
+    TrainConfig c = test::tiny_config(ModelKind::Classifier, manifest, dir.file("run" + std::to_string(loader_threads)));
+    c.run.loader_threads = loader_threads;  // with threads = 1, torch gets 1 thread either way
+    c.run.max_steps = 10;
+    TrainOptions options;
+    options.progress = false;
+    options.on_step = [&](long, double loss) { losses[loader_threads].push_back(loss); };
+    train_model(c, options);
+  }
+  REQUIRE(losses[0].size() == 10);
+  CHECK(losses[0] == losses[1]);
+}
