@@ -42,6 +42,17 @@ double unit_hash(uint64_t seed, const std::string& mesh, size_t i) {
   return static_cast<double>(derive_seed(seed, mesh, 1000003ull + i) >> 11) * 0x1.0p-53;
 }
 
+// Appends `count` patches: a uniform cloud of `clouds`, then a uniform point of points_of(cloud).
+template <class PointsOf>
+void draw_patches(const std::vector<uint32_t>& clouds, size_t count, PointsOf points_of, std::mt19937_64& rng,
+                  std::vector<PatchRef>& out) {
+  for (size_t s = 0; s < count; ++s) {
+    const uint32_t c = clouds[rng() % clouds.size()];
+    const std::vector<uint32_t>& points = points_of(c);
+    out.push_back({c, points[rng() % points.size()]});
+  }
+}
+
 }  // namespace
 
 int PatchDataset::targets_per_sample() const {
@@ -92,28 +103,20 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
                 " points)");
   // The validation set: fixed once, from its own seed.
   std::mt19937_64 rng(derive_seed(params.seed, "validation", 0));
-  for (const auto& clouds : validation_clouds_of_mesh) {
-    if (clouds.empty()) continue;
-    for (size_t s = 0; s < params.validation_patches_per_mesh; ++s) {
-      const uint32_t c = clouds[rng() % clouds.size()];
-      const auto& points = clouds_[c]->validation_points;
-      validation_.push_back({c, points[rng() % points.size()]});
-    }
-  }
+  for (const auto& clouds : validation_clouds_of_mesh)
+    if (!clouds.empty())
+      draw_patches(clouds, params.validation_patches_per_mesh,
+                   [&](uint32_t c) -> const std::vector<uint32_t>& { return clouds_[c]->validation_points; }, rng, validation_);
 }
 
 std::vector<PatchRef> PatchDataset::epoch_patches(int epoch) const {
   std::mt19937_64 rng(derive_seed(params_.seed, "epoch", static_cast<uint64_t>(epoch)));
   std::vector<PatchRef> refs;
   refs.reserve(training_mesh_count_ * params_.patches_per_mesh);
-  for (const auto& clouds : training_clouds_of_mesh_) {
-    if (clouds.empty()) continue;
-    for (size_t s = 0; s < params_.patches_per_mesh; ++s) {
-      const uint32_t c = clouds[rng() % clouds.size()];
-      const auto& points = clouds_[c]->train_points;
-      refs.push_back({c, points[rng() % points.size()]});
-    }
-  }
+  for (const auto& clouds : training_clouds_of_mesh_)
+    if (!clouds.empty())
+      draw_patches(clouds, params_.patches_per_mesh,
+                   [&](uint32_t c) -> const std::vector<uint32_t>& { return clouds_[c]->train_points; }, rng, refs);
   std::shuffle(refs.begin(), refs.end(), rng);
   return refs;
 }
