@@ -1,4 +1,8 @@
 if(DFNF_BUILD_LEARNING)
   add_executable(dfnf-info info_main.cpp)
   target_link_libraries(dfnf-info PRIVATE dfnf_learning CLI11::CLI11)
+
+  add_executable(dfnf-infer infer_main.cpp)
+  target_link_libraries(dfnf-infer PRIVATE dfnf_learning CLI11::CLI11)
+  target_precompile_headers(dfnf-infer REUSE_FROM dfnf_learning)
 endif()

@@ -30,6 +30,7 @@ add_library(dfnf_geometry STATIC
   data/manifest.cpp
   data/patch_augment.cpp
   data/patch_dataset.cpp
+  filter/position_update.cpp
 )
 target_include_directories(dfnf_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry
@@ -45,6 +46,8 @@ if(DFNF_BUILD_LEARNING)
     nn/model.cpp
     nn/resnet_regressor.cpp
     nn/torch_runtime.cpp
+    infer/model_set.cpp
+    infer/point_cloud_filter.cpp
     train/checkpoint.cpp
     train/distributed.cpp
     train/loss_plot.cpp

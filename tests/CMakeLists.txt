@@ -20,6 +20,7 @@ add_executable(dfnf_geometry_tests
   data/build_dataset_test.cpp
   data/patch_augment_test.cpp
   data/patch_dataset_test.cpp
+  filter/position_update_test.cpp
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)
@@ -42,6 +43,7 @@ if(DFNF_BUILD_LEARNING)
     train/train_config_test.cpp
     train/trainer_test.cpp
     train/distributed_test.cpp
+    infer/point_cloud_filter_test.cpp
   )
   target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2)

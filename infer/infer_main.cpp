@@ -1,0 +1,92 @@
+// dfnf-infer: feature-preserving normals and filtering of a point cloud with trained models.
+//
+//   dfnf-infer --model models/cpu --input noisy.xyz --output filtered.ply
+//              [--normals-only] [--iterations 6] [--save-iterations] [--threads N]
+//
+// The output PLY holds, per input point and in input order: position, normal, `score` (ϖ)
+// and `label` (1 = feature point).
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <filesystem>
+
+#include "core/error.h"
+#include "core/runtime.h"
+#include "infer/point_cloud_filter.h"
+#include "io/point_cloud_io.h"
+#include "nn/torch_runtime.h"
+#include "train/progress_bar.h"
+
+namespace {
+
+dfnf::PointCloud to_output(const dfnf::Points& points, const dfnf::PassResult& pass) {
+  dfnf::PointCloud cloud;
+  cloud.points = points;
+  cloud.normals = pass.normals;
+  cloud.set_scalar("score", pass.scores);
+  cloud.set_scalar("label", std::vector<float>(pass.feature.begin(), pass.feature.end()));
+  return cloud;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  dfnf::tune_allocator();
+  CLI::App app{"dfnf-infer: feature-preserving normal estimation and point cloud filtering"};
+  std::string model_dir = "models/cpu", input, output;
+  dfnf::InferenceParams params;
+  bool normals_only = false, save_iterations = false;
+  app.add_option("-m,--model", model_dir, "folder with classifier/, feature/, nonfeature/ best.pt")->capture_default_str();
+  app.add_option("-i,--input", input, "noisy cloud (.xyz, .ply, .off, .obj)")->required();
+  app.add_option("-o,--output", output, "result (.ply, or .xyz for positions and normals only)")->required();
+  app.add_flag("--normals-only", normals_only, "estimate normals in one pass, without moving points");
+  app.add_option("-k,--iterations", params.iterations, "kappa: classify/normals/update passes")->capture_default_str();
+  app.add_flag("--save-iterations", save_iterations, "also write OUTPUT_iterK.ply after each pass");
+  app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
+  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  params.move_points = !normals_only;
+
+  try {
+    dfnf::configure_torch_runtime(params.threads);
+    const auto start = std::chrono::steady_clock::now();
+    dfnf::ModelSet models = dfnf::load_model_set(model_dir);
+    dfnf::PointCloud input_cloud = dfnf::read_point_cloud(input);
+    dfnf::Points cloud = std::move(input_cloud.points);
+    spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
+    const int passes = params.move_points ? params.iterations : 1;
+    dfnf::ProgressBar bar("dfnf-infer", passes);
+    dfnf::StageTimes times;
+    const std::filesystem::path out_path(output);
+    const dfnf::PassResult last = dfnf::filter_point_cloud(
+        cloud, models, params,
+        [&](int iteration, const dfnf::Points& points, const dfnf::PassResult& pass) {
+          size_t features = 0;
+          for (uint8_t f : pass.feature) features += f;
+          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          bar.update(iteration, points.size() * iteration / seconds, 0, seconds / iteration * (passes - iteration));
+          spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points", iteration, passes, pass.r_avg,
+                       100.0 * features / points.size());
+          if (save_iterations) {
+            const std::string path = (out_path.parent_path() / (out_path.stem().string() + "_iter" + std::to_string(iteration) +
+                                                                  out_path.extension().string())).string();
+            dfnf::write_point_cloud(path, to_output(points, pass));
+          }
+        },
+        &times);
+    bar.finish("done");
+    dfnf::write_point_cloud(output, to_output(cloud, last));
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("\nstage            seconds\n");
+    std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"
+                "position update  %7.2f\ntotal            %7.2f\n",
+                times.spacing, times.classify, times.perturb, times.normals, times.update, total);
+    std::printf("wrote %s (%zu points)\n", output.c_str(), cloud.size());
+    return 0;
+  } catch (const dfnf::Error& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,54 @@
+#include "infer/model_set.h"
+
+#include <torch/torch.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "train/checkpoint.h"
+
+namespace dfnf {
+
+LoadedModel load_model(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw Error(path + ": model file not found");
+  torch::serialize::InputArchive archive;
+  try {
+    archive.load_from(path);
+  } catch (const std::exception& e) {
+    throw Error(path + ": not a readable dfnf model (" + std::string(e.what()).substr(0, 160) + ")");
+  }
+  c10::IValue config;
+  try {
+    archive.read("config", config);
+  } catch (const std::exception&) {
+    throw Error(path + ": not a dfnf model (no 'config' entry)");
+  }
+  std::vector<TrainConfig> configs = parse_train_configs(config.toStringRef(), path + " (its stored config)");
+  LoadedModel loaded;
+  loaded.config = configs.at(0);
+  loaded.model = std::make_unique<Model>(loaded.config.kind, loaded.config.resnet);
+  load_weights(path, *loaded.model);
+  loaded.model->module().eval();
+  return loaded;
+}
+
+ModelSet load_model_set(const std::string& folder) {
+  if (!std::filesystem::is_directory(folder))
+    throw Error(folder + ": model folder not found (expected classifier/, feature/ and nonfeature/ with best.pt each)");
+  ModelSet set;
+  const std::pair<LoadedModel*, ModelKind> parts[] = {{&set.classifier, ModelKind::Classifier},
+                                                      {&set.feature, ModelKind::FeatureNormals},
+                                                      {&set.nonfeature, ModelKind::NonFeatureNormals}};
+  for (const auto& [slot, kind] : parts) {
+    const std::string path = folder + "/" + model_kind_name(kind) + "/best.pt";
+    *slot = load_model(path);
+    if (slot->config.kind != kind)
+      throw Error(path + ": holds a " + model_kind_name(slot->config.kind) + " model, not a " + model_kind_name(kind));
+  }
+  const double r = set.classifier.config.height_map.radius_scale;
+  if (set.feature.config.height_map.radius_scale != r || set.nonfeature.config.height_map.radius_scale != r)
+    throw Error(folder + ": the three models were trained with different height_map.radius_scale");
+  return set;
+}
+
+}  // namespace dfnf

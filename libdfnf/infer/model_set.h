@@ -1,0 +1,32 @@
+#pragma once
+/// \file
+/// The three trained networks that inference needs, loaded from a run folder as dfnf-train
+/// writes it: DIR/classifier/best.pt, DIR/feature/best.pt and DIR/nonfeature/best.pt. Each
+/// file carries the config that trained it, so the network's shape (stem, width, input size)
+/// and its height-map radius come from the file, not from the user.
+#include <memory>
+#include <string>
+
+#include "nn/model.h"
+#include "train/train_config.h"
+
+namespace dfnf {
+
+struct LoadedModel {
+  std::unique_ptr<Model> model;
+  TrainConfig config;
+};
+
+/// One weights file (best.pt or checkpoint.pt). Throws dfnf::Error naming the file when it is
+/// missing, not a dfnf model, or its weights do not fit its own config.
+LoadedModel load_model(const std::string& path);
+
+struct ModelSet {
+  LoadedModel classifier, feature, nonfeature;
+};
+
+/// Throws dfnf::Error naming the folder and the missing file, or a model of the wrong kind,
+/// or models trained with different height-map radii.
+ModelSet load_model_set(const std::string& folder);
+
+}  // namespace dfnf

@@ -1,0 +1,154 @@
+#include "infer/point_cloud_filter.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+
+#include "core/error.h"
+#include "core/threads.h"
+#include "geometry/kd_tree.h"
+#include "patch/height_map.h"
+#include "patch/patch_frame_labels.h"
+#include "patch/resize_maps.h"
+
+namespace dfnf {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Runs `model` over the maps of `centers` in batches; `consume(first, output)` gets each
+// batch's output (B×K) with the frames of that batch.
+template <class Consume>
+void run_batches(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
+                 Consume consume) {
+  torch::NoGradGuard no_grad;
+  const int m = generator.size();
+  const int input = loaded.model->input_size();
+  std::vector<float> maps, resized;
+  std::vector<Mat3> frames;
+  for (size_t first = 0; first < centers.size(); first += batch_size) {
+    const size_t count = std::min(batch_size, centers.size() - first);
+    maps.resize(count * m * m);
+    frames.resize(count);
+    generator.compute_into(centers.data() + first, count, maps.data(), frames.data(), nullptr);
+    float* data = maps.data();
+    if (input != m) {
+      resized.resize(count * input * input);
+      resize_maps(maps.data(), count, m, input, resized.data());
+      data = resized.data();
+    }
+    const torch::Tensor x = torch::from_blob(data, {static_cast<int64_t>(count), 1, input, input});
+    consume(first, loaded.model->forward(x).contiguous(), frames);
+  }
+}
+
+}  // namespace
+
+Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, const std::vector<uint8_t>& feature,
+                         double r_avg, double neighbors_radius, int threads) {
+  Points centers = cloud;
+  const KdTree tree(cloud);
+  const long n = static_cast<long>(cloud.size());
+#pragma omp parallel num_threads(resolve_threads(threads))
+  {
+    std::vector<Neighbor> patch;
+#pragma omp for schedule(dynamic, 64)
+    for (long i = 0; i < n; ++i) {
+      if (!feature[i]) continue;
+      tree.radius_search(cloud[i], neighbors_radius, patch);
+      size_t lowest = static_cast<size_t>(i);
+      for (const Neighbor& nb : patch)
+        if (nb.first != static_cast<size_t>(i) &&
+            (lowest == static_cast<size_t>(i) || scores[nb.first] < scores[lowest] ||
+             (scores[nb.first] == scores[lowest] && nb.first < lowest)))
+          lowest = nb.first;
+      const Vec3 direction = cloud[lowest] - cloud[i];
+      if (direction.norm() > 0) centers[i] = cloud[i] + scores[i] * r_avg * direction.normalized();
+    }
+  }
+  return centers;
+}
+
+PassResult estimate_normals(const Points& cloud, ModelSet& models, const InferenceParams& params, StageTimes* times) {
+  StageTimes local;
+  StageTimes& t = times ? *times : local;
+  torch::set_num_threads(resolve_threads(params.threads));
+  PassResult pass;
+  auto start = Clock::now();
+  const KdTree tree(cloud);
+  AverageSpacingParams spacing = params.spacing;
+  spacing.threads = params.threads;
+  pass.r_avg = compute_average_spacing(cloud, tree, spacing);
+  HeightMapParams hm = models.classifier.config.height_map;
+  hm.threads = params.threads;
+  const HeightMapGenerator generator(cloud, tree, pass.r_avg, hm);
+  t.spacing += since(start);
+
+  const size_t n = cloud.size();
+  start = Clock::now();
+  pass.scores.resize(n);
+  pass.feature.resize(n);
+  run_batches(generator, cloud, models.classifier, params.batch_size,
+              [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>&) {
+                const torch::Tensor score = LeNetImpl::score(out);
+                const float* s = score.data_ptr<float>();
+                for (int64_t b = 0; b < score.size(0); ++b) {
+                  pass.scores[first + b] = s[b];
+                  pass.feature[first + b] = s[b] > params.feature_threshold;
+                }
+              });
+  t.classify += since(start);
+
+  start = Clock::now();
+  pass.centers = params.perturb ? perturbed_centers(cloud, pass.scores, pass.feature, pass.r_avg, generator.radius(), params.threads)
+                                : cloud;
+  t.perturb += since(start);
+
+  start = Clock::now();
+  pass.normals.assign(n, Vec3::Zero());
+  for (const bool feature_net : {true, false}) {
+    std::vector<size_t> indices;
+    for (size_t i = 0; i < n; ++i)
+      if (static_cast<bool>(pass.feature[i]) == feature_net) indices.push_back(i);
+    Points centers(indices.size());
+    for (size_t k = 0; k < indices.size(); ++k) centers[k] = pass.centers[indices[k]];
+    run_batches(generator, centers, feature_net ? models.feature : models.nonfeature, params.batch_size,
+                [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>& frames) {
+                  const float* o = out.data_ptr<float>();
+                  const int64_t stride = out.size(1);
+                  for (int64_t b = 0; b < out.size(0); ++b) {
+                    const Vec3 local(o[b * stride], o[b * stride + 1], o[b * stride + 2]);  // the dominant normal
+                    Vec3 normal = patch_output_to_normal(frames[b], local);
+                    if (normal.squaredNorm() == 0) normal = frames[b].col(2);  // a degenerate output: the PCA normal
+                    pass.normals[indices[first + b]] = normal;
+                  }
+                });
+  }
+  t.normals += since(start);
+  return pass;
+}
+
+PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params, const PassCallback& on_pass,
+                              StageTimes* times) {
+  if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
+  StageTimes local;
+  StageTimes& t = times ? *times : local;
+  const int passes = params.move_points ? params.iterations : 1;
+  PassResult pass;
+  for (int iteration = 1; iteration <= passes; ++iteration) {
+    pass = estimate_normals(cloud, models, params, &t);
+    if (params.move_points) {
+      const auto start = Clock::now();
+      PositionUpdateParams update = params.update;
+      update.threads = params.threads;
+      update_positions(cloud, pass.normals, update);
+      t.update += since(start);
+    }
+    if (on_pass) on_pass(iteration, cloud, pass);
+  }
+  return pass;
+}
+
+}  // namespace dfnf

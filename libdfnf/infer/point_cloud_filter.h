@@ -1,0 +1,63 @@
+#pragma once
+/// \file
+/// dfnf inference (paper §6-7; DESIGN.md "Inference and filtering"). One pass:
+///   1. r_avg and a kd-tree of the current cloud;
+///   2. height maps of every point, 32×32 for the classifier → score ϖ;
+///   3. feature set: ϖ > feature_threshold (0.85);
+///   4. each feature point's map is remade about p̃ = p + ε·ν/‖ν‖, ε = ϖ·r_avg, where ν points
+///      to the patch neighbour (within the map radius) with the lowest ϖ; p itself stays;
+///   5. normals: the feature net's dominant normal (its first 3 outputs) at p̃, the non-feature
+///      net's at p, mapped back to the world frame (n = E·n_local) and normalized;
+///   6. unless normals only: the position update (filter/position_update.h).
+/// filter_point_cloud() runs κ passes. Every stage runs in batches of batch_size maps, so
+/// memory is bounded by the batch, not by N. No point is dropped or reordered.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "filter/position_update.h"
+#include "geometry/average_spacing.h"
+#include "infer/model_set.h"
+
+namespace dfnf {
+
+struct InferenceParams {
+  double feature_threshold = 0.85;  ///< ϖ_t
+  int iterations = 6;               ///< κ
+  bool move_points = true;          ///< false: normals only, one pass, positions untouched
+  bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
+  size_t batch_size = 1024;         ///< maps per network call
+  PositionUpdateParams update;
+  AverageSpacingParams spacing;
+  int threads = 0;
+};
+
+struct PassResult {
+  Normals normals;             ///< N×3 unit
+  std::vector<float> scores;   ///< N, ϖ
+  std::vector<uint8_t> feature;  ///< N, ϖ > threshold
+  Points centers;              ///< N, the map centre used (p̃ for feature points, else p)
+  double r_avg = 0;
+};
+
+/// Seconds per stage, summed over passes.
+struct StageTimes {
+  double spacing = 0, classify = 0, perturb = 0, normals = 0, update = 0;
+};
+
+/// Steps 1-5 on `cloud`. Throws dfnf::Error for a cloud too small for r_avg or a patch.
+PassResult estimate_normals(const Points& cloud, ModelSet& models, const InferenceParams& params = {},
+                            StageTimes* times = nullptr);
+
+/// The perturbed centres of step 4: p̃_i for feature points, p_i for the others. `neighbors_radius`
+/// is the patch radius; `scores` are ϖ; `cloud` is not changed.
+Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, const std::vector<uint8_t>& feature,
+                         double r_avg, double neighbors_radius, int threads = 0);
+
+/// κ passes (or one, for normals only). `on_pass(iteration, cloud, pass)` after each one.
+using PassCallback = std::function<void(int iteration, const Points& cloud, const PassResult& pass)>;
+PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params = {},
+                              const PassCallback& on_pass = {}, StageTimes* times = nullptr);
+
+}  // namespace dfnf

@@ -1,0 +1,61 @@
+#include "filter/position_update.h"
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "fixtures.h"
+#include "ground_truth/sample_mesh.h"
+#include "noise/gaussian_noise.h"
+
+#include <random>
+
+using namespace dfnf;
+using Catch::Matchers::Contains;
+
+TEST_CASE("the position update flattens a noisy plane with exact normals", "[filter]") {
+  Points points = sample_mesh_by_area(test::make_square(), {5000, 1}).points;
+  std::mt19937_64 rng(2);
+  std::normal_distribution<double> gauss(0, 0.01);
+  for (Vec3& p : points) p.z() = gauss(rng);
+  const Points before = points;
+  const Normals normals(points.size(), Vec3::UnitZ());
+  update_positions(points, normals);
+  double z2 = 0, tangential = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    z2 += points[i].z() * points[i].z();
+    tangential = std::max(tangential, (points[i] - before[i]).head<2>().norm());
+  }
+  CHECK(std::sqrt(z2 / points.size()) < 0.25 * 0.01);
+  CHECK(tangential < 1e-12);  // with n = z, points only move along z
+}
+
+TEST_CASE("on a cube with exact normals the edges stay sharp", "[filter]") {
+  const SurfaceSamples s = sample_mesh_by_area(test::make_cube(), {20000, 3});
+  Points points = s.points;
+  update_positions(points, s.normals);
+  double worst_off_face = 0, sum2 = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    // Each point stays on the plane of its own face: its coordinate along the face normal is 1.
+    const double off = std::abs(points[i].dot(s.normals[i]) - 1.0);
+    worst_off_face = std::max(worst_off_face, off);
+    sum2 += off * off;
+  }
+  const double diagonal = 2 * std::sqrt(3.0);
+  CHECK(std::sqrt(sum2 / points.size()) / diagonal < 0.3e-3);  // the floor of a converging update
+  CHECK(worst_off_face < 0.01);
+  // The plain (unweighted) update pulls points across the crease.
+  Points plain = s.points;
+  PositionUpdateParams params;
+  params.normal_sigma = 0;
+  update_positions(plain, s.normals, params);
+  double plain2 = 0;
+  for (size_t i = 0; i < plain.size(); ++i) plain2 += std::pow(plain[i].dot(s.normals[i]) - 1.0, 2);
+  CHECK(plain2 > 4 * sum2);
+}
+
+TEST_CASE("the position update keeps order and checks its input", "[filter][errors]") {
+  Points points = sample_mesh_by_area(test::make_square(), {100, 1}).points;
+  REQUIRE_THROWS_WITH(update_positions(points, Normals(99, Vec3::UnitZ())), Contains("99 normals"));
+  Points few(10, Vec3::Zero());
+  REQUIRE_THROWS_WITH(update_positions(few, Normals(10, Vec3::UnitZ())), Contains("10 points"));
+}

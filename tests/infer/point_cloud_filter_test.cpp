@@ -1,0 +1,103 @@
+#include <torch/torch.h>  // before Catch: glog's CHECK must not replace Catch's
+
+#include "infer/point_cloud_filter.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "core/error.h"
+#include "data/labeled_cloud_io.h"
+#include "fixtures.h"
+#include "ground_truth/sample_mesh.h"
+#include "io/point_cloud_io.h"
+#include "train/tiny_training.h"
+#include "train/trainer.h"
+
+using namespace dfnf;
+using Catch::Matchers::Contains;
+
+TEST_CASE("the perturbation moves the map's centre, not the point", "[infer]") {
+  const Points cloud = sample_mesh_by_area(test::make_square(), {2000, 4}).points;
+  const Points copy = cloud;
+  std::vector<float> scores(cloud.size());
+  std::vector<uint8_t> feature(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    scores[i] = static_cast<float>(0.5 + 0.5 * std::exp(-std::abs(cloud[i].x()) * 10));  // a ridge along x = 0
+    feature[i] = scores[i] > 0.85;
+  }
+  const double r_avg = 0.03;
+  const Points centers = perturbed_centers(cloud, scores, feature, r_avg, 5 * r_avg);
+  CHECK(cloud == copy);
+  size_t moved = 0;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const Vec3 shift = centers[i] - cloud[i];
+    if (!feature[i]) {
+      REQUIRE(shift.norm() == 0);
+      continue;
+    }
+    CHECK(shift.norm() == Approx(scores[i] * r_avg));  // ε = ϖ·r_avg
+    // Towards lower scores: away from the ridge.
+    if (std::abs(cloud[i].x()) > 0.02) CHECK(shift.x() * cloud[i].x() > 0);
+    ++moved;
+  }
+  CHECK(moved > 20);
+}
+
+TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping count and order", "[infer][slow]") {
+  test::TempDir dir;
+  const std::string manifest = test::build_tiny_dataset(dir.file("ds"), 2000);
+  for (ModelKind kind : {ModelKind::Classifier, ModelKind::FeatureNormals, ModelKind::NonFeatureNormals}) {
+    TrainConfig c = test::tiny_config(kind, manifest, dir.file("models/" + model_kind_name(kind)));
+    c.run.epochs = 1;
+    TrainOptions options;
+    options.progress = false;
+    train_model(c, options);
+  }
+  ModelSet models = load_model_set(dir.file("models"));
+  Points noisy;
+  PointLabels labels;
+  read_labeled_cloud(dir.file("ds/dragknob/noise_0.01.ply"), noisy, labels);
+  Points cloud = noisy;
+  InferenceParams params;
+  params.iterations = 2;
+  params.threads = 1;
+  params.feature_threshold = 0.45;  // a one-epoch classifier is timid: take both nets' paths
+  int passes = 0;
+  size_t features = 0;
+  const PassResult last = filter_point_cloud(cloud, models, params, [&](int, const Points&, const PassResult& pass) {
+    ++passes;
+    for (uint8_t f : pass.feature) features += f;
+  });
+  CHECK(passes == 2);
+  CHECK(features > 0);
+  CHECK(features < 2 * cloud.size());
+  REQUIRE(cloud.size() == noisy.size());
+  REQUIRE(last.normals.size() == noisy.size());
+  double largest_move = 0;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    CHECK(last.normals[i].norm() == Approx(1.0));
+    largest_move = std::max(largest_move, (cloud[i] - noisy[i]).norm());
+  }
+  CHECK(largest_move < 10 * last.r_avg);  // each point stays near where it was: order kept
+  PointCloud out;
+  out.points = cloud;
+  out.normals = last.normals;
+  out.set_scalar("score", last.scores);
+  write_point_cloud(dir.file("out.ply"), out);
+  const PointCloud back = read_point_cloud(dir.file("out.ply"));
+  CHECK(back.points == cloud);
+  // Normals only: one pass, positions untouched.
+  Points still = noisy;
+  params.move_points = false;
+  filter_point_cloud(still, models, params);
+  CHECK(still == noisy);
+}
+
+TEST_CASE("a missing or incomplete model folder is a clear error", "[infer][errors]") {
+  test::TempDir dir;
+  REQUIRE_THROWS_WITH(load_model_set(dir.file("none")), Contains("none") && Contains("model folder not found"));
+  std::filesystem::create_directories(dir.file("models/classifier"));
+  REQUIRE_THROWS_WITH(load_model_set(dir.file("models")), Contains("classifier/best.pt") && Contains("not found"));
+  test::write_text(dir.file("models/classifier/best.pt"), "not a model");
+  REQUIRE_THROWS_WITH(load_model_set(dir.file("models")), Contains("not a readable dfnf model"));
+}
