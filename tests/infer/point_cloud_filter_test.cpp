@@ -61,7 +61,11 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
   InferenceParams params;
   params.iterations = 2;
   params.threads = 1;
-  params.feature_threshold = 0.45;  // a one-epoch classifier is timid: take both nets' paths
+  // A one-epoch classifier's scores bunch up: put the threshold at their median, so that both
+  // nets and the perturbation run.
+  std::vector<float> scores = estimate_normals(cloud, models, params).scores;
+  std::nth_element(scores.begin(), scores.begin() + scores.size() / 2, scores.end());
+  params.feature_threshold = scores[scores.size() / 2];
   int passes = 0;
   size_t features = 0;
   const PassResult last = filter_point_cloud(cloud, models, params, [&](int, const Points&, const PassResult& pass) {
