@@ -20,6 +20,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
 # Learning layer.
 if(DFNF_BUILD_LEARNING)
   find_package(Torch 1.13 REQUIRED)

@@ -6,3 +6,6 @@ if(DFNF_BUILD_LEARNING)
   target_link_libraries(dfnf-infer PRIVATE dfnf_learning CLI11::CLI11)
   target_precompile_headers(dfnf-infer REUSE_FROM dfnf_learning)
 endif()
+
+add_executable(dfnf-eval eval_main.cpp)
+target_link_libraries(dfnf-eval PRIVATE dfnf_geometry CLI11::CLI11)

@@ -31,11 +31,14 @@ add_library(dfnf_geometry STATIC
   data/patch_augment.cpp
   data/patch_dataset.cpp
   filter/position_update.cpp
+  metrics/evaluate_result.cpp
+  metrics/normal_error.cpp
+  metrics/surface_distance.cpp
 )
 target_include_directories(dfnf_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry
   PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX
-  PRIVATE yaml-cpp ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp CGAL::CGAL ${CMAKE_DL_LIBS})
 set_target_properties(dfnf_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Learning layer: LibTorch. A precompiled <torch/torch.h> halves its build time.

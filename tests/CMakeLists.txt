@@ -21,6 +21,7 @@ add_executable(dfnf_geometry_tests
   data/patch_augment_test.cpp
   data/patch_dataset_test.cpp
   filter/position_update_test.cpp
+  metrics/metrics_test.cpp
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)

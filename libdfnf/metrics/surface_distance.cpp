@@ -1,0 +1,67 @@
+// CGAL lives in this translation unit alone: it costs about 30 s and 1.6 GB to compile.
+#include "metrics/surface_distance.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/threads.h"
+#include "geometry/kd_tree.h"
+
+namespace dfnf {
+
+namespace {
+using Kernel = CGAL::Simple_cartesian<double>;
+using Triangles = std::vector<Kernel::Triangle_3>;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+// Mean over `from` of the squared distance to the nearest point of `to`.
+double mean_nearest_squared(const Points& from, const Points& to, int threads) {
+  const KdTree tree(to);
+  std::vector<double> d2(from.size());
+  const long n = static_cast<long>(from.size());
+#pragma omp parallel for schedule(static) num_threads(resolve_threads(threads))
+  for (long i = 0; i < n; ++i) tree.nearest(from[i], &d2[i]);
+  double sum = 0;
+  for (double v : d2) sum += v;
+  return sum / static_cast<double>(from.size());
+}
+}  // namespace
+
+std::vector<double> distances_to_mesh(const Points& points, const TriangleMesh& mesh, int threads) {
+  Triangles triangles;
+  triangles.reserve(mesh.faces.size());
+  auto point = [&](int v) { return Kernel::Point_3(mesh.vertices[v].x(), mesh.vertices[v].y(), mesh.vertices[v].z()); };
+  for (const auto& f : mesh.faces) {
+    const Kernel::Triangle_3 t(point(f[0]), point(f[1]), point(f[2]));
+    if (!t.is_degenerate()) triangles.push_back(t);
+  }
+  if (triangles.empty()) throw Error("distance to mesh: the mesh has no non-degenerate triangle");
+  Tree tree(triangles.cbegin(), triangles.cend());
+  tree.accelerate_distance_queries();  // built once here, so that the queries below are read-only
+  std::vector<double> distances(points.size());
+  const long n = static_cast<long>(points.size());
+#pragma omp parallel for schedule(dynamic, 256) num_threads(resolve_threads(threads))
+  for (long i = 0; i < n; ++i)
+    distances[i] = std::sqrt(tree.squared_distance(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z())));
+  return distances;
+}
+
+double rmse_per_mille(const std::vector<double>& distances, double diagonal) {
+  if (distances.empty() || !(diagonal > 0)) throw Error("RMSE: needs points and a positive diagonal");
+  double sum2 = 0;
+  for (double d : distances) sum2 += d * d;
+  return std::sqrt(sum2 / distances.size()) / diagonal * 1e3;
+}
+
+double chamfer_e5(const Points& a, const Points& b, double diagonal, int threads) {
+  if (a.empty() || b.empty() || !(diagonal > 0)) throw Error("Chamfer distance: needs two non-empty clouds and a positive diagonal");
+  return (mean_nearest_squared(a, b, threads) + mean_nearest_squared(b, a, threads)) / (diagonal * diagonal) * 1e5;
+}
+
+}  // namespace dfnf

@@ -1,0 +1,51 @@
+#include <catch2/catch.hpp>
+#include <Eigen/Geometry>
+
+#include "core/error.h"
+#include "fixtures.h"
+#include "ground_truth/sample_mesh.h"
+#include "metrics/normal_error.h"
+#include "metrics/surface_distance.h"
+
+using namespace dfnf;
+
+TEST_CASE("identical clouds and normals score zero", "[metrics]") {
+  const SurfaceSamples s = sample_mesh_by_area(test::make_cube(), {3000, 1});
+  const NormalError e = summarize_normal_error(normal_angles(s.normals, s.normals));
+  CHECK(e.msae == 0);
+  CHECK(e.pgp5 == 1.0);
+  CHECK(chamfer_e5(s.points, s.points, 2 * std::sqrt(3.0)) == 0);
+  const std::vector<double> d = distances_to_mesh(s.points, test::make_cube());
+  CHECK(rmse_per_mille(d, 2 * std::sqrt(3.0)) < 1e-9);
+}
+
+TEST_CASE("a known rotation gives a known angle; orientation does not matter", "[metrics]") {
+  const SurfaceSamples s = sample_mesh_by_area(test::make_icosphere(2), {1000, 2});
+  const double theta = 7.0 * M_PI / 180;
+  Normals turned(s.normals.size());
+  for (size_t i = 0; i < turned.size(); ++i) {
+    const Vec3 axis = s.normals[i].unitOrthogonal();  // rotate each normal by θ about an axis ⟂ to it
+    turned[i] = (i % 2 ? -1.0 : 1.0) * (Eigen::AngleAxisd(theta, axis) * s.normals[i]);
+  }
+  const NormalError e = summarize_normal_error(normal_angles(turned, s.normals));
+  CHECK(e.msae == Approx(theta * theta));
+  CHECK(e.rms_angle_deg == Approx(7.0));
+  CHECK(e.pgp5 == 0.0);
+  CHECK(e.pgp10 == 1.0);
+  REQUIRE_THROWS_AS(normal_angles(turned, Normals(3)), Error);
+}
+
+TEST_CASE("distances to a mesh and the Chamfer distance on hand-made offsets", "[metrics]") {
+  const SurfaceSamples s = sample_mesh_by_area(test::make_cube(), {2000, 3});
+  Points lifted = s.points;
+  for (size_t i = 0; i < lifted.size(); ++i) lifted[i] += 0.01 * s.normals[i];  // 0.01 outside every face
+  const std::vector<double> d = distances_to_mesh(lifted, test::make_cube());
+  for (double v : d) CHECK(v == Approx(0.01).margin(1e-9));
+  const double D = 2 * std::sqrt(3.0);
+  CHECK(rmse_per_mille(d, D) == Approx(0.01 / D * 1e3));
+  // One point of b shifted by δ: only its own nearest-neighbour terms change.
+  Points shifted = s.points;
+  shifted[0] += Vec3(0, 0, 1e-4);
+  CHECK(chamfer_e5(s.points, shifted, 1.0) > 0);
+  CHECK(chamfer_e5(s.points, shifted, 1.0) <= 2 * 1e-8 / 2000 * 1e5 + 1e-12);
+}
