@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   CLI::App app{"dfnf-eval: normal, position and classification errors of a result cloud"};
   std::string dataset, mesh, result, method = "dfnf", json, meshes;
   double level = 0.01;
-  bool header = false;
+  bool header = false, positions_only = false;
   int threads = 0;
   app.add_option("-d,--dataset", dataset, "dataset folder (with manifest.tsv)")->required();
   app.add_option("--mesh", mesh, "mesh name in the manifest")->required();
@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   app.add_option("--json", json, "write the JSON report here");
   app.add_option("--meshes", meshes, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
   app.add_flag("--header", header, "print the Markdown header first");
+  app.add_flag("--positions-only", positions_only, "ignore the result's normals and labels (to score a noisy input)");
   app.add_option("-j,--threads", threads, "threads, 0 = all cores");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -41,8 +42,13 @@ int main(int argc, char** argv) {
     for (const auto& e : entries)
       if (e.mesh == mesh && std::abs(e.level - level) < 1e-12) entry = &e;
     if (!entry) throw dfnf::Error(manifest_path + ": no cloud of mesh '" + mesh + "' at level " + std::to_string(level));
-    const dfnf::EvaluationReport report = dfnf::evaluate_result(
-        dfnf::read_point_cloud(result), *entry, dataset, meshes.empty() ? dfnf::default_meshes_dir() : meshes, threads);
+    dfnf::PointCloud cloud = dfnf::read_point_cloud(result);
+    if (positions_only) {
+      cloud.normals.clear();
+      cloud.scalars.clear();
+    }
+    const dfnf::EvaluationReport report =
+        dfnf::evaluate_result(cloud, *entry, dataset, meshes.empty() ? dfnf::default_meshes_dir() : meshes, threads);
     if (header) std::printf("%s\n", dfnf::report_markdown_header().c_str());
     std::printf("%s\n", dfnf::report_markdown_row(report, method).c_str());
     const std::string text = dfnf::report_json(report, method);
