@@ -21,20 +21,34 @@ void write_loss_plot(const std::string& path, const std::vector<EpochMetrics>& h
         hi = std::max(hi, v);
       }
   if (!(lo < INFINITY)) lo = 0.01, hi = 1;
-  double log_lo = std::floor(std::log10(lo)), log_hi = std::ceil(std::log10(hi));
-  if (log_hi <= log_lo) log_hi = log_lo + 1;
+  if (hi <= lo) hi = lo * 1.1;
+  // A log axis padded around the data, so that a narrow range still fills the plot.
+  const double pad = 0.08 * std::max(std::log10(hi) - std::log10(lo), 0.05);
+  const double log_lo = std::log10(lo) - pad, log_hi = std::log10(hi) + pad;
   const int epochs = std::max(1, history.empty() ? 1 : history.back().epoch);
   auto px = [&](double epoch) { return left + (W - left - right) * (epochs == 1 ? 0.5 : (epoch - 1) / (epochs - 1)); };
   auto py = [&](double v) { return top + (H - top - bottom) * (log_hi - std::log10(v)) / (log_hi - log_lo); };
-  // Grid and y labels at every decade and its 2× and 5× steps.
-  for (double d = log_lo; d <= log_hi; ++d)
-    for (double step : {1.0, 2.0, 5.0}) {
-      const double v = step * std::pow(10.0, d);
-      if (std::log10(v) > log_hi + 1e-9) continue;
-      const int y = static_cast<int>(std::lround(py(v)));
-      canvas.line(left, y, W - right, y, grid);
-      canvas.text(left - 8 - Canvas::text_width(fmt::format("{:g}", v)), y - 3, fmt::format("{:g}", v), ink);
+  // Grid lines at 1-2-5 steps of the decade when they are enough, else at a finer nice step.
+  std::vector<double> levels;
+  for (double d = std::floor(log_lo); d <= std::ceil(log_hi); ++d)
+    for (double m : {1.0, 2.0, 5.0}) {
+      const double v = m * std::pow(10.0, d);
+      if (std::log10(v) >= log_lo && std::log10(v) <= log_hi) levels.push_back(v);
     }
+  if (levels.size() < 4) {
+    levels.clear();
+    const double a = std::pow(10.0, log_lo), b = std::pow(10.0, log_hi);
+    const double raw = (b - a) / 5, unit = std::pow(10.0, std::floor(std::log10(raw)));
+    const double step = raw / unit < 2 ? unit : raw / unit < 5 ? 2 * unit : 5 * unit;
+    for (double v = std::ceil(a / step) * step; v <= b; v += step)
+      if (v > 0) levels.push_back(v);
+  }
+  for (double v : levels) {
+    const int y = static_cast<int>(std::lround(py(v)));
+    const std::string label = fmt::format("{:.3g}", v);
+    canvas.line(left, y, W - right, y, grid);
+    canvas.text(left - 8 - Canvas::text_width(label), y - 3, label, ink);
+  }
   const int ticks = std::min(epochs, 10);
   for (int t = 0; t <= ticks; ++t) {
     const int epoch = 1 + static_cast<int>(std::lround(static_cast<double>(t) * (epochs - 1) / std::max(1, ticks)));
