@@ -7,6 +7,7 @@
 
 #include <filesystem>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace dfnf {
@@ -36,18 +37,13 @@ std::vector<EpochMetrics> history_from(const torch::Tensor& t) {
 }
 
 void save_atomically(torch::serialize::OutputArchive& archive, const std::string& path) {
-  std::error_code ec;
-  const std::filesystem::path target(path);
-  if (target.has_parent_path()) std::filesystem::create_directories(target.parent_path(), ec);
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  try {
-    archive.save_to(tmp);
-  } catch (const std::exception& e) {
-    std::filesystem::remove(tmp, ec);
-    throw Error(path + ": cannot write checkpoint: " + e.what());
-  }
-  std::filesystem::rename(tmp, target, ec);
-  if (ec) throw Error(path + ": cannot move the checkpoint into place: " + ec.message());
+  write_file_atomically(path, [&](std::ostream& out) {
+    try {
+      archive.save_to(out);
+    } catch (const std::exception& e) {
+      throw Error(path + ": cannot write checkpoint: " + e.what());
+    }
+  });
 }
 
 void load_archive(torch::serialize::InputArchive& archive, const std::string& path) {
