@@ -38,17 +38,14 @@ int main(int argc, char** argv) {
   try {
     const std::string manifest_path = (std::filesystem::path(dataset) / "manifest.tsv").string();
     const auto entries = dfnf::read_manifest(manifest_path);
-    const dfnf::ManifestEntry* entry = nullptr;
-    for (const auto& e : entries)
-      if (e.mesh == mesh && std::abs(e.level - level) < 1e-12) entry = &e;
-    if (!entry) throw dfnf::Error(manifest_path + ": no cloud of mesh '" + mesh + "' at level " + std::to_string(level));
+    const dfnf::ManifestEntry& entry = dfnf::find_manifest_entry(entries, mesh, level, manifest_path);
     dfnf::PointCloud cloud = dfnf::read_point_cloud(result);
     if (positions_only) {
       cloud.normals.clear();
       cloud.scalars.clear();
     }
     const dfnf::EvaluationReport report =
-        dfnf::evaluate_result(cloud, *entry, dataset, meshes.empty() ? dfnf::default_meshes_dir() : meshes, threads);
+        dfnf::evaluate_result(cloud, entry, dataset, meshes.empty() ? dfnf::default_meshes_dir() : meshes, threads);
     if (header) std::printf("%s\n", dfnf::report_markdown_header().c_str());
     std::printf("%s\n", dfnf::report_markdown_row(report, method).c_str());
     const std::string text = dfnf::report_json(report, method);

@@ -44,10 +44,13 @@ int main(int argc, char** argv) {
   app.add_flag("--normals-only", normals_only, "estimate normals in one pass, without moving points");
   app.add_option("-k,--iterations", params.iterations, "kappa: classify/normals/update passes")->capture_default_str();
   app.add_flag("--save-iterations", save_iterations, "also write OUTPUT_iterK.ply after each pass");
+  bool no_refine = false;
+  app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
   app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
   app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   params.move_points = !normals_only;
+  params.refine_features = !no_refine;
 
   try {
     dfnf::configure_torch_runtime(params.threads);

@@ -15,11 +15,13 @@ add_library(dfnf_geometry STATIC
   geometry/kd_tree.cpp
   geometry/mesh_normals.cpp
   geometry/pca_frame.cpp
+  geometry/two_plane_fit.cpp
   geometry/weld_vertices.cpp
   ground_truth/point_labels.cpp
   ground_truth/sample_mesh.cpp
   ground_truth/sharp_set.cpp
   noise/gaussian_noise.cpp
+  noise/outliers.cpp
   patch/height_map.cpp
   patch/patch_frame_labels.cpp
   patch/resize_maps.cpp
@@ -30,6 +32,10 @@ add_library(dfnf_geometry STATIC
   data/manifest.cpp
   data/patch_augment.cpp
   data/patch_dataset.cpp
+  baselines/cgal_filters.cpp
+  baselines/cgal_normals.cpp
+  baselines/normal_baselines.cpp
+  baselines/position_baselines.cpp
   filter/position_update.cpp
   metrics/evaluate_result.cpp
   metrics/normal_error.cpp
@@ -39,6 +45,9 @@ target_include_directories(dfnf_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry
   PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX
   PRIVATE yaml-cpp CGAL::CGAL ${CMAKE_DL_LIBS})
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(dfnf_geometry PRIVATE CGAL::TBB_support)
+endif()
 set_target_properties(dfnf_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Learning layer: LibTorch. A precompiled <torch/torch.h> halves its build time.
@@ -51,6 +60,8 @@ if(DFNF_BUILD_LEARNING)
     nn/torch_runtime.cpp
     infer/model_set.cpp
     infer/point_cloud_filter.cpp
+    evaluation/compare_methods.cpp
+    evaluation/comparison_tables.cpp
     train/checkpoint.cpp
     train/distributed.cpp
     train/loss_plot.cpp

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -65,6 +66,13 @@ std::vector<ManifestEntry> read_manifest(const std::string& path) {
     entries.push_back(std::move(e));
   }
   return entries;
+}
+
+const ManifestEntry& find_manifest_entry(const std::vector<ManifestEntry>& entries, const std::string& mesh, double level,
+                                         const std::string& manifest_path) {
+  for (const ManifestEntry& e : entries)
+    if (e.mesh == mesh && std::abs(e.level - level) < 1e-12) return e;
+  throw Error(manifest_path + ": no cloud of mesh '" + mesh + "' at level " + fmt::format("{:g}", level));
 }
 
 }  // namespace dfnf

@@ -31,4 +31,8 @@ void write_manifest(const std::string& path, const std::vector<ManifestEntry>& e
 /// Throws dfnf::Error naming the file and line of a malformed row.
 std::vector<ManifestEntry> read_manifest(const std::string& path);
 
+/// The entry of `mesh` at noise `level`; throws dfnf::Error naming `manifest_path` if none.
+const ManifestEntry& find_manifest_entry(const std::vector<ManifestEntry>& entries, const std::string& mesh, double level,
+                                         const std::string& manifest_path);
+
 }  // namespace dfnf

@@ -108,6 +108,7 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
 
   start = Clock::now();
   pass.normals.assign(n, Vec3::Zero());
+  pass.secondary.assign(n, Vec3::Zero());
   for (const bool feature_net : {true, false}) {
     std::vector<size_t> indices;
     for (size_t i = 0; i < n; ++i)
@@ -123,9 +124,14 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
                     Vec3 normal = patch_output_to_normal(frames[b], local);
                     if (normal.squaredNorm() == 0) normal = frames[b].col(2);  // a degenerate output: the PCA normal
                     pass.normals[indices[first + b]] = normal;
+                    if (stride >= 6)
+                      pass.secondary[indices[first + b]] =
+                          patch_output_to_normal(frames[b], Vec3(o[b * stride + 3], o[b * stride + 4], o[b * stride + 5]));
                   }
                 });
   }
+  if (params.refine_features)
+    refine_feature_normals(cloud, tree, pass.r_avg, pass.feature, pass.normals, pass.secondary, params.two_plane, params.threads);
   t.normals += since(start);
   return pass;
 }

@@ -18,6 +18,7 @@
 #include "core/types.h"
 #include "filter/position_update.h"
 #include "geometry/average_spacing.h"
+#include "geometry/two_plane_fit.h"
 #include "infer/model_set.h"
 
 namespace dfnf {
@@ -28,6 +29,8 @@ struct InferenceParams {
   bool move_points = true;          ///< false: normals only, one pass, positions untouched
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
   size_t batch_size = 1024;         ///< maps per network call
+  bool refine_features = true;      ///< two-plane refinement of feature normals (geometry/two_plane_fit.h)
+  TwoPlaneParams two_plane;
   PositionUpdateParams update;
   AverageSpacingParams spacing;
   int threads = 0;
@@ -35,6 +38,7 @@ struct InferenceParams {
 
 struct PassResult {
   Normals normals;             ///< N×3 unit
+  Normals secondary;           ///< N×3: the feature net's second normal at feature points, else 0
   std::vector<float> scores;   ///< N, ϖ
   std::vector<uint8_t> feature;  ///< N, ϖ > threshold
   Points centers;              ///< N, the map centre used (p̃ for feature points, else p)

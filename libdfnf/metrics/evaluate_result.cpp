@@ -18,44 +18,53 @@ namespace dfnf {
 
 namespace fs = std::filesystem;
 
-EvaluationReport evaluate_result(const PointCloud& result, const ManifestEntry& entry, const std::string& dataset_dir,
-                                 const std::string& meshes_dir, int threads) {
+ResultScorer::ResultScorer(const ManifestEntry& entry, const std::string& dataset_dir, const std::string& meshes_dir,
+                           int threads)
+    : entry_(entry), threads_(threads) {
+  clean_ = read_point_cloud((fs::path(dataset_dir) / entry.clean).string());
+  if (!clean_.has_normals()) throw Error(entry.clean + ": clean samples without normals");
+  clean_tree_ = std::make_unique<KdTree>(clean_.points);
+  read_labeled_cloud((fs::path(dataset_dir) / entry.noisy).string(), noisy_, labels_);
+  mesh_ = read_mesh((fs::path(meshes_dir) / (entry.mesh + ".off")).string());
+  weld_coincident_vertices(mesh_);
+  mesh_.vertices = rotate(mesh_.vertices, entry.rotation);  // into the dataset's (rotated) frame
+}
+
+ResultScorer::~ResultScorer() = default;
+
+Normals ResultScorer::surface_normals(const Points& points) const {
+  Normals surface(points.size());
+  const long n = static_cast<long>(points.size());
+#pragma omp parallel for schedule(static) num_threads(resolve_threads(threads_))
+  for (long i = 0; i < n; ++i) surface[i] = clean_.normals[clean_tree_->nearest(points[i])];
+  return surface;
+}
+
+EvaluationReport ResultScorer::score(const Points& points, const Normals* normals, const std::vector<uint8_t>* labels,
+                                     bool keeps_order) const {
   EvaluationReport r;
-  r.mesh = entry.mesh;
-  r.level = entry.level;
-  r.points = result.size();
-  const PointCloud clean = read_point_cloud((fs::path(dataset_dir) / entry.clean).string());
-  Points noisy;
-  PointLabels labels;
-  read_labeled_cloud((fs::path(dataset_dir) / entry.noisy).string(), noisy, labels);
-  if (result.size() != noisy.size())
+  r.mesh = entry_.mesh;
+  r.level = entry_.level;
+  r.points = points.size();
+  if (keeps_order && points.size() != noisy_.size())
     throw Error(fmt::format("the result has {} points but {} has {}: results must keep every input point, in order",
-                            result.size(), entry.noisy, noisy.size()));
-  if (!clean.has_normals()) throw Error(entry.clean + ": clean samples without normals");
+                            points.size(), entry_.noisy, noisy_.size()));
+  r.rmse_e3 = rmse_per_mille(distances_to_mesh(points, mesh_, threads_), entry_.diagonal);
+  r.chamfer_e5 = chamfer_e5(points, clean_.points, entry_.diagonal, threads_);
+  if (!keeps_order) return r;
 
-  TriangleMesh mesh = read_mesh((fs::path(meshes_dir) / (entry.mesh + ".off")).string());
-  weld_coincident_vertices(mesh);
-  mesh.vertices = rotate(mesh.vertices, entry.rotation);  // into the dataset's (rotated) frame
-  r.rmse_e3 = rmse_per_mille(distances_to_mesh(result.points, mesh, threads), entry.diagonal);
-  r.chamfer_e5 = chamfer_e5(result.points, clean.points, entry.diagonal, threads);
-
-  r.has_normals = result.has_normals();
+  r.has_normals = normals && !normals->empty();
   if (r.has_normals) {
-    const KdTree tree(clean.points);
-    Normals surface(result.size());
-    const long n = static_cast<long>(result.size());
-#pragma omp parallel for schedule(static) num_threads(resolve_threads(threads))
-    for (long i = 0; i < n; ++i) surface[i] = clean.normals[tree.nearest(result.points[i])];
-    const std::vector<double> surface_angles = normal_angles(result.normals, surface);
+    const std::vector<double> surface_angles = normal_angles(*normals, surface_normals(points));
     r.surface = summarize_normal_error(surface_angles);
-    r.surface_feature = summarize_normal_error(surface_angles, &labels.feature);
-    r.source = summarize_normal_error(normal_angles(result.normals, clean.normals));
+    r.surface_feature = summarize_normal_error(surface_angles, &labels_.feature);
+    r.source = summarize_normal_error(normal_angles(*normals, clean_.normals));
   }
-  if (const ScalarField* predicted = result.find_scalar("label")) {
+  if (labels) {
     r.has_labels = true;
     size_t tp = 0, fp = 0, fn = 0;
-    for (size_t i = 0; i < result.size(); ++i) {
-      const bool p = predicted->values[i] > 0.5f, t = labels.feature[i];
+    for (size_t i = 0; i < points.size(); ++i) {
+      const bool p = (*labels)[i], t = labels_.feature[i];
       tp += p && t;
       fp += p && !t;
       fn += !p && t;
@@ -64,6 +73,19 @@ EvaluationReport evaluate_result(const PointCloud& result, const ManifestEntry& 
     r.recall = tp + fn ? static_cast<double>(tp) / (tp + fn) : 0.0;
   }
   return r;
+}
+
+EvaluationReport ResultScorer::score(const PointCloud& result) const {
+  std::vector<uint8_t> predicted;
+  const ScalarField* label = result.find_scalar("label");
+  if (label)
+    for (float v : label->values) predicted.push_back(v > 0.5f);
+  return score(result.points, result.has_normals() ? &result.normals : nullptr, label ? &predicted : nullptr);
+}
+
+EvaluationReport evaluate_result(const PointCloud& result, const ManifestEntry& entry, const std::string& dataset_dir,
+                                 const std::string& meshes_dir, int threads) {
+  return ResultScorer(entry, dataset_dir, meshes_dir, threads).score(result);
 }
 
 std::string report_json(const EvaluationReport& r, const std::string& method) {

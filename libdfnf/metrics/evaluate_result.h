@@ -10,13 +10,18 @@
 ///     (×10⁻⁵, D = 1);
 ///   - classification, when the result has a `label` property: precision (the paper's
 ///     "accuracy": the share of true feature points in the predicted set) and recall.
+#include <memory>
 #include <string>
 
 #include "core/point_cloud.h"
+#include "core/triangle_mesh.h"
 #include "data/manifest.h"
+#include "ground_truth/point_labels.h"
 #include "metrics/normal_error.h"
 
 namespace dfnf {
+
+class KdTree;
 
 struct EvaluationReport {
   std::string mesh;
@@ -28,8 +33,41 @@ struct EvaluationReport {
   double precision = 0, recall = 0;
 };
 
-/// `dataset_dir` holds the manifest's files; `meshes_dir` the NAME.off meshes. Throws
-/// dfnf::Error naming the file when one is missing, or when the result's point count differs.
+/// The ground truth of one manifest entry, loaded once and scored against many times.
+class ResultScorer {
+ public:
+  /// `dataset_dir` holds the manifest's files; `meshes_dir` the NAME.off meshes. Throws
+  /// dfnf::Error naming the file when one is missing or malformed.
+  ResultScorer(const ManifestEntry& entry, const std::string& dataset_dir, const std::string& meshes_dir, int threads = 0);
+  ~ResultScorer();
+
+  /// `normals` and `labels` (1 = predicted feature point) may be null. Normal and label
+  /// metrics need the input's order; with `keeps_order` false (WLOP) only the position
+  /// metrics are computed. Throws dfnf::Error when an ordered result's size differs.
+  EvaluationReport score(const Points& points, const Normals* normals = nullptr, const std::vector<uint8_t>* labels = nullptr,
+                         bool keeps_order = true) const;
+  /// A cloud with optional normals and a `label` property.
+  EvaluationReport score(const PointCloud& result) const;
+
+  /// The surface-GT normal at each position: the oracle's normals.
+  Normals surface_normals(const Points& points) const;
+
+  const ManifestEntry& entry() const { return entry_; }
+  const Points& noisy() const { return noisy_; }
+  const PointCloud& clean() const { return clean_; }
+  const PointLabels& labels() const { return labels_; }
+
+ private:
+  ManifestEntry entry_;
+  PointCloud clean_;
+  std::unique_ptr<KdTree> clean_tree_;
+  Points noisy_;
+  PointLabels labels_;
+  TriangleMesh mesh_;
+  int threads_ = 0;
+};
+
+/// One-shot form of ResultScorer::score.
 EvaluationReport evaluate_result(const PointCloud& result, const ManifestEntry& entry, const std::string& dataset_dir,
                                  const std::string& meshes_dir, int threads = 0);
 

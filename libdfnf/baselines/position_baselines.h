@@ -1,0 +1,77 @@
+#pragma once
+/// \file
+/// Classical point cloud filters, the paper's Table 2 baselines, and the Lu 2018 update driven
+/// by classical normals. Neighbourhoods are neighbour counts or multiples of r_avg (see
+/// normal_baselines.h). Defaults:
+///   - jet smoothing (CGAL jet_smooth_point_set): project onto a degree-2 jet fitted to
+///     k = 100 neighbours;
+///   - bilateral (CGAL bilateral_smooth_point_set, Huang 2013): from PCA normals, 3 calls
+///     (one call is one iteration) with k = 60 and a sharpness angle of 25°;
+///   - WLOP (CGAL wlop_simplify_and_regularize_point_set, Huang 2009): all points kept
+///     (select 100 %), neighbour radius 8·r_avg, 35 iterations. Its output order does not
+///     follow the input, so only position metrics apply to it;
+///   - "pca+update" and "bf+update": κ times, estimate PCA or BF normals on the current
+///     cloud, then the position update (filter/position_update.h); the final normals are
+///     estimated once more on the filtered cloud.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "baselines/normal_baselines.h"
+#include "filter/position_update.h"
+
+namespace dfnf {
+
+struct JetSmoothParams {
+  int k = 100;
+  int degree = 2;
+};
+struct BilateralSmoothParams {
+  int k = 60;
+  double sharpness_deg = 25.0;
+  int iterations = 3;
+};
+struct WlopParams {
+  double radius = 8.0;  ///< × r_avg
+  int iterations = 35;
+};
+
+struct PositionBaselineParams {
+  JetSmoothParams jet;
+  BilateralSmoothParams bilateral;
+  WlopParams wlop;
+  NormalBaselineParams normals;  ///< for "pca+update" and "bf+update"
+  PositionUpdateParams update;
+  int iterations = 6;            ///< κ for the update-driven filters
+  int threads = 0;
+};
+
+/// A filter's output: positions, and normals when the method has them (empty for WLOP and jet
+/// smoothing). `keeps_order` is false when row i is not input point i.
+struct FilteredCloud {
+  Points points;
+  Normals normals;
+  bool keeps_order = true;
+};
+
+/// "jet-smooth", "bilateral", "wlop", "pca+update", "bf+update".
+const std::vector<std::string>& position_baseline_names();
+
+/// Runs the named filter. Throws dfnf::Error for an unknown name or a too-small cloud.
+FilteredCloud run_position_baseline(const std::string& method, const Points& points,
+                                    const PositionBaselineParams& params = {});
+
+/// κ rounds of: normals = estimate(points); update_positions(points, normals). Returns the
+/// normals estimated on the final cloud. `on_iteration(i, points, normals)` sees each round's
+/// input normals and output points.
+using NormalEstimator = std::function<Normals(const Points&)>;
+using UpdateCallback = std::function<void(int iteration, const Points& points, const Normals& normals)>;
+Normals filter_with_normals(Points& points, const NormalEstimator& estimate, int iterations,
+                            const PositionUpdateParams& update, const UpdateCallback& on_iteration = {});
+
+// CGAL (cgal_filters.cpp). `normals` are the initial normals (unoriented) and are updated.
+Points jet_smooth(const Points& points, const JetSmoothParams& params);
+Points bilateral_smooth(const Points& points, Normals& normals, const BilateralSmoothParams& params);
+Points wlop(const Points& points, double r_avg, const WlopParams& params);
+
+}  // namespace dfnf

@@ -1,0 +1,175 @@
+#include "evaluation/compare_methods.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "core/error.h"
+
+namespace dfnf {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+IterationScore score_iteration(const ResultScorer& scorer, int iteration, const Points& estimated_at, const Normals* normals,
+                               const Points& updated) {
+  IterationScore s;
+  s.iteration = iteration;
+  s.msae = normals ? scorer.score(estimated_at, normals).surface.msae : -1.0;
+  const EvaluationReport positions = scorer.score(updated);
+  s.rmse_e3 = positions.rmse_e3;
+  s.chamfer_e5 = positions.chamfer_e5;
+  return s;
+}
+
+}  // namespace
+
+const MethodScore* CloudComparison::find(const std::string& method, const std::string& protocol) const {
+  for (const MethodScore& m : methods)
+    if (m.method == method && m.protocol == protocol) return &m;
+  return nullptr;
+}
+
+CloudComparison compare_methods(const ResultScorer& scorer, const Points& input, ModelSet* models,
+                                const ComparisonParams& params, const std::function<void(const std::string&)>& on_method) {
+  if (input.size() != scorer.noisy().size())
+    throw Error(fmt::format("compare: the input has {} points, the ground truth {}", input.size(), scorer.noisy().size()));
+  if (params.dfnf && !models) throw Error("compare: dfnf needs a model set");
+  CloudComparison out;
+  out.mesh = scorer.entry().mesh;
+  out.level = scorer.entry().level;
+  out.points = input.size();
+  out.input = scorer.score(input);
+
+  InferenceParams inference = params.inference;
+  inference.threads = params.threads;
+  PositionUpdateParams update = inference.update;
+  update.threads = params.threads;
+  PositionBaselineParams baselines = params.baselines;
+  baselines.update = update;
+  baselines.iterations = inference.iterations;
+  baselines.threads = params.threads;
+  NormalBaselineParams normal_params = baselines.normals;
+  normal_params.threads = params.threads;
+
+  auto add = [&](const std::string& method, const std::string& protocol, EvaluationReport report, double seconds,
+                 std::vector<IterationScore> iterations = {}) {
+    out.methods.push_back({method, protocol, std::move(report), seconds, std::move(iterations)});
+  };
+  auto announce = [&](const std::string& name) {
+    if (on_method) on_method(name);
+  };
+
+  for (const std::string& method : params.normal_methods) {
+    announce(method);
+    const auto start = Clock::now();
+    const Normals normals = estimate_baseline_normals(method, input, normal_params);
+    const double seconds = since(start);
+    add(method, "normals", scorer.score(input, &normals), seconds);
+  }
+  if (params.dfnf) {
+    announce("dfnf");
+    InferenceParams single = inference;
+    single.move_points = false;
+    const auto start = Clock::now();
+    Points cloud = input;
+    const PassResult pass = filter_point_cloud(cloud, *models, single);
+    const double seconds = since(start);
+    add("dfnf", "normals", scorer.score(input, &pass.normals, &pass.feature), seconds);
+  }
+
+  for (const std::string& method : params.filter_methods) {
+    announce(method);
+    const auto start = Clock::now();
+    std::vector<IterationScore> iterations;
+    FilteredCloud result;
+    if (method == "pca+update" || method == "bf+update") {
+      // Inline (not run_position_baseline) to score each round.
+      const std::string estimator = method == "pca+update" ? "pca" : "bf";
+      result.points = input;
+      Points before = input;
+      double scoring = 0;
+      result.normals = filter_with_normals(
+          result.points, [&](const Points& current) { return estimate_baseline_normals(estimator, current, normal_params); },
+          inference.iterations, update, [&](int iteration, const Points& updated, const Normals& normals) {
+            const auto t = Clock::now();
+            iterations.push_back(score_iteration(scorer, iteration, before, &normals, updated));
+            before = updated;
+            scoring += since(t);
+          });
+      const double seconds = since(start) - scoring;
+      add(method, "filter", scorer.score(result.points, &result.normals), seconds, std::move(iterations));
+      continue;
+    }
+    result = run_position_baseline(method, input, baselines);
+    const double seconds = since(start);
+    add(method, "filter", scorer.score(result.points, result.normals.empty() ? nullptr : &result.normals, nullptr,
+                                       result.keeps_order),
+        seconds);
+  }
+
+  if (params.dfnf) {
+    announce("dfnf (filter)");
+    const auto start = Clock::now();
+    Points cloud = input, before = input;
+    double scoring = 0;
+    std::vector<IterationScore> iterations;
+    filter_point_cloud(cloud, *models, inference, [&](int iteration, const Points& updated, const PassResult& pass) {
+      const auto t = Clock::now();
+      iterations.push_back(score_iteration(scorer, iteration, before, &pass.normals, updated));
+      before = updated;
+      scoring += since(t);
+    });
+    InferenceParams final_normals = inference;
+    final_normals.move_points = false;
+    Points final_cloud = cloud;
+    const PassResult last = filter_point_cloud(final_cloud, *models, final_normals);
+    const double seconds = since(start) - scoring;
+    add("dfnf", "filter", scorer.score(cloud, &last.normals), seconds, std::move(iterations));
+  }
+
+  if (params.oracle) {
+    const auto oracle_normals = [&](const Points& current) { return scorer.surface_normals(current); };
+    for (const bool from_clean : {false, true}) {
+      const std::string name = from_clean ? "floor" : "oracle";
+      announce(name);
+      const auto start = Clock::now();
+      Points cloud = from_clean ? scorer.clean().points : input;
+      Points before = cloud;
+      std::vector<IterationScore> iterations;
+      double scoring = 0;
+      filter_with_normals(cloud, oracle_normals, inference.iterations, update,
+                          [&](int iteration, const Points& updated, const Normals&) {
+                            const auto t = Clock::now();
+                            iterations.push_back(score_iteration(scorer, iteration, before, nullptr, updated));
+                            before = updated;
+                            scoring += since(t);
+                          });
+      const double seconds = since(start) - scoring;
+      add(name, "filter", scorer.score(cloud), seconds, std::move(iterations));
+    }
+  }
+  return out;
+}
+
+std::string comparison_json(const CloudComparison& c) {
+  std::string json = fmt::format("{{\"mesh\": \"{}\", \"level\": {}, \"points\": {}, \"outliers\": {}, \"input\": {}, \"methods\": [",
+                                 c.mesh, c.level, c.points, c.outliers, report_json(c.input, "input"));
+  for (size_t m = 0; m < c.methods.size(); ++m) {
+    const MethodScore& s = c.methods[m];
+    std::string report = report_json(s.report, s.method);
+    report.pop_back();  // extend the report object
+    report += fmt::format(", \"protocol\": \"{}\", \"seconds\": {:.3f}, \"iterations\": [", s.protocol, s.seconds);
+    for (size_t i = 0; i < s.iterations.size(); ++i) {
+      const IterationScore& it = s.iterations[i];
+      report += fmt::format("{}{{\"iteration\": {}, \"msae\": {:.6g}, \"rmse_e3\": {:.6g}, \"chamfer_e5\": {:.6g}}}", i ? ", " : "",
+                            it.iteration, it.msae, it.rmse_e3, it.chamfer_e5);
+    }
+    json += (m ? ", " : "") + report + "]}";
+  }
+  return json + "]}";
+}
+
+}  // namespace dfnf

@@ -1,0 +1,53 @@
+#pragma once
+/// \file
+/// Two-plane refinement of a feature point's normal (dfnf's step beyond the paper).
+///
+/// The feature net gives a pair of normals (n1, n2) for a point near a sharp edge and ranks
+/// them. The refinement fits the two faces themselves (2-means on planes): the patch
+/// neighbours are split first by their own current normals (nearer n1 or n2), then the rounds
+/// alternate between refitting each plane by weighted PCA (weight exp(−‖q − p‖²/h²)) and
+/// reassigning each neighbour to the plane with the smaller residual. The point takes the
+/// normal of the face nearer to it, with faces as half-planes bounded by the planes'
+/// intersection line: the face whose clean samples are nearest, the surface-GT rule that the
+/// labels and the position update use.
+///
+/// Measured with `dfnf-compare` (models/cpu, 20K points, 1 % noise, normals only, surface-GT
+/// MSAE; with → without): fandisk 0.185 → 0.190, cube-meshed 0.072 → 0.070; after κ = 6
+/// filtering RMSE ×1e-3 fandisk 3.30 → 3.42. Splitting first by residuals from two planes
+/// through p picks the face at chance level (the planes stay anchored at p), and plain plane
+/// distances instead of half-planes pick the wrong face outside convex edges (cube: 74 % →
+/// 82 % right). Even with the pair fitted well (cube: best-of-pair MSAE 0.03) about a fifth of
+/// the picks are wrong: within a few tenths of r_avg of the bisector the nearest clean sample
+/// lies on either face, an ambiguity no estimator removes at σ ≈ r_avg.
+#include <vector>
+
+#include "core/types.h"
+#include "geometry/kd_tree.h"
+
+namespace dfnf {
+
+struct TwoPlaneParams {
+  double radius = 5.0;        ///< R, × r_avg (the height map's patch)
+  int iterations = 4;         ///< assign/refit rounds
+  double weight_radius = 2.5;  ///< h, × r_avg: neighbour weight exp(−d²/h²); 0 = uniform
+  double min_angle_deg = 10;  ///< pairs closer than this are one plane: keep n1
+  int min_support = 6;        ///< a plane needs this many neighbours to be refitted
+};
+
+struct TwoPlaneResult {
+  Vec3 normal;      ///< the normal of the plane nearer to p
+  Vec3 n1, n2;      ///< the refitted pair (n1 is the plane nearer to p)
+  bool refined = false;  ///< false: the pair was degenerate, `normal` is the input n1
+};
+
+/// `neighbors` are indices into `points` (p's patch); `normals` are the points' current normals,
+/// used for the first split. n1, n2 unit (unoriented).
+TwoPlaneResult fit_two_planes(const Points& points, const Normals& normals, const std::vector<Neighbor>& neighbors,
+                              const Vec3& p, const Vec3& n1, const Vec3& n2, double r_avg, const TwoPlaneParams& params = {});
+
+/// fit_two_planes for every i with mask[i]: normals[i] ← the refined normal, secondary[i] ← the
+/// other plane's normal. Results do not depend on the thread count.
+void refine_feature_normals(const Points& points, const KdTree& tree, double r_avg, const std::vector<uint8_t>& mask,
+                            Normals& normals, Normals& secondary, const TwoPlaneParams& params = {}, int threads = 0);
+
+}  // namespace dfnf

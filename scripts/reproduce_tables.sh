@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Reproduces the paper's tables on the test split (meshes never trained on), every method in
+# the same process on the same clouds (build/infer/dfnf-compare), and writes results/*.md with
+# raw scores in results/raw/*.jsonl:
+#   results/cad.md       CAD-like test meshes at 1 % and 1.5 % noise: Table 1 (normals, single
+#                        shot and after filtering), Table 2 (RMSE, Chamfer, oracle, floor),
+#                        classification accuracy, per-iteration MSAE/RMSE, seconds;
+#   results/smooth.md    the smooth test meshes, the same tables without classification;
+#   results/density.md   fandisk at 10K, 50K and 100K points (1 % noise);
+#   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers.
+# About 45 minutes on 2 cores.
+#   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/cpu)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+model=${1:-models/cpu}
+bash scripts/setup.sh
+bash datasets/get_meshes.sh >/dev/null
+bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=OFF
+bin=build/infer/dfnf-compare
+mkdir -p results/raw build/datasets
+commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+note() { echo "Made by \`scripts/reproduce_tables.sh $model\` ($1) at commit $commit on $(date -u +%Y-%m-%d), $(nproc) cores."; }
+
+test_set=build/datasets/test_tables
+[ -f "$test_set/manifest.tsv" ] ||
+  ./build/train/dfnf-dataset --config configs/dataset.yaml --split datasets/splits/test.txt --output "$test_set" \
+    --levels 0.01,0.015 >/dev/null
+group() { sed -n "/^# $1/,/^# $2/p" datasets/splits/test.txt | grep -v '^#' | grep -v '^$' | paste -sd, -; }
+cad=$(group CAD smooth)
+smooth=$(sed -n '/^# smooth/,$p' datasets/splits/test.txt | grep -v '^#' | grep -v '^$' | paste -sd, -)
+
+"$bin" -d "$test_set" -m "$model" --mesh "$cad" --levels 0.01,0.015 \
+  --title "CAD-like test meshes" --note "$(note "dfnf-compare --mesh $cad --levels 0.01,0.015")" \
+  -o results/cad.md --jsonl results/raw/cad.jsonl
+"$bin" -d "$test_set" -m "$model" --mesh "$smooth" --levels 0.01,0.015 \
+  --tables normals,filtered-normals,rmse,chamfer,iterations,timing \
+  --title "Smooth test meshes" --note "$(note "dfnf-compare --mesh $smooth --levels 0.01,0.015")" \
+  -o results/smooth.md --jsonl results/raw/smooth.jsonl
+
+densities=()
+for n in 10000 50000 100000; do
+  dir=build/datasets/density_$n
+  [ -f "$dir/manifest.tsv" ] || { echo fandisk > build/datasets/density.txt
+    ./build/train/dfnf-dataset --config configs/dataset.yaml --split build/datasets/density.txt --output "$dir" \
+      --num-points $n --levels 0.01 >/dev/null; }
+  densities+=("$dir")
+done
+"$bin" -d "$(IFS=,; echo "${densities[*]}")" -m "$model" --mesh fandisk --levels 0.01 --label points \
+  --filters jet-smooth,bilateral,pca+update,bf+update --tables normals,filtered-normals,rmse,chamfer,timing \
+  --title "Density: fandisk at 1 % noise" --note "$(note "dfnf-compare on 10K, 50K and 100K points; WLOP left out for time")" \
+  -o results/density.md --jsonl results/raw/density.jsonl
+
+"$bin" -d "$test_set" -m "$model" --mesh fandisk --levels 0.01 --outliers 0,0.03,0.06,0.09 --label outliers \
+  --tables normals,filtered-normals,rmse,chamfer,classification \
+  --title "Outliers: fandisk at 1 % noise, a share of points displaced by up to 5 % of D" \
+  --note "$(note "dfnf-compare --outliers 0,0.03,0.06,0.09")" -o results/outliers.md --jsonl results/raw/outliers.jsonl
+echo "wrote results/cad.md results/smooth.md results/density.md results/outliers.md"
