@@ -8,4 +8,8 @@ if(DFNF_BUILD_LEARNING)
   add_executable(network_throughput network_throughput.cpp)
   target_link_libraries(network_throughput PRIVATE dfnf_learning CLI11::CLI11)
   target_precompile_headers(network_throughput REUSE_FROM dfnf_learning)
+
+  add_executable(infer_pipeline infer_pipeline.cpp)
+  target_link_libraries(infer_pipeline PRIVATE dfnf_learning CLI11::CLI11)
+  target_precompile_headers(infer_pipeline REUSE_FROM dfnf_learning)
 endif()

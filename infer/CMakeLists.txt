@@ -10,5 +10,8 @@ if(DFNF_BUILD_LEARNING)
   target_link_libraries(dfnf-compare PRIVATE dfnf_learning CLI11::CLI11)
 endif()
 
+add_executable(dfnf-render render_main.cpp)
+target_link_libraries(dfnf-render PRIVATE dfnf_geometry CLI11::CLI11)
+
 add_executable(dfnf-eval eval_main.cpp)
 target_link_libraries(dfnf-eval PRIVATE dfnf_geometry CLI11::CLI11)

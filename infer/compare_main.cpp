@@ -20,6 +20,7 @@
 #include "data/dataset_config.h"
 #include "data/labeled_cloud.h"
 #include "evaluation/comparison_tables.h"
+#include "io/point_cloud_io.h"
 #include "noise/outliers.h"
 #include "nn/torch_runtime.h"
 
@@ -99,14 +100,16 @@ int main(int argc, char** argv) {
   app.add_option("--label", label_kind, "row label: mesh, points or outliers")->capture_default_str();
   app.add_option("--title", title, "Markdown title")->capture_default_str();
   app.add_option("--note", note, "a line under the title (the command that made the file)");
+  std::string save_clouds;
+  app.add_option("--save-clouds", save_clouds, "write every method's output cloud here as MESH_LEVEL_METHOD_PROTOCOL.ply");
   app.add_option("--meshes", meshes_dir, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
   app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   params.dfnf = !no_dfnf;
   params.inference.perturb = !no_perturb;
   params.inference.refine_features = !no_refine;
-  params.filter_methods.erase(std::remove(params.filter_methods.begin(), params.filter_methods.end(), std::string()),
-                              params.filter_methods.end());
+  for (auto* names : {&params.normal_methods, &params.filter_methods})  // --filters "" means none
+    names->erase(std::remove(names->begin(), names->end(), std::string()), names->end());
   params.oracle = !no_oracle;
 
   try {
@@ -147,8 +150,21 @@ int main(int argc, char** argv) {
         const auto start = std::chrono::steady_clock::now();
         spdlog::info("[{}/{}] {} at {:g} % noise{}, {} points", results.size() + 1, total, entry->mesh, 100 * entry->level,
                      share > 0 ? fmt::format(", {:g} % outliers", 100 * share) : "", input.size());
+        const auto save = [&](const dfnf::MethodScore& score, const dfnf::Points& points, const dfnf::Normals& normals,
+                              const std::vector<uint8_t>* labels) {
+          if (save_clouds.empty()) return;
+          dfnf::PointCloud cloud;
+          cloud.points = points;
+          cloud.normals = normals;
+          if (labels) cloud.set_scalar("label", std::vector<float>(labels->begin(), labels->end()));
+          std::string name = fmt::format("{}_{:g}{}_{}_{}.ply", entry->mesh, entry->level,
+                                         share > 0 ? fmt::format("_outliers{:g}", share) : "", score.method, score.protocol);
+          std::replace(name.begin(), name.end(), '+', '-');
+          std::filesystem::create_directories(save_clouds);
+          dfnf::write_point_cloud((std::filesystem::path(save_clouds) / name).string(), cloud);
+        };
         dfnf::CloudComparison c = dfnf::compare_methods(scorer, input, models.get(), params,
-                                                        [](const std::string& m) { spdlog::debug("  {}", m); });
+                                                        [](const std::string& m) { spdlog::debug("  {}", m); }, save);
         c.outliers = share;
         spdlog::info("  done in {:.1f} s", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         lines += dfnf::comparison_json(c) + "\n";

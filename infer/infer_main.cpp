@@ -12,8 +12,10 @@
 #include <chrono>
 #include <filesystem>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/runtime.h"
+#include "geometry/orient_normals.h"
 #include "infer/point_cloud_filter.h"
 #include "io/point_cloud_io.h"
 #include "nn/torch_runtime.h"
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
   app.add_flag("--normals-only", normals_only, "estimate normals in one pass, without moving points");
   app.add_option("-k,--iterations", params.iterations, "kappa: classify/normals/update passes")->capture_default_str();
   app.add_flag("--save-iterations", save_iterations, "also write OUTPUT_iterK.ply after each pass");
+  dfnf::OrientParams orient;
+  app.add_option("--orient", orient.method, "orient the output normals: none, mst or viewpoint:x,y,z")->capture_default_str();
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
   app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
@@ -53,6 +57,8 @@ int main(int argc, char** argv) {
   params.refine_features = !no_refine;
 
   try {
+    dfnf::check_orient_method(orient.method);
+    dfnf::check_writable(output);
     dfnf::configure_torch_runtime(params.threads);
     const auto start = std::chrono::steady_clock::now();
     dfnf::ModelSet models = dfnf::load_model_set(model_dir);
@@ -80,7 +86,10 @@ int main(int argc, char** argv) {
         },
         &times);
     bar.finish("done");
-    dfnf::write_point_cloud(output, to_output(cloud, last));
+    dfnf::PassResult final_pass = last;
+    if (const size_t left = dfnf::orient_normals(cloud, final_pass.normals, orient))
+      spdlog::warn("--orient {}: {} points were not reached and keep their sign", orient.method, left);
+    dfnf::write_point_cloud(output, to_output(cloud, final_pass));
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("\nstage            seconds\n");
     std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"

@@ -1,6 +1,10 @@
-// dfnf-info: what this machine gives dfnf: thread counts, the live BLAS, the mesh cache.
+// dfnf-info: what this machine gives dfnf: thread counts, the live BLAS, the mesh cache; and
+// the manifest of a shipped model folder (infer/model_manifest.h).
 //
 //   dfnf-info [--threads N]
+//   dfnf-info --write-manifest models/default --config configs/cpu.yaml --split datasets/splits/train.txt
+//             --levels 0.005,0.01,0.015,0.02 --commit $(git rev-parse --short HEAD)
+//   dfnf-info --check models/default
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -8,7 +12,11 @@
 
 #include "core/runtime.h"
 #include "core/threads.h"
+#include "core/error.h"
 #include "data/dataset_config.h"
+#include "infer/model_manifest.h"
+#include "infer/model_set.h"
+#include "train/train_config.h"
 #include "nn/torch_runtime.h"
 
 int main(int argc, char** argv) {
@@ -16,8 +24,35 @@ int main(int argc, char** argv) {
   CLI::App app{"dfnf-info: the runtime dfnf sees"};
   int threads = 0;
   app.add_option("-j,--threads", threads, "threads, 0 = all cores")->capture_default_str();
+  std::string write_dir, check_dir, config, split, commit = "unknown";
+  std::vector<double> levels;
+  app.add_option("--write-manifest", write_dir, "write DIR/manifest.json for a trained model folder");
+  app.add_option("--check", check_dir, "verify DIR/manifest.json and load the models");
+  app.add_option("--config", config, "the training config (for --write-manifest)");
+  app.add_option("--split", split, "the training split list (for --write-manifest)");
+  app.add_option("--levels", levels, "the training noise levels (for --write-manifest)")->delimiter(',');
+  app.add_option("--commit", commit, "the commit that trained the models (for --write-manifest)");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!write_dir.empty()) {
+      if (config.empty() || split.empty() || levels.empty())
+        throw dfnf::Error("--write-manifest needs --config, --split and --levels");
+      dfnf::ModelManifest m = dfnf::describe_model_folder(write_dir);
+      m.config = config;
+      m.commit = commit;
+      m.training_meshes = dfnf::read_split(split);
+      m.noise_levels = levels;
+      m.validation_meshes = dfnf::load_train_configs(config).front().data.validation_meshes;
+      dfnf::write_model_manifest(write_dir, m);
+      std::printf("wrote %s/manifest.json (%zu files)\n", write_dir.c_str(), m.files.size());
+      return 0;
+    }
+    if (!check_dir.empty()) {
+      if (!dfnf::verify_model_folder(check_dir)) throw dfnf::Error(check_dir + "/manifest.json: missing");
+      dfnf::load_model_set(check_dir);
+      std::printf("%s: every checksum matches and the three models load\n", check_dir.c_str());
+      return 0;
+    }
     const dfnf::TorchRuntimeInfo info = dfnf::configure_torch_runtime(threads);
     const std::string meshes = dfnf::default_meshes_dir();
     std::size_t count = 0;

@@ -5,6 +5,7 @@ add_library(dfnf_geometry STATIC
   core/config_node.cpp
   core/point_cloud.cpp
   core/runtime.cpp
+  core/sha256.cpp
   core/threads.cpp
   core/triangle_mesh.cpp
   io/ply_format.cpp
@@ -14,6 +15,7 @@ add_library(dfnf_geometry STATIC
   geometry/average_spacing.cpp
   geometry/kd_tree.cpp
   geometry/mesh_normals.cpp
+  geometry/orient_normals.cpp
   geometry/pca_frame.cpp
   geometry/two_plane_fit.cpp
   geometry/weld_vertices.cpp
@@ -23,6 +25,8 @@ add_library(dfnf_geometry STATIC
   noise/gaussian_noise.cpp
   noise/outliers.cpp
   patch/height_map.cpp
+  render/color_map.cpp
+  render/point_renderer.cpp
   patch/patch_frame_labels.cpp
   patch/resize_maps.cpp
   data/build_dataset.cpp
@@ -37,6 +41,7 @@ add_library(dfnf_geometry STATIC
   baselines/normal_baselines.cpp
   baselines/position_baselines.cpp
   filter/position_update.cpp
+  infer/model_manifest.cpp
   metrics/evaluate_result.cpp
   metrics/normal_error.cpp
   metrics/surface_distance.cpp

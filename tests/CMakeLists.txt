@@ -10,10 +10,13 @@ add_executable(dfnf_geometry_tests
   io/read_mesh_test.cpp
   geometry/average_spacing_test.cpp
   geometry/pca_frame_test.cpp
+  geometry/two_plane_fit_test.cpp
+  baselines/baselines_test.cpp
   ground_truth/sample_mesh_test.cpp
   ground_truth/sharp_set_test.cpp
   ground_truth/point_labels_test.cpp
   noise/gaussian_noise_test.cpp
+  noise/outliers_test.cpp
   patch/height_map_test.cpp
   patch/resize_maps_test.cpp
   patch/patch_frame_labels_test.cpp
@@ -45,6 +48,7 @@ if(DFNF_BUILD_LEARNING)
     train/trainer_test.cpp
     train/distributed_test.cpp
     infer/point_cloud_filter_test.cpp
+    evaluation/compare_methods_test.cpp
   )
   target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2)

@@ -8,8 +8,10 @@
 ///   - bilateral (CGAL bilateral_smooth_point_set, Huang 2013): from PCA normals, 3 calls
 ///     (one call is one iteration) with k = 60 and a sharpness angle of 25°;
 ///   - WLOP (CGAL wlop_simplify_and_regularize_point_set, Huang 2009): all points kept
-///     (select 100 %), neighbour radius 8·r_avg, 35 iterations. Its output order does not
-///     follow the input, so only position metrics apply to it;
+///     (select 100 %), neighbour radius 4·r_avg, 35 iterations. Its output order does not
+///     follow the input, so only position metrics apply to it. CGAL's default radius, 8·r_avg,
+///     more than doubles the error (fandisk, 20K points, 1 % noise, RMSE ×1e-3 / Chamfer ×1e-5:
+///     radius 2: 8.00 / 11.75, 3: 4.02 / 5.69, 4: 4.02 / 6.01, 5: 5.32 / 8.56, 8: 11.04 / 27.18);
 ///   - "pca+update" and "bf+update": κ times, estimate PCA or BF normals on the current
 ///     cloud, then the position update (filter/position_update.h); the final normals are
 ///     estimated once more on the filtered cloud.
@@ -32,7 +34,7 @@ struct BilateralSmoothParams {
   int iterations = 3;
 };
 struct WlopParams {
-  double radius = 8.0;  ///< × r_avg
+  double radius = 4.0;  ///< × r_avg
   int iterations = 35;
 };
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstring>
@@ -38,6 +39,21 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     fs::remove(tmp, ec);
     throw;
   }
+}
+
+void check_writable(const std::string& path, size_t reserve_bytes) {
+  const std::string probe_target = (fs::path(path).has_parent_path() ? fs::path(path).parent_path() / ".dfnf-write-probe"
+                                                                       : fs::path(".dfnf-write-probe")).string();
+  try {
+    const std::string block(std::min<size_t>(reserve_bytes, 1 << 16), '\0');
+    write_file_atomically(probe_target, [&](std::ostream& out) {
+      for (size_t written = 0; written < reserve_bytes; written += block.size()) out.write(block.data(), block.size());
+    });
+  } catch (const Error& e) {
+    throw Error(path + ": cannot write the output there (" + e.what() + ")");
+  }
+  std::error_code ec;
+  fs::remove(probe_target, ec);
 }
 
 }  // namespace dfnf

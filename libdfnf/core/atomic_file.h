@@ -15,4 +15,9 @@ namespace dfnf {
 /// `path` is left untouched. Exceptions thrown by `write` are rethrown after the clean-up.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+/// Checks, before long work, that `path` can be written later: its folder can be created, a
+/// probe file of `reserve_bytes` can be written there (a full disk fails here, not after hours)
+/// and removed. Throws dfnf::Error naming `path` otherwise; leaves nothing behind.
+void check_writable(const std::string& path, size_t reserve_bytes = 1 << 20);
+
 }  // namespace dfnf

@@ -33,7 +33,8 @@ const MethodScore* CloudComparison::find(const std::string& method, const std::s
 }
 
 CloudComparison compare_methods(const ResultScorer& scorer, const Points& input, ModelSet* models,
-                                const ComparisonParams& params, const std::function<void(const std::string&)>& on_method) {
+                                const ComparisonParams& params, const std::function<void(const std::string&)>& on_method,
+                                const ResultCallback& on_result) {
   if (input.size() != scorer.noisy().size())
     throw Error(fmt::format("compare: the input has {} points, the ground truth {}", input.size(), scorer.noisy().size()));
   if (params.dfnf && !models) throw Error("compare: dfnf needs a model set");
@@ -55,8 +56,10 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
   normal_params.threads = params.threads;
 
   auto add = [&](const std::string& method, const std::string& protocol, EvaluationReport report, double seconds,
-                 std::vector<IterationScore> iterations = {}) {
+                 std::vector<IterationScore> iterations, const Points& points, const Normals* normals,
+                 const std::vector<uint8_t>* labels = nullptr) {
     out.methods.push_back({method, protocol, std::move(report), seconds, std::move(iterations)});
+    if (on_result) on_result(out.methods.back(), points, normals ? *normals : Normals{}, labels);
   };
   auto announce = [&](const std::string& name) {
     if (on_method) on_method(name);
@@ -67,7 +70,7 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     const auto start = Clock::now();
     const Normals normals = estimate_baseline_normals(method, input, normal_params);
     const double seconds = since(start);
-    add(method, "normals", scorer.score(input, &normals), seconds);
+    add(method, "normals", scorer.score(input, &normals), seconds, {}, input, &normals);
   }
   if (params.dfnf) {
     announce("dfnf");
@@ -77,7 +80,7 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     Points cloud = input;
     const PassResult pass = filter_point_cloud(cloud, *models, single);
     const double seconds = since(start);
-    add("dfnf", "normals", scorer.score(input, &pass.normals, &pass.feature), seconds);
+    add("dfnf", "normals", scorer.score(input, &pass.normals, &pass.feature), seconds, {}, input, &pass.normals, &pass.feature);
   }
 
   for (const std::string& method : params.filter_methods) {
@@ -100,14 +103,14 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
             scoring += since(t);
           });
       const double seconds = since(start) - scoring;
-      add(method, "filter", scorer.score(result.points, &result.normals), seconds, std::move(iterations));
+      add(method, "filter", scorer.score(result.points, &result.normals), seconds, std::move(iterations), result.points,
+          &result.normals);
       continue;
     }
     result = run_position_baseline(method, input, baselines);
     const double seconds = since(start);
-    add(method, "filter", scorer.score(result.points, result.normals.empty() ? nullptr : &result.normals, nullptr,
-                                       result.keeps_order),
-        seconds);
+    const Normals* normals = result.normals.empty() ? nullptr : &result.normals;
+    add(method, "filter", scorer.score(result.points, normals, nullptr, result.keeps_order), seconds, {}, result.points, normals);
   }
 
   if (params.dfnf) {
@@ -127,7 +130,7 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     Points final_cloud = cloud;
     const PassResult last = filter_point_cloud(final_cloud, *models, final_normals);
     const double seconds = since(start) - scoring;
-    add("dfnf", "filter", scorer.score(cloud, &last.normals), seconds, std::move(iterations));
+    add("dfnf", "filter", scorer.score(cloud, &last.normals), seconds, std::move(iterations), cloud, &last.normals, &last.feature);
   }
 
   if (params.oracle) {
@@ -148,7 +151,8 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
                             scoring += since(t);
                           });
       const double seconds = since(start) - scoring;
-      add(name, "filter", scorer.score(cloud), seconds, std::move(iterations));
+      const Normals truth = scorer.surface_normals(cloud);
+      add(name, "filter", scorer.score(cloud), seconds, std::move(iterations), cloud, &truth);
     }
   }
   return out;

@@ -58,11 +58,16 @@ struct CloudComparison {
   const MethodScore* find(const std::string& method, const std::string& protocol) const;
 };
 
+/// Each method's output cloud, as it was scored: `normals` may be empty, `labels` null.
+using ResultCallback = std::function<void(const MethodScore& score, const Points& points, const Normals& normals,
+                                          const std::vector<uint8_t>* labels)>;
+
 /// `input` is the cloud every method starts from (the scorer's noisy cloud, or a corrupted copy
 /// of it with the same point order). `models` may be null when params.dfnf is false.
-/// `on_method(name)` before each method runs.
+/// `on_method(name)` before each method runs; `on_result` after each, with its cloud.
 CloudComparison compare_methods(const ResultScorer& scorer, const Points& input, ModelSet* models,
-                                const ComparisonParams& params, const std::function<void(const std::string&)>& on_method = {});
+                                const ComparisonParams& params, const std::function<void(const std::string&)>& on_method = {},
+                                const ResultCallback& on_result = {});
 
 /// One JSON object per line (JSON Lines).
 std::string comparison_json(const CloudComparison& comparison);

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "infer/model_manifest.h"
 #include "train/checkpoint.h"
 
 namespace dfnf {
@@ -35,6 +36,7 @@ LoadedModel load_model(const std::string& path) {
 ModelSet load_model_set(const std::string& folder) {
   if (!std::filesystem::is_directory(folder))
     throw Error(folder + ": model folder not found (expected classifier/, feature/ and nonfeature/ with best.pt each)");
+  verify_model_folder(folder);  // checksums, when the folder ships a manifest.json
   ModelSet set;
   const std::pair<LoadedModel*, ModelKind> parts[] = {{&set.classifier, ModelKind::Classifier},
                                                       {&set.feature, ModelKind::FeatureNormals},

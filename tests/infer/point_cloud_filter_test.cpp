@@ -3,10 +3,12 @@
 #include "infer/point_cloud_filter.h"
 
 #include <catch2/catch.hpp>
+
 #include <filesystem>
 
 #include "core/error.h"
 #include "data/labeled_cloud_io.h"
+#include "evaluation/compare_methods.h"
 #include "fixtures.h"
 #include "ground_truth/sample_mesh.h"
 #include "io/point_cloud_io.h"
@@ -90,6 +92,22 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
   write_point_cloud(dir.file("out.ply"), out);
   const PointCloud back = read_point_cloud(dir.file("out.ply"));
   CHECK(back.points == cloud);
+  // The same models in the side-by-side comparison: dfnf scored in both protocols.
+  {
+    const auto entries = read_manifest(manifest);
+    const ResultScorer scorer(find_manifest_entry(entries, "dragknob", 0.01, manifest), dir.file("ds"),
+                              std::filesystem::path(test::real_mesh_path("dragknob")).parent_path().string(), 1);
+    ComparisonParams compare;
+    compare.normal_methods = {"pca"};
+    compare.filter_methods = {};
+    compare.oracle = false;
+    compare.inference = params;
+    const CloudComparison c = compare_methods(scorer, noisy, &models, compare);
+    REQUIRE(c.find("dfnf", "normals"));
+    REQUIRE(c.find("dfnf", "filter"));
+    CHECK(c.find("dfnf", "normals")->report.has_labels);
+    CHECK(c.find("dfnf", "filter")->iterations.size() == 2);
+  }
   // Normals only: one pass, positions untouched.
   Points still = noisy;
   params.move_points = false;

@@ -1,0 +1,115 @@
+// dfnf-render: pictures of point clouds, one panel per input, side by side, from one fixed
+// camera (libdfnf/render).
+//
+//   dfnf-render --input noisy.ply --title "noisy input" --input out.ply --title dfnf -o panels.png
+//               [--color shade|features|error] [--dataset DIR --mesh NAME --level 0.01] [--max-error 30]
+//
+// shade: grey, lit by each cloud's normals (PCA normals, k = 20, when a cloud has none);
+// features: the same, with the `label` = 1 points (dfnf's feature points) in red;
+// error: the angle between each point's normal and its surface-GT normal (the dataset's clean
+// samples), as a heat map with a colour bar.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+
+#include "baselines/normal_baselines.h"
+#include "core/error.h"
+#include "data/dataset_config.h"
+#include "io/point_cloud_io.h"
+#include "metrics/evaluate_result.h"
+#include "metrics/normal_error.h"
+#include "render/color_map.h"
+#include "render/point_renderer.h"
+
+namespace {
+
+std::vector<dfnf::Rgb> colors_for(const dfnf::PointCloud& cloud, const std::string& mode, const dfnf::ResultScorer* scorer,
+                                  double max_error_deg, std::string& caption_suffix) {
+  std::vector<dfnf::Rgb> colors(cloud.size(), dfnf::Rgb{205, 205, 205});
+  if (mode == "features") {
+    const dfnf::ScalarField* label = cloud.find_scalar("label");
+    size_t count = 0;
+    if (label)
+      for (size_t i = 0; i < cloud.size(); ++i)
+        if (label->values[i] > 0.5f) {
+          colors[i] = {220, 40, 40};
+          ++count;
+        }
+    caption_suffix = label ? fmt::format(" ({:.0f} % red)", 100.0 * count / cloud.size()) : "";
+  } else if (mode == "error") {
+    if (!scorer) throw dfnf::Error("--color error needs --dataset, --mesh and --level for the ground truth");
+    if (!cloud.has_normals()) throw dfnf::Error("--color error needs normals in every input");
+    const std::vector<double> angles = dfnf::normal_angles(cloud.normals, scorer->surface_normals(cloud.points));
+    for (size_t i = 0; i < cloud.size(); ++i) colors[i] = dfnf::heat_color(angles[i] * 180 / M_PI / max_error_deg);
+    caption_suffix = fmt::format(" (RMS {:.1f} deg)", dfnf::summarize_normal_error(angles).rms_angle_deg);
+  } else if (mode != "shade") {
+    throw dfnf::Error("--color must be shade, features or error, not '" + mode + "'");
+  }
+  return colors;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"dfnf-render: point clouds as shaded splats, side by side, as PNG"};
+  std::vector<std::string> inputs, titles;
+  std::string output, mode = "shade", dataset, mesh, meshes_dir;
+  double level = 0.01, max_error = 30;
+  int size = 420;
+  std::vector<double> from{1.0, 0.8, 1.4};
+  app.add_option("-i,--input", inputs, "clouds (.ply, .xyz, ...), one panel each")->required();
+  app.add_option("-t,--title", titles, "a caption per input (default: the file name)");
+  app.add_option("-o,--output", output, "PNG to write")->required();
+  app.add_option("--color", mode, "shade, features or error")->capture_default_str();
+  app.add_option("--dataset", dataset, "dataset folder, for --color error");
+  app.add_option("--mesh", mesh, "mesh name in the dataset");
+  app.add_option("--level", level, "noise level in the dataset")->capture_default_str();
+  app.add_option("--meshes", meshes_dir, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
+  app.add_option("--max-error", max_error, "degrees at the top of the colour bar")->capture_default_str();
+  app.add_option("--size", size, "pixels per panel side")->capture_default_str();
+  app.add_option("--from", from, "view direction x,y,z (toward the viewer)")->expected(3)->delimiter(',');
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (!titles.empty() && titles.size() != inputs.size())
+      throw dfnf::Error(fmt::format("{} titles for {} inputs: give one --title per --input", titles.size(), inputs.size()));
+    std::unique_ptr<dfnf::ResultScorer> scorer;
+    if (!dataset.empty()) {
+      const std::string manifest = (std::filesystem::path(dataset) / "manifest.tsv").string();
+      const auto entries = dfnf::read_manifest(manifest);
+      scorer = std::make_unique<dfnf::ResultScorer>(dfnf::find_manifest_entry(entries, mesh, level, manifest), dataset,
+                                                    meshes_dir.empty() ? dfnf::default_meshes_dir() : meshes_dir);
+    }
+    std::vector<dfnf::PointCloud> clouds;
+    for (const std::string& path : inputs) clouds.push_back(dfnf::read_point_cloud(path));
+    const dfnf::View view = dfnf::frame_points(clouds.front().points, dfnf::Vec3(from[0], from[1], from[2]));
+    dfnf::RenderParams params;
+    params.width = params.height = size;
+    std::vector<dfnf::Canvas> panels;
+    std::vector<std::string> captions;
+    for (size_t k = 0; k < clouds.size(); ++k) {
+      dfnf::PointCloud& cloud = clouds[k];
+      if (!cloud.has_normals()) cloud.normals = dfnf::pca_normals(cloud.points, {20});
+      std::string suffix;
+      const auto colors = colors_for(cloud, mode, scorer.get(), max_error, suffix);
+      panels.push_back(dfnf::render_points(cloud.points, cloud.normals, colors, view, params));
+      captions.push_back((titles.empty() ? std::filesystem::path(inputs[k]).stem().string() : titles[k]) + suffix);
+    }
+    dfnf::Canvas figure = dfnf::side_by_side(panels, captions);
+    if (mode == "error") {  // room for the colour bar on the right
+      dfnf::Canvas framed(figure.width() + 150, figure.height());
+      for (int y = 0; y < figure.height(); ++y)
+        for (int x = 0; x < figure.width(); ++x) framed.set(x, y, figure.get(x, y));
+      dfnf::draw_color_bar(framed, figure.width() + 20, 70, 24, figure.height() - 120, "0", fmt::format("{:g}", max_error),
+                           "deg");
+      figure = std::move(framed);
+    }
+    figure.save_png(output);
+    std::printf("wrote %s (%d x %d)\n", output.c_str(), figure.width(), figure.height());
+    return 0;
+  } catch (const dfnf::Error& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+}
