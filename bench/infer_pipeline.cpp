@@ -3,7 +3,7 @@
 // Targets (issue 4): 20,000 points with κ = 6 in ≤ 60 s on 2 cores; 1,000,000 points with peak
 // RSS ≤ 4 GiB.
 //
-//   build/bench/infer_pipeline [--points 20000] [--iterations 6] [--model models/cpu] [--mesh PATH]
+//   build/bench/infer_pipeline [--points 20000] [--iterations 6] [--model models/default] [--mesh PATH]
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -22,7 +22,7 @@ using namespace dfnf;
 int main(int argc, char** argv) {
   tune_allocator();
   CLI::App app{"dfnf inference: wall time and peak RSS"};
-  std::string mesh_path = default_meshes_dir() + "/fandisk.off", model_dir = "models/cpu";
+  std::string mesh_path = default_meshes_dir() + "/fandisk.off", model_dir = "models/default";
   size_t points = 20000;
   InferenceParams params;
   app.add_option("--mesh", mesh_path)->capture_default_str();

@@ -1,7 +1,7 @@
 // dfnf-compare: dfnf and the classical baselines on the clouds of a dataset, side by side in
 // one process, written as Markdown tables and JSON Lines (libdfnf/evaluation).
 //
-//   dfnf-compare --dataset build/datasets/test --model models/cpu --levels 0.01,0.015
+//   dfnf-compare --dataset build/datasets/test --model models/default --levels 0.01,0.015
 //                --output results/table1.md [--mesh fandisk,joint] [--outliers 0.03,0.06]
 //                [--tables normals,filtered-normals,rmse,chamfer,classification,iterations,timing]
 #include <CLI/CLI.hpp>
@@ -54,6 +54,8 @@ std::string tables_markdown(const std::vector<dfnf::CloudComparison>& rows, cons
     else if (table == "iterations")
       md += "#### Per iteration, mean over these clouds: MSAE of the normals each round used, RMSE after the round\n\n" +
             dfnf::iteration_table(rows);
+    else if (table == "summary")
+      for (const auto& c : rows) md += dfnf::summary_table(c);
     else if (table == "timing")
       md += "#### Seconds per cloud (this machine)\n\n" + dfnf::timing_table(rows);
     else
@@ -69,7 +71,7 @@ int main(int argc, char** argv) {
   dfnf::tune_allocator();
   CLI::App app{"dfnf-compare: dfnf against classical normal estimators and filters, as Markdown tables"};
   std::vector<std::string> datasets;
-  std::string model_dir = "models/cpu", output, jsonl, meshes_dir, title = "dfnf against classical baselines",
+  std::string model_dir = "models/default", output, jsonl, meshes_dir, title = "dfnf against classical baselines",
                        label_kind = "mesh", note;
   std::vector<std::string> mesh_names, tables{"normals", "filtered-normals", "rmse", "chamfer", "classification",
                                               "iterations", "timing"};

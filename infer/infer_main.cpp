@@ -1,6 +1,6 @@
 // dfnf-infer: feature-preserving normals and filtering of a point cloud with trained models.
 //
-//   dfnf-infer --model models/cpu --input noisy.xyz --output filtered.ply
+//   dfnf-infer --model models/default --input noisy.xyz --output filtered.ply
 //              [--normals-only] [--iterations 6] [--save-iterations] [--threads N]
 //
 // The output PLY holds, per input point and in input order: position, normal, `score` (ϖ)
@@ -37,7 +37,7 @@ dfnf::PointCloud to_output(const dfnf::Points& points, const dfnf::PassResult& p
 int main(int argc, char** argv) {
   dfnf::tune_allocator();
   CLI::App app{"dfnf-infer: feature-preserving normal estimation and point cloud filtering"};
-  std::string model_dir = "models/cpu", input, output;
+  std::string model_dir = "models/default", input, output;
   dfnf::InferenceParams params;
   bool normals_only = false, save_iterations = false;
   app.add_option("-m,--model", model_dir, "folder with classifier/, feature/, nonfeature/ best.pt")->capture_default_str();

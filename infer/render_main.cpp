@@ -27,7 +27,7 @@ namespace {
 
 std::vector<dfnf::Rgb> colors_for(const dfnf::PointCloud& cloud, const std::string& mode, const dfnf::ResultScorer* scorer,
                                   double max_error_deg, std::string& caption_suffix) {
-  std::vector<dfnf::Rgb> colors(cloud.size(), dfnf::Rgb{205, 205, 205});
+  std::vector<dfnf::Rgb> colors(cloud.size(), dfnf::Rgb{176, 190, 212});
   if (mode == "features") {
     const dfnf::ScalarField* label = cloud.find_scalar("label");
     size_t count = 0;
@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
   double level = 0.01, max_error = 30;
   int size = 420;
   std::vector<double> from{1.0, 0.8, 1.4};
+  bool pca_shading = false;
+  app.add_flag("--pca-shading", pca_shading, "shade every cloud by its PCA normals (k = 20), ignoring stored normals");
   app.add_option("-i,--input", inputs, "clouds (.ply, .xyz, ...), one panel each")->required();
   app.add_option("-t,--title", titles, "a caption per input (default: the file name)");
   app.add_option("-o,--output", output, "PNG to write")->required();
@@ -90,10 +92,11 @@ int main(int argc, char** argv) {
     std::vector<std::string> captions;
     for (size_t k = 0; k < clouds.size(); ++k) {
       dfnf::PointCloud& cloud = clouds[k];
-      if (!cloud.has_normals()) cloud.normals = dfnf::pca_normals(cloud.points, {20});
       std::string suffix;
       const auto colors = colors_for(cloud, mode, scorer.get(), max_error, suffix);
-      panels.push_back(dfnf::render_points(cloud.points, cloud.normals, colors, view, params));
+      const dfnf::Normals shading =
+          cloud.has_normals() && !pca_shading ? cloud.normals : dfnf::pca_normals(cloud.points, {20});
+      panels.push_back(dfnf::render_points(cloud.points, shading, colors, view, params));
       captions.push_back((titles.empty() ? std::filesystem::path(inputs[k]).stem().string() : titles[k]) + suffix);
     }
     dfnf::Canvas figure = dfnf::side_by_side(panels, captions);

@@ -9,10 +9,10 @@
 #   results/density.md   fandisk at 10K, 50K and 100K points (1 % noise);
 #   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers.
 # About 45 minutes on 2 cores.
-#   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/cpu)
+#   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-model=${1:-models/cpu}
+model=${1:-models/default}
 bash scripts/setup.sh
 bash datasets/get_meshes.sh >/dev/null
 bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=OFF

@@ -6,11 +6,15 @@ add_executable(dfnf_geometry_tests
   test_main.cpp
   fixtures.cpp
   core/config_node_test.cpp
+  core/atomic_file_test.cpp
+  core/sha256_test.cpp
   io/point_cloud_io_test.cpp
   io/read_mesh_test.cpp
   geometry/average_spacing_test.cpp
   geometry/pca_frame_test.cpp
   geometry/two_plane_fit_test.cpp
+  geometry/orient_normals_test.cpp
+  render/point_renderer_test.cpp
   baselines/baselines_test.cpp
   ground_truth/sample_mesh_test.cpp
   ground_truth/sharp_set_test.cpp
@@ -25,6 +29,7 @@ add_executable(dfnf_geometry_tests
   data/patch_dataset_test.cpp
   filter/position_update_test.cpp
   metrics/metrics_test.cpp
+  infer/model_manifest_test.cpp
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)

@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   app.add_option("-n,--num-points", num_points, "samples per mesh (overrides sampling.num_points)");
   app.add_option("--levels", levels, "noise levels as fractions of the diagonal")->delimiter(',');
   app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)");
+  bool no_rotate = false;
+  app.add_flag("--no-rotate", no_rotate, "keep each mesh's own orientation (overrides dataset.rotate)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     if (num_points > 0) config.ground_truth.sampling.num_points = static_cast<size_t>(num_points);
     if (!levels.empty()) config.noise_levels = levels;
     if (threads >= 0) config.ground_truth.threads = threads;
+    if (no_rotate) config.ground_truth.rotate = false;
     spdlog::info("dfnf-dataset: split {} -> {}", config.split, config.output);
 
     const auto start = std::chrono::steady_clock::now();

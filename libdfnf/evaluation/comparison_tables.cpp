@@ -182,6 +182,32 @@ std::string iteration_table(const std::vector<CloudComparison>& rows) {
   return out;
 }
 
+std::string summary_table(const CloudComparison& c) {
+  struct Family {
+    const char *title, *normals, *filter;
+  };
+  const Family families[] = {{"PCA (+ update)", "pca", "pca+update"}, {"jet (+ jet smoothing)", "jet", "jet-smooth"},
+                             {"bilateral (BF + CGAL bilateral)", "bf", "bilateral"}, {"**dfnf**", "dfnf", "dfnf"},
+                             {"oracle update (GT normals)", "", "oracle"}};
+  std::string out = fmt::format("{} at {:g} % noise, {} points; MSAE in rad² against the surface GT.\n\n", c.mesh, 100 * c.level,
+                                c.points);
+  out += "| method | MSAE, normals only | MSAE after filtering | RMSE ×1e-3 | Chamfer ×1e-5 | seconds |\n|---|---|---|---|---|---|\n";
+  out += fmt::format("| noisy input | – | – | {:.3f} | {:.3f} | – |\n", c.input.rmse_e3, c.input.chamfer_e5);
+  for (const Family& f : families) {
+    const MethodScore* single = *f.normals ? c.find(f.normals, "normals") : nullptr;
+    const MethodScore* filtered = c.find(f.filter, "filter");
+    if (!single && !filtered) continue;
+    auto normals = [](const MethodScore* m) {
+      return m && m->report.has_normals ? fmt::format("{:.4f}", m->report.surface.msae) : kNone;
+    };
+    const double seconds = (single ? single->seconds : 0) + (filtered ? filtered->seconds : 0);
+    out += fmt::format("| {} | {} | {} | {} | {} | {:.1f} |\n", f.title, normals(single), normals(filtered),
+                       filtered ? fmt::format("{:.3f}", filtered->report.rmse_e3) : kNone,
+                       filtered ? fmt::format("{:.3f}", filtered->report.chamfer_e5) : kNone, seconds);
+  }
+  return out;
+}
+
 std::string timing_table(const std::vector<CloudComparison>& rows) {
   std::vector<std::pair<std::string, std::string>> keys;
   for (const CloudComparison& r : rows)

@@ -29,6 +29,11 @@ std::string classification_table(const std::vector<CloudComparison>& rows, const
 /// Per iteration 1..κ, the mean over `rows` of MSAE and RMSE for each update-driven method.
 std::string iteration_table(const std::vector<CloudComparison>& rows);
 
+/// One cloud, one row per method family: single-shot MSAE, MSAE after filtering, RMSE,
+/// Chamfer and seconds (PCA with PCA+update, jet with jet smoothing, BF with CGAL's bilateral
+/// filter, dfnf, and the oracle when present).
+std::string summary_table(const CloudComparison& comparison);
+
 /// Mean seconds per method and protocol.
 std::string timing_table(const std::vector<CloudComparison>& rows);
 

@@ -11,7 +11,7 @@
 /// intersection line: the face whose clean samples are nearest, the surface-GT rule that the
 /// labels and the position update use.
 ///
-/// Measured with `dfnf-compare` (models/cpu, 20K points, 1 % noise, normals only, surface-GT
+/// Measured with `dfnf-compare` (models/default, 20K points, 1 % noise, normals only, surface-GT
 /// MSAE; with → without): fandisk 0.185 → 0.190, cube-meshed 0.072 → 0.070; after κ = 6
 /// filtering RMSE ×1e-3 fandisk 3.30 → 3.42. Splitting first by residuals from two planes
 /// through p picks the face at chance level (the planes stay anchored at p), and plain plane

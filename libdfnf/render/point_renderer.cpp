@@ -52,7 +52,7 @@ Canvas render_points(const Points& points, const Normals& normals, const std::ve
       const KdTree tree(points);
       spacing = compute_average_spacing(points, tree);
     }
-    radius = std::clamp(0.75 * spacing * scale, 1.0, 6.0);
+    radius = std::clamp(0.6 * spacing * scale, 1.0, 5.0);
   }
   const Vec3 light = params.light.normalized();
   const Vec3 half_vector = (light + Vec3::UnitZ()).normalized();
@@ -61,11 +61,11 @@ Canvas render_points(const Points& points, const Normals& normals, const std::ve
   for (size_t i = 0; i < points.size(); ++i) {
     const Vec3 s = view.axes * (points[i] - view.center);
     const double cx = params.width / 2.0 + s.x() * scale, cy = params.height / 2.0 - s.y() * scale;
-    Rgb base = colors.empty() ? Rgb{200, 200, 200} : colors[i];
+    Rgb base = colors.empty() ? Rgb{176, 190, 212} : colors[i];
     double shade = 1.0, specular = 0.0;
     if (!normals.empty()) {
       const Vec3 n = view.axes * normals[i];
-      shade = 0.35 + 0.65 * std::abs(n.dot(light));
+      shade = 0.25 + 0.75 * std::abs(n.dot(light));
       specular = 0.25 * std::pow(std::abs(n.dot(half_vector)), 24);
     }
     const auto lit = [&](uint8_t c) {

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Reproduces models/default from scratch: the classifier, the feature net and the non-feature
+# net of configs/cpu.yaml, trained on the train split only (datasets/splits/train.txt, at the
+# noise levels of configs/dataset.yaml), then writes models/default/manifest.json.
+# About 2.5 hours on 2 cores. Checkpoints go to build/runs/cpu every epoch; run the script
+# again after an interruption and it resumes where it stopped.
+#   scripts/train_default.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash datasets/get_meshes.sh >/dev/null
+bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=OFF
+levels=0.005,0.01,0.015,0.02
+[ -f build/datasets/train/manifest.tsv ] ||
+  ./build/train/dfnf-dataset --config configs/dataset.yaml --split datasets/splits/train.txt \
+    --output build/datasets/train --levels "$levels"
+resume=()
+[ -d build/runs/cpu ] && resume=(--resume)
+./build/train/dfnf-train --config configs/cpu.yaml "${resume[@]}"
+out=models/default
+for kind in classifier feature nonfeature; do
+  mkdir -p "$out/$kind"
+  cp "build/runs/cpu/$kind/best.pt" "build/runs/cpu/$kind/config.yaml" "build/runs/cpu/$kind/metrics.csv" \
+    "build/runs/cpu/$kind/loss.png" "$out/$kind/"
+  rm -f "$out/$kind/checkpoint.pt"
+done
+./build/infer/dfnf-info --write-manifest "$out" --config configs/cpu.yaml --split datasets/splits/train.txt \
+  --levels "$levels" --commit "$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+./build/infer/dfnf-info --check "$out"

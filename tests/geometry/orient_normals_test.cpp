@@ -1,0 +1,54 @@
+#include "geometry/orient_normals.h"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "core/error.h"
+#include "fixtures.h"
+#include "ground_truth/sample_mesh.h"
+
+using namespace dfnf;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// A sphere's samples with randomly flipped (unoriented) normals.
+SurfaceSamples scrambled_sphere(Normals& scrambled) {
+  SurfaceSamples s = sample_mesh_by_area(test::make_icosphere(3), {3000, 2});
+  std::mt19937_64 rng(3);
+  scrambled = s.normals;
+  for (Vec3& n : scrambled)
+    if (rng() & 1) n = -n;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("MST orientation makes a sphere's normals consistent, keeping the order", "[geometry]") {
+  Normals normals;
+  const SurfaceSamples s = scrambled_sphere(normals);
+  const size_t left = orient_normals(s.points, normals, {"mst", 18});
+  CHECK(left == 0);
+  size_t outward = 0;
+  for (size_t i = 0; i < normals.size(); ++i) {
+    REQUIRE(std::abs(std::abs(normals[i].dot(s.normals[i])) - 1.0) < 1e-9);  // same line, same point
+    outward += normals[i].dot(s.points[i]) > 0;
+  }
+  CHECK(outward == normals.size());  // seeded at the top, turned to +z: outward everywhere
+}
+
+TEST_CASE("viewpoint orientation turns every normal toward the viewpoint", "[geometry]") {
+  Normals normals;
+  const SurfaceSamples s = scrambled_sphere(normals);
+  orient_normals(s.points, normals, {"viewpoint:0,0,0"});
+  for (size_t i = 0; i < normals.size(); ++i) CHECK(normals[i].dot(-s.points[i]) >= 0);
+}
+
+TEST_CASE("a malformed orientation is a clear error before any work", "[geometry][errors]") {
+  REQUIRE_THROWS_WITH(check_orient_method("viewpoint:1,2"), Contains("viewpoint:x,y,z"));
+  REQUIRE_THROWS_WITH(check_orient_method("poisson"), Contains("unknown method 'poisson'"));
+  CHECK_NOTHROW(check_orient_method("mst"));
+  CHECK_NOTHROW(check_orient_method("none"));
+  CHECK_NOTHROW(check_orient_method("viewpoint:0,0,10"));
+}
