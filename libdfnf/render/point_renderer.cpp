@@ -52,7 +52,7 @@ Canvas render_points(const Points& points, const Normals& normals, const std::ve
       const KdTree tree(points);
       spacing = compute_average_spacing(points, tree);
     }
-    radius = std::clamp(0.6 * spacing * scale, 1.0, 5.0);
+    radius = std::clamp(0.9 * spacing * scale, 1.5, 6.0);
   }
   const Vec3 light = params.light.normalized();
   const Vec3 half_vector = (light + Vec3::UnitZ()).normalized();
