@@ -96,6 +96,7 @@ int main(int argc, char** argv) {
   app.add_option("--threshold", params.inference.feature_threshold, "dfnf feature score threshold")->capture_default_str();
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
+  app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "dfnf without the two-plane refinement of feature normals");
   app.add_option("--tables", tables, "tables to write")->delimiter(',')->capture_default_str();

@@ -9,12 +9,14 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/runtime.h"
+#include "filter/statistical_outliers.h"
 #include "geometry/orient_normals.h"
 #include "infer/point_cloud_filter.h"
 #include "io/point_cloud_io.h"
@@ -23,12 +25,13 @@
 
 namespace {
 
-dfnf::PointCloud to_output(const dfnf::Points& points, const dfnf::PassResult& pass) {
+dfnf::PointCloud to_output(const dfnf::Points& points, const dfnf::PassResult& pass, const std::vector<uint8_t>* outlier) {
   dfnf::PointCloud cloud;
   cloud.points = points;
   cloud.normals = pass.normals;
   cloud.set_scalar("score", pass.scores);
   cloud.set_scalar("label", std::vector<float>(pass.feature.begin(), pass.feature.end()));
+  if (outlier) cloud.set_scalar("outlier", std::vector<float>(outlier->begin(), outlier->end()));
   return cloud;
 }
 
@@ -48,6 +51,10 @@ int main(int argc, char** argv) {
   app.add_flag("--save-iterations", save_iterations, "also write OUTPUT_iterK.ply after each pass");
   dfnf::OrientParams orient;
   app.add_option("--orient", orient.method, "orient the output normals: none, mst or viewpoint:x,y,z")->capture_default_str();
+  bool flag_outliers = false;
+  app.add_flag("--outliers", flag_outliers,
+               "flag statistical outliers first (property 'outlier'); they stay in the output, unmoved, "
+               "and out of every neighbourhood");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
   app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
@@ -65,12 +72,21 @@ int main(int argc, char** argv) {
     dfnf::PointCloud input_cloud = dfnf::read_point_cloud(input);
     dfnf::Points cloud = std::move(input_cloud.points);
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
+    std::vector<uint8_t> outlier(cloud.size(), 0);
+    if (flag_outliers) {
+      dfnf::OutlierParams op;
+      op.threads = params.threads;
+      outlier = dfnf::flag_statistical_outliers(cloud, op);
+      spdlog::info("--outliers: {} points flagged; they stay, unmoved, out of every neighbourhood",
+                   std::count(outlier.begin(), outlier.end(), 1));
+    }
+    const std::vector<uint8_t>* flags = flag_outliers ? &outlier : nullptr;
     const int passes = params.move_points ? params.iterations : 1;
     dfnf::ProgressBar bar("dfnf-infer", passes);
     dfnf::StageTimes times;
     const std::filesystem::path out_path(output);
-    const dfnf::PassResult last = dfnf::filter_point_cloud(
-        cloud, models, params,
+    const dfnf::PassResult last = dfnf::filter_point_cloud_excluding(
+        cloud, outlier, models, params,
         [&](int iteration, const dfnf::Points& points, const dfnf::PassResult& pass) {
           size_t features = 0;
           for (uint8_t f : pass.feature) features += f;
@@ -81,21 +97,21 @@ int main(int argc, char** argv) {
           if (save_iterations) {
             const std::string path = (out_path.parent_path() / (out_path.stem().string() + "_iter" + std::to_string(iteration) +
                                                                   out_path.extension().string())).string();
-            dfnf::write_point_cloud(path, to_output(points, pass));
+            dfnf::write_point_cloud(path, to_output(points, pass, flags));
           }
         },
         &times);
     bar.finish("done");
-    dfnf::PassResult final_pass = last;
-    if (const size_t left = dfnf::orient_normals(cloud, final_pass.normals, orient))
+    dfnf::PointCloud result = to_output(cloud, last, flags);
+    if (const size_t left = dfnf::orient_normals(result.points, result.normals, orient))
       spdlog::warn("--orient {}: {} points were not reached and keep their sign", orient.method, left);
-    dfnf::write_point_cloud(output, to_output(cloud, final_pass));
+    dfnf::write_point_cloud(output, result);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("\nstage            seconds\n");
     std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"
                 "position update  %7.2f\ntotal            %7.2f\n",
                 times.spacing, times.classify, times.perturb, times.normals, times.update, total);
-    std::printf("wrote %s (%zu points)\n", output.c_str(), cloud.size());
+    std::printf("wrote %s (%zu points)\n", output.c_str(), result.size());
     return 0;
   } catch (const dfnf::Error& e) {
     spdlog::error("{}", e.what());

@@ -10,6 +10,8 @@ add_executable(dfnf_geometry_tests
   core/sha256_test.cpp
   io/point_cloud_io_test.cpp
   io/read_mesh_test.cpp
+  io/fuzz_regressions_test.cpp
+  io/bad_input_matrix_test.cpp
   geometry/average_spacing_test.cpp
   geometry/pca_frame_test.cpp
   geometry/two_plane_fit_test.cpp
@@ -28,6 +30,7 @@ add_executable(dfnf_geometry_tests
   data/patch_augment_test.cpp
   data/patch_dataset_test.cpp
   filter/position_update_test.cpp
+  filter/statistical_outliers_test.cpp
   metrics/metrics_test.cpp
   infer/model_manifest_test.cpp
 )

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "core/error.h"
+#include "filter/statistical_outliers.h"
 
 namespace dfnf {
 
@@ -72,13 +73,19 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     const double seconds = since(start);
     add(method, "normals", scorer.score(input, &normals), seconds, {}, input, &normals);
   }
+  std::vector<uint8_t> excluded(input.size(), 0);
+  if (params.dfnf && params.outlier_step) {
+    OutlierParams op;
+    op.threads = params.threads;
+    excluded = flag_statistical_outliers(input, op);
+  }
   if (params.dfnf) {
     announce("dfnf");
     InferenceParams single = inference;
     single.move_points = false;
     const auto start = Clock::now();
     Points cloud = input;
-    const PassResult pass = filter_point_cloud(cloud, *models, single);
+    const PassResult pass = filter_point_cloud_excluding(cloud, excluded, *models, single);
     const double seconds = since(start);
     add("dfnf", "normals", scorer.score(input, &pass.normals, &pass.feature), seconds, {}, input, &pass.normals, &pass.feature);
   }
@@ -119,7 +126,7 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     Points cloud = input, before = input;
     double scoring = 0;
     std::vector<IterationScore> iterations;
-    filter_point_cloud(cloud, *models, inference, [&](int iteration, const Points& updated, const PassResult& pass) {
+    filter_point_cloud_excluding(cloud, excluded, *models, inference, [&](int iteration, const Points& updated, const PassResult& pass) {
       const auto t = Clock::now();
       iterations.push_back(score_iteration(scorer, iteration, before, &pass.normals, updated));
       before = updated;
@@ -128,7 +135,7 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     InferenceParams final_normals = inference;
     final_normals.move_points = false;
     Points final_cloud = cloud;
-    const PassResult last = filter_point_cloud(final_cloud, *models, final_normals);
+    const PassResult last = filter_point_cloud_excluding(final_cloud, excluded, *models, final_normals);
     const double seconds = since(start) - scoring;
     add("dfnf", "filter", scorer.score(cloud, &last.normals), seconds, std::move(iterations), cloud, &last.normals, &last.feature);
   }

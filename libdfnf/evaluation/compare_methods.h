@@ -27,6 +27,7 @@ struct ComparisonParams {
   std::vector<std::string> filter_methods{"jet-smooth", "bilateral", "wlop", "pca+update", "bf+update"};
   bool dfnf = true;    ///< needs models
   bool oracle = true;  ///< also runs "floor"
+  bool outlier_step = false;  ///< dfnf flags statistical outliers first (dfnf-infer --outliers)
   InferenceParams inference;  ///< its `update` and `iterations` drive every update-driven filter
   PositionBaselineParams baselines;
   int threads = 0;

@@ -157,4 +157,47 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
   return pass;
 }
 
+PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t>& exclude, ModelSet& models,
+                                        const InferenceParams& params, const PassCallback& on_pass, StageTimes* times) {
+  if (exclude.size() != cloud.size()) throw Error("inference: one exclusion flag per point is needed");
+  std::vector<size_t> rows;
+  Points kept;
+  for (size_t i = 0; i < cloud.size(); ++i)
+    if (!exclude[i]) {
+      rows.push_back(i);
+      kept.push_back(cloud[i]);
+    }
+  if (rows.size() == cloud.size()) return filter_point_cloud(cloud, models, params, on_pass, times);
+  const Points original = cloud;
+  auto scatter = [&](const Points& filtered, const PassResult& part) {
+    PassResult full;
+    full.r_avg = part.r_avg;
+    full.normals.assign(cloud.size(), Vec3::UnitZ());
+    full.secondary.assign(cloud.size(), Vec3::Zero());
+    full.scores.assign(cloud.size(), 0.0f);
+    full.feature.assign(cloud.size(), 0);
+    full.centers = original;
+    for (size_t k = 0; k < rows.size(); ++k) {
+      cloud[rows[k]] = filtered[k];
+      full.normals[rows[k]] = part.normals[k];
+      full.secondary[rows[k]] = part.secondary[k];
+      full.scores[rows[k]] = part.scores[k];
+      full.feature[rows[k]] = part.feature[k];
+      full.centers[rows[k]] = part.centers[k];
+    }
+    const KdTree tree(filtered);
+    for (size_t i = 0; i < cloud.size(); ++i)
+      if (exclude[i]) full.normals[i] = part.normals[tree.nearest(original[i])];
+    return full;
+  };
+  const PassResult last = filter_point_cloud(kept, models, params,
+                                             [&](int iteration, const Points& filtered, const PassResult& part) {
+                                               if (!on_pass) return;
+                                               const PassResult full = scatter(filtered, part);
+                                               on_pass(iteration, cloud, full);
+                                             },
+                                             times);
+  return scatter(kept, last);
+}
+
 }  // namespace dfnf

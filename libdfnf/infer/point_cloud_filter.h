@@ -64,4 +64,12 @@ using PassCallback = std::function<void(int iteration, const Points& cloud, cons
 PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params = {},
                               const PassCallback& on_pass = {}, StageTimes* times = nullptr);
 
+/// filter_point_cloud on the points whose `exclude` flag is 0 (statistical outliers, say), which
+/// alone make up every neighbourhood. Excluded points keep their positions and take the
+/// normal of the nearest filtered point, score 0 and feature 0. `cloud`, the callback's cloud
+/// and the result are full size, in input order.
+PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t>& exclude, ModelSet& models,
+                                        const InferenceParams& params = {}, const PassCallback& on_pass = {},
+                                        StageTimes* times = nullptr);
+
 }  // namespace dfnf

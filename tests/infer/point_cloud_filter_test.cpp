@@ -108,6 +108,56 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     CHECK(c.find("dfnf", "normals")->report.has_labels);
     CHECK(c.find("dfnf", "filter")->iterations.size() == 2);
   }
+  // Excluded points (outliers) stay in place and in order; the rest is filtered without them.
+  {
+    Points partly = noisy;
+    std::vector<uint8_t> exclude(noisy.size(), 0);
+    for (size_t i = 0; i < exclude.size(); i += 50) exclude[i] = 1;
+    const PassResult pass = filter_point_cloud_excluding(partly, exclude, models, params);
+    REQUIRE(partly.size() == noisy.size());
+    REQUIRE(pass.normals.size() == noisy.size());
+    size_t moved = 0;
+    for (size_t i = 0; i < noisy.size(); ++i) {
+      if (exclude[i]) {
+        CHECK(partly[i] == noisy[i]);
+        CHECK(pass.feature[i] == 0);
+      } else {
+        moved += partly[i] != noisy[i];
+      }
+      CHECK(pass.normals[i].norm() == Approx(1.0));
+    }
+    CHECK(moved > noisy.size() / 2);
+  }
+  // The bad-input matrix rows of the pipeline: a clear error or a sensible result, never a crash.
+  {
+    InferenceParams quick = params;
+    quick.iterations = 1;
+    for (size_t count : {1, 2, 5, 10}) {
+      INFO(count << " points");
+      Points few(noisy.begin(), noisy.begin() + count);
+      REQUIRE_THROWS_WITH(filter_point_cloud(few, models, quick), Contains("points"));
+    }
+    Points same(500, Vec3(1, 2, 3));
+    REQUIRE_THROWS_WITH(filter_point_cloud(same, models, quick), Contains("coincide"));
+    Points line;
+    for (int k = 0; k < 500; ++k) line.emplace_back(0.01 * k, 0.02 * k, -0.005 * k);
+    try {  // a degenerate patch: either a clear error or unit normals for every point
+      const PassResult pass = filter_point_cloud(line, models, quick);
+      for (const Vec3& n : pass.normals) CHECK(n.norm() == Approx(1.0));
+    } catch (const Error& e) {
+      CHECK_THAT(e.what(), Contains("collinear") || Contains("degenerate") || Contains("points"));
+    }
+    // Georeferenced: an offset of 1e6 changes nothing that matters.
+    Points here = noisy, there = noisy;
+    for (Vec3& p : there) p += Vec3(1e6, -2e6, 5e5);
+    InferenceParams normals_only = params;
+    normals_only.move_points = false;
+    const PassResult a = filter_point_cloud(here, models, normals_only);
+    const PassResult b = filter_point_cloud(there, models, normals_only);
+    size_t same_normal = 0;
+    for (size_t i = 0; i < a.normals.size(); ++i) same_normal += std::abs(a.normals[i].dot(b.normals[i])) > std::cos(0.01);
+    CHECK(same_normal > 0.99 * a.normals.size());
+  }
   // Normals only: one pass, positions untouched.
   Points still = noisy;
   params.move_points = false;

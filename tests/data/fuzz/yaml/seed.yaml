@@ -1,0 +1,22 @@
+# dfnf-dataset: clean samples, noisy clouds and per-point labels from meshes.
+# Every key mirrors a field of dfnf::DatasetConfig (libdfnf/data/dataset_config.h); a missing
+# key keeps that default, an unknown key is an error. Relative paths are from the working
+# directory (run from the repository root).
+dataset:
+  meshes_dir: ""            # "" = $DFNF_CACHE/data/meshes (datasets/get_meshes.sh), default ~/.cache/dfnf
+  split: datasets/splits/train.txt
+  output: build/datasets/train
+  noise_levels: [0.005, 0.01, 0.015, 0.02]   # Gaussian sigma as a fraction of the bbox diagonal
+  seed: 1
+  rotate: true              # a random rotation per mesh (training augmentation)
+  ascii: false              # binary little-endian PLY
+  threads: 0                # 0 = all cores
+sampling:
+  num_points: 20000         # area samples per mesh (the paper: 10K-30K)
+ground_truth:
+  sharp_angle_deg: 18       # Thuermer normal vs face normal
+  spacing_k: 6              # r_avg = mean distance to the k nearest neighbours
+  patch_radius: 5.0         # x r_avg, the patch for n1/n2 and the priorities
+  feature_band: 2.0         # r_f, x r_avg
+  sigma_f: 2.0              # x r_avg
+  balance_threshold: 0.06   # |w1-w2|/(w1+w2) below this is a balance point
