@@ -53,8 +53,8 @@ int main(int argc, char** argv) {
   app.add_option("--orient", orient.method, "orient the output normals: none, mst or viewpoint:x,y,z")->capture_default_str();
   bool flag_outliers = false;
   app.add_flag("--outliers", flag_outliers,
-               "flag statistical outliers first (property 'outlier'); they stay in the output, unmoved, "
-               "and out of every neighbourhood");
+               "flag statistical outliers first (property 'outlier'): they stay out of every neighbourhood, "
+               "then move onto the filtered surface; none is dropped");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
   app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
       dfnf::OutlierParams op;
       op.threads = params.threads;
       outlier = dfnf::flag_statistical_outliers(cloud, op);
-      spdlog::info("--outliers: {} points flagged; they stay, unmoved, out of every neighbourhood",
+      spdlog::info("--outliers: {} points flagged; they stay out of every neighbourhood",
                    std::count(outlier.begin(), outlier.end(), 1));
     }
     const std::vector<uint8_t>* flags = flag_outliers ? &outlier : nullptr;

@@ -7,8 +7,9 @@
 #                        classification accuracy, per-iteration MSAE/RMSE, seconds;
 #   results/smooth.md    the smooth test meshes, the same tables without classification;
 #   results/density.md   fandisk at 10K, 50K and 100K points (1 % noise);
-#   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers.
-# About 45 minutes on 2 cores.
+#   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers;
+#   results/outliers_step.md  the same with dfnf's outlier step (dfnf-infer --outliers).
+# About 35 minutes on 2 cores.
 #   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -54,4 +55,9 @@ done
   --tables normals,filtered-normals,rmse,chamfer,classification \
   --title "Outliers: fandisk at 1 % noise, a share of points displaced by up to 5 % of D" \
   --note "$(note "dfnf-compare --outliers 0,0.03,0.06,0.09")" -o results/outliers.md --jsonl results/raw/outliers.jsonl
-echo "wrote results/cad.md results/smooth.md results/density.md results/outliers.md"
+"$bin" -d "$test_set" -m "$model" --mesh fandisk --levels 0.01 --outliers 0,0.03,0.06,0.09 --label outliers \
+  --outlier-step --normals "" --filters "" --no-oracle --tables normals,filtered-normals,rmse,chamfer,classification \
+  --title "Outliers, with dfnf's statistical outlier step (dfnf-infer --outliers)" \
+  --note "$(note "dfnf-compare --outliers 0,0.03,0.06,0.09 --outlier-step")" -o results/outliers_step.md \
+  --jsonl results/raw/outliers_step.jsonl
+echo "wrote results/cad.md results/smooth.md results/density.md results/outliers.md results/outliers_step.md"

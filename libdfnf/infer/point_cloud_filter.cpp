@@ -157,6 +157,35 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
   return pass;
 }
 
+namespace {
+
+// Moves each excluded point by the position update with its k nearest filtered points as its
+// only neighbours (their normals): outliers land on the filtered surface, while no filtered
+// point ever had an outlier in its neighbourhood.
+void project_onto_inliers(Points& cloud, const std::vector<uint8_t>& exclude, const Points& inliers, const Normals& normals,
+                          const PositionUpdateParams& update) {
+  const KdTree tree(inliers);
+  const long n = static_cast<long>(cloud.size());
+#pragma omp parallel num_threads(resolve_threads(update.threads))
+  {
+    std::vector<Neighbor> found;
+#pragma omp for schedule(dynamic, 64)
+    for (long i = 0; i < n; ++i) {
+      if (!exclude[i]) continue;
+      tree.knn_search(cloud[i], static_cast<size_t>(update.k), found);
+      Vec3 p = cloud[i];
+      for (int iteration = 0; iteration < update.iterations; ++iteration) {
+        Vec3 step = Vec3::Zero();
+        for (const Neighbor& nb : found) step += normals[nb.first] * normals[nb.first].dot(inliers[nb.first] - p);
+        p += step / static_cast<double>(found.size());
+      }
+      cloud[i] = p;
+    }
+  }
+}
+
+}  // namespace
+
 PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t>& exclude, ModelSet& models,
                                         const InferenceParams& params, const PassCallback& on_pass, StageTimes* times) {
   if (exclude.size() != cloud.size()) throw Error("inference: one exclusion flag per point is needed");
@@ -197,7 +226,9 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
                                                on_pass(iteration, cloud, full);
                                              },
                                              times);
-  return scatter(kept, last);
+  PassResult full = scatter(kept, last);
+  if (params.move_points) project_onto_inliers(cloud, exclude, kept, last.normals, params.update);
+  return full;
 }
 
 }  // namespace dfnf

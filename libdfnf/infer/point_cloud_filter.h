@@ -65,9 +65,10 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
                               const PassCallback& on_pass = {}, StageTimes* times = nullptr);
 
 /// filter_point_cloud on the points whose `exclude` flag is 0 (statistical outliers, say), which
-/// alone make up every neighbourhood. Excluded points keep their positions and take the
-/// normal of the nearest filtered point, score 0 and feature 0. `cloud`, the callback's cloud
-/// and the result are full size, in input order.
+/// alone make up every neighbourhood. Excluded points take the normal of the nearest filtered
+/// point, score 0 and feature 0; when points move, each excluded point is finally moved by the
+/// update with its k nearest filtered points as neighbours, onto the filtered surface.
+/// `cloud`, the callback's cloud and the result are full size, in input order.
 PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t>& exclude, ModelSet& models,
                                         const InferenceParams& params = {}, const PassCallback& on_pass = {},
                                         StageTimes* times = nullptr);

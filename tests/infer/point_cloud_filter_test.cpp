@@ -108,7 +108,8 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     CHECK(c.find("dfnf", "normals")->report.has_labels);
     CHECK(c.find("dfnf", "filter")->iterations.size() == 2);
   }
-  // Excluded points (outliers) stay in place and in order; the rest is filtered without them.
+  // Excluded points (outliers) stay in order and only join the filtered surface at the end; the
+  // rest is filtered without them.
   {
     Points partly = noisy;
     std::vector<uint8_t> exclude(noisy.size(), 0);
@@ -119,7 +120,7 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     size_t moved = 0;
     for (size_t i = 0; i < noisy.size(); ++i) {
       if (exclude[i]) {
-        CHECK(partly[i] == noisy[i]);
+        CHECK((partly[i] - noisy[i]).norm() < 5 * pass.r_avg);
         CHECK(pass.feature[i] == 0);
       } else {
         moved += partly[i] != noisy[i];
