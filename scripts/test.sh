@@ -1,10 +1,22 @@
 #!/usr/bin/env bash
 # Installs what dfnf needs, builds it, and runs the whole test suite.
-#   scripts/test.sh
+#   scripts/test.sh              Release build in build/
+#   scripts/test.sh --sanitize   the same suite built with ASan and UBSan in build-sanitize/
+#                                (any report fails the run; about 4 times slower)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash datasets/get_meshes.sh >/dev/null
-bash scripts/build.sh -DDFNF_BUILD_TESTS=ON
-cd build
-ctest --output-on-failure -j2
+if [ "${1:-}" = "--sanitize" ]; then
+  flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  DFNF_BUILD_DIR=build-sanitize DFNF_BUILD_TYPE=RelWithDebInfo bash scripts/build.sh -DDFNF_BUILD_TESTS=ON \
+    -DDFNF_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+  cd build-sanitize
+  # LibTorch keeps allocations alive until exit, which LeakSanitizer would report as leaks.
+  export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ctest --output-on-failure -j2 --timeout 1800
+else
+  bash scripts/build.sh -DDFNF_BUILD_TESTS=ON
+  cd build
+  ctest --output-on-failure -j2
+fi

@@ -55,14 +55,15 @@ if(DFNF_BUILD_LEARNING)
     train/train_config_test.cpp
     train/trainer_test.cpp
     train/distributed_test.cpp
+    train/kill_resume_test.cpp
     infer/point_cloud_filter_test.cpp
     evaluation/compare_methods_test.cpp
   )
   target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2)
   target_compile_definitions(dfnf_learning_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DFNF_DISTRIBUTED_HELPER="$<TARGET_FILE:dfnf_distributed_helper>")
+    DFNF_DISTRIBUTED_HELPER="$<TARGET_FILE:dfnf_distributed_helper>" DFNF_TRAIN_BINARY="$<TARGET_FILE:dfnf-train>")
   target_precompile_headers(dfnf_learning_tests REUSE_FROM dfnf_learning)
-  add_dependencies(dfnf_learning_tests dfnf_distributed_helper)
+  add_dependencies(dfnf_learning_tests dfnf_distributed_helper dfnf-train)
   catch_discover_tests(dfnf_learning_tests)
 endif()
