@@ -159,6 +159,25 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     for (size_t i = 0; i < a.normals.size(); ++i) same_normal += std::abs(a.normals[i].dot(b.normals[i])) > std::cos(0.01);
     CHECK(same_normal > 0.99 * a.normals.size());
   }
+  // The thread count does not change the result (up to float rounding inside the networks).
+  {
+    InferenceParams one = params, two = params;
+    one.threads = 1;
+    two.threads = 2;
+    one.move_points = two.move_points = false;
+    Points a = noisy, b = noisy;
+    const PassResult p1 = filter_point_cloud(a, models, one);
+    const PassResult p2 = filter_point_cloud(b, models, two);
+    size_t same_label = 0;
+    double worst = 0;
+    for (size_t i = 0; i < noisy.size(); ++i) {
+      same_label += p1.feature[i] == p2.feature[i];
+      if (p1.feature[i] == p2.feature[i])
+        worst = std::max(worst, std::acos(std::min(1.0, std::abs(p1.normals[i].dot(p2.normals[i])))));
+    }
+    CHECK(same_label >= noisy.size() - 2);  // only a score within rounding of the threshold may flip
+    CHECK(worst < 1e-3);
+  }
   // Normals only: one pass, positions untouched.
   Points still = noisy;
   params.move_points = false;
