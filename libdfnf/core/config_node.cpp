@@ -176,7 +176,8 @@ void ConfigNode::finish() const {
                                                                          const std::string& path) {
     if (!node.IsMap()) return;
     for (const auto& kv : node) {
-      const std::string full = join(path, kv.first.as<std::string>());
+      // A key that is itself a map or a list (YAML allows it) is no key of ours.
+      const std::string full = join(path, kv.first.IsScalar() ? kv.first.Scalar() : std::string("<a non-scalar key>"));
       if (!state_->consumed.count(full)) {
         unknown += (unknown.empty() ? "" : ", ") + ("'" + full + "'" + line_of(kv.first));
       } else {

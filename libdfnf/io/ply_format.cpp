@@ -1,5 +1,7 @@
 #include "io/ply_format.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -110,7 +112,10 @@ void read_binary_element(std::istream& in, const std::string& file, const Elemen
       auto& values = data.list_values[slot[p]];
       for (long k = 0; k < static_cast<long>(count); ++k) {
         if (!in.read(buf, type_size(prop.type))) fail_truncated(r);
-        values.push_back(static_cast<long>(decode(buf, prop.type, swap)));
+        const double value = decode(buf, prop.type, swap);
+        if (!(std::abs(value) < 9e15))  // also NaN: an index must be an exact integer
+          throw Error(fmt::format("{}: element '{}' record {}: list value {} is not an index", file, spec.name, r, value));
+        values.push_back(static_cast<long>(value));
       }
       data.list_offsets[slot[p]].push_back(values.size());
     }
@@ -203,8 +208,25 @@ PlyData read_ply(std::istream& in, const std::string& file) {
   }
   if (!have_format) throw Error(file + ": PLY header has no 'format' line");
 
+  // Header counts are not trusted for allocation: each element must fit in what follows.
+  std::streamoff remaining = -1;
+  if (const std::streampos here = in.tellg(); here != std::streampos(-1)) {
+    in.seekg(0, std::ios::end);
+    remaining = in.tellg() - here;
+    in.seekg(here);
+  }
   PlyData ply;
   for (const ElementSpec& spec : specs) {
+    if (spec.count > 0 && spec.properties.empty())
+      throw Error(fmt::format("{}: PLY element '{}' has {} records but no properties", file, spec.name, spec.count));
+    size_t least = 0;  // bytes a record needs at the least
+    for (const PropertySpec& prop : spec.properties)
+      least += format == Format::Ascii ? 2 : type_size(prop.is_list ? prop.count_type : prop.type);
+    // A truncated file is reported by the record it ends at; a count far beyond the file's size
+    // is reported here, before anything is allocated for it.
+    if (remaining >= 0 && spec.count > 2 * (static_cast<size_t>(remaining) / std::max<size_t>(least, 1)) + 1024)
+      throw Error(fmt::format("{}: PLY header declares {} '{}' records, but only {} bytes follow", file, spec.count,
+                              spec.name, remaining));
     PlyElementData data;
     data.name = spec.name;
     data.count = spec.count;

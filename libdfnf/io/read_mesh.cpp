@@ -47,18 +47,22 @@ TriangleMesh read_off(std::istream& in, const std::string& file, bool require_fa
   const long nf = text.integer(first + 1, "face count");
   if (nv < 0 || nf < 0) text.fail("negative vertex or face count");
   TriangleMesh mesh;
-  mesh.vertices.reserve(static_cast<size_t>(nv));
+  // Header counts are not trusted for allocation: the file's own lines bound the growth.
+  constexpr long kReserveCap = 1 << 20;
+  mesh.vertices.reserve(static_cast<size_t>(std::min(nv, kReserveCap)));
   for (long i = 0; i < nv; ++i) {
     if (!text.next_line()) throw Error(fmt::format("{}: file ends after {} of {} vertices", file, i, nv));
     mesh.vertices.emplace_back(text.number(0, "x"), text.number(1, "y"), text.number(2, "z"));
   }
   (void)has_normals;  // vertex normals, if any, follow x y z on the line and are not needed
   std::vector<long> polygon;
-  mesh.faces.reserve(static_cast<size_t>(nf));
+  mesh.faces.reserve(static_cast<size_t>(std::min(nf, kReserveCap)));
   for (long f = 0; f < nf; ++f) {
     if (!text.next_line()) throw Error(fmt::format("{}: file ends after {} of {} faces", file, f, nf));
     const long n = text.integer(0, "face vertex count");
     if (n < 3) text.fail(fmt::format("face has {} vertices; a face needs at least 3", n));
+    if (static_cast<size_t>(n) >= text.tokens().size())
+      text.fail(fmt::format("face has {} vertices but the line lists {}", n, text.tokens().size() - 1));
     polygon.resize(static_cast<size_t>(n));
     for (long k = 0; k < n; ++k) {
       polygon[k] = text.integer(static_cast<size_t>(k + 1), "face vertex index");

@@ -37,5 +37,5 @@ TEST_CASE("inputs that crashed a reader under fuzzing now read or fail cleanly",
       FAIL("unexpected file in tests/data/regressions: " + path);
     }
   }
-  CHECK(files >= 0);
+  CHECK(files >= 3);  // the three inputs the first fuzzing run found (tests/data/regressions/README.md)
 }
