@@ -12,7 +12,11 @@ shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(xyz ply off obj yaml manifest)
 bash scripts/setup.sh >/dev/null
-command -v clang++ >/dev/null || { echo "fuzz.sh: installing clang"; apt-get install -y -qq --no-install-recommends clang; }
+# clang and its libFuzzer runtime (a separate package in Debian 12, only recommended by clang).
+for pkg in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" ||
+    { echo "fuzz.sh: installing $pkg"; apt-get install -y -qq --no-install-recommends "$pkg"; }
+done
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDFNF_BUILD_FUZZ=ON \
   -DDFNF_BUILD_LEARNING=OFF -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=OFF >/dev/null
 ninja -C build-fuzz "${targets[@]/#/fuzz_}"
