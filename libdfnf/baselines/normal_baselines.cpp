@@ -14,10 +14,9 @@ namespace dfnf {
 namespace {
 
 double measure_spacing(const Points& points, int threads) {
-  const KdTree tree(points);
   AverageSpacingParams spacing;
   spacing.threads = threads;
-  return compute_average_spacing(points, tree, spacing);
+  return compute_average_spacing(points, spacing);
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include "core/error.h"
 #include "geometry/average_spacing.h"
-#include "geometry/kd_tree.h"
 
 namespace dfnf {
 
@@ -32,10 +31,9 @@ FilteredCloud run_position_baseline(const std::string& method, const Points& poi
     out.normals = pca_normals(points, normal_params.pca, params.threads);
     out.points = bilateral_smooth(points, out.normals, params.bilateral);
   } else if (method == "wlop") {
-    const KdTree tree(points);
     AverageSpacingParams spacing;
     spacing.threads = params.threads;
-    out.points = wlop(points, compute_average_spacing(points, tree, spacing), params.wlop);
+    out.points = wlop(points, compute_average_spacing(points, spacing), params.wlop);
     out.keeps_order = false;
   } else if (method == "pca+update" || method == "bf+update") {
     const std::string normals = method == "pca+update" ? "pca" : "bf";

@@ -14,16 +14,29 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-IterationScore score_iteration(const ResultScorer& scorer, int iteration, const Points& estimated_at, const Normals* normals,
-                               const Points& updated) {
-  IterationScore s;
-  s.iteration = iteration;
-  s.msae = normals ? scorer.score(estimated_at, normals).surface.msae : -1.0;
-  const EvaluationReport positions = scorer.score(updated);
-  s.rmse_e3 = positions.rmse_e3;
-  s.chamfer_e5 = positions.chamfer_e5;
-  return s;
-}
+// Scores each round of an update-driven filter: the normals at the positions they were
+// estimated at, the positions after the round. Its own time is kept apart from the method's.
+struct IterationLog {
+  IterationLog(const ResultScorer& s, Points start) : scorer(s), before(std::move(start)) {}
+
+  const ResultScorer& scorer;
+  Points before;  ///< the cloud the round started from
+  std::vector<IterationScore> scores;
+  double seconds = 0;
+
+  void record(int iteration, const Normals* normals, const Points& updated) {
+    const auto start = Clock::now();
+    IterationScore s;
+    s.iteration = iteration;
+    s.msae = normals ? scorer.score(before, normals).surface.msae : -1.0;
+    const EvaluationReport positions = scorer.score(updated);
+    s.rmse_e3 = positions.rmse_e3;
+    s.chamfer_e5 = positions.chamfer_e5;
+    scores.push_back(s);
+    before = updated;
+    seconds += since(start);
+  }
+};
 
 }  // namespace
 
@@ -93,24 +106,18 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
   for (const std::string& method : params.filter_methods) {
     announce(method);
     const auto start = Clock::now();
-    std::vector<IterationScore> iterations;
     FilteredCloud result;
     if (method == "pca+update" || method == "bf+update") {
       // Inline (not run_position_baseline) to score each round.
       const std::string estimator = method == "pca+update" ? "pca" : "bf";
       result.points = input;
-      Points before = input;
-      double scoring = 0;
+      IterationLog log(scorer, input);
       result.normals = filter_with_normals(
           result.points, [&](const Points& current) { return estimate_baseline_normals(estimator, current, normal_params); },
-          inference.iterations, update, [&](int iteration, const Points& updated, const Normals& normals) {
-            const auto t = Clock::now();
-            iterations.push_back(score_iteration(scorer, iteration, before, &normals, updated));
-            before = updated;
-            scoring += since(t);
-          });
-      const double seconds = since(start) - scoring;
-      add(method, "filter", scorer.score(result.points, &result.normals), seconds, std::move(iterations), result.points,
+          inference.iterations, update,
+          [&](int iteration, const Points& updated, const Normals& normals) { log.record(iteration, &normals, updated); });
+      const double seconds = since(start) - log.seconds;
+      add(method, "filter", scorer.score(result.points, &result.normals), seconds, std::move(log.scores), result.points,
           &result.normals);
       continue;
     }
@@ -123,21 +130,19 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
   if (params.dfnf) {
     announce("dfnf (filter)");
     const auto start = Clock::now();
-    Points cloud = input, before = input;
-    double scoring = 0;
-    std::vector<IterationScore> iterations;
-    filter_point_cloud_excluding(cloud, excluded, *models, inference, [&](int iteration, const Points& updated, const PassResult& pass) {
-      const auto t = Clock::now();
-      iterations.push_back(score_iteration(scorer, iteration, before, &pass.normals, updated));
-      before = updated;
-      scoring += since(t);
-    });
+    Points cloud = input;
+    IterationLog log(scorer, input);
+    filter_point_cloud_excluding(cloud, excluded, *models, inference,
+                                 [&](int iteration, const Points& updated, const PassResult& pass) {
+                                   log.record(iteration, &pass.normals, updated);
+                                 });
     InferenceParams final_normals = inference;
     final_normals.move_points = false;
     Points final_cloud = cloud;
     const PassResult last = filter_point_cloud_excluding(final_cloud, excluded, *models, final_normals);
-    const double seconds = since(start) - scoring;
-    add("dfnf", "filter", scorer.score(cloud, &last.normals), seconds, std::move(iterations), cloud, &last.normals, &last.feature);
+    const double seconds = since(start) - log.seconds;
+    add("dfnf", "filter", scorer.score(cloud, &last.normals), seconds, std::move(log.scores), cloud, &last.normals,
+        &last.feature);
   }
 
   if (params.oracle) {
@@ -147,19 +152,12 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
       announce(name);
       const auto start = Clock::now();
       Points cloud = from_clean ? scorer.clean().points : input;
-      Points before = cloud;
-      std::vector<IterationScore> iterations;
-      double scoring = 0;
+      IterationLog log(scorer, cloud);
       filter_with_normals(cloud, oracle_normals, inference.iterations, update,
-                          [&](int iteration, const Points& updated, const Normals&) {
-                            const auto t = Clock::now();
-                            iterations.push_back(score_iteration(scorer, iteration, before, nullptr, updated));
-                            before = updated;
-                            scoring += since(t);
-                          });
-      const double seconds = since(start) - scoring;
+                          [&](int iteration, const Points& updated, const Normals&) { log.record(iteration, nullptr, updated); });
+      const double seconds = since(start) - log.seconds;
       const Normals truth = scorer.surface_normals(cloud);
-      add(name, "filter", scorer.score(cloud), seconds, std::move(iterations), cloud, &truth);
+      add(name, "filter", scorer.score(cloud), seconds, std::move(log.scores), cloud, &truth);
     }
   }
   return out;

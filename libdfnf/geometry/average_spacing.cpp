@@ -43,4 +43,9 @@ double compute_average_spacing(const Points& points, const KdTree& tree, const A
   return r_avg;
 }
 
+double compute_average_spacing(const Points& points, const AverageSpacingParams& params) {
+  const KdTree tree(points);
+  return compute_average_spacing(points, tree, params);
+}
+
 }  // namespace dfnf

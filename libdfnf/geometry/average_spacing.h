@@ -21,5 +21,7 @@ struct AverageSpacingParams {
 /// Inputs: `points` N×3 and a kd-tree over them. Returns r_avg > 0.
 /// Throws dfnf::Error if N ≤ k (too few points to have k neighbours) or if all points coincide.
 double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params = {});
+/// The same, building its own kd-tree (for callers that need no tree afterwards).
+double compute_average_spacing(const Points& points, const AverageSpacingParams& params = {});
 
 }  // namespace dfnf

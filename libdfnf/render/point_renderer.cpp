@@ -6,7 +6,6 @@
 
 #include "core/error.h"
 #include "geometry/average_spacing.h"
-#include "geometry/kd_tree.h"
 
 namespace dfnf {
 
@@ -48,10 +47,7 @@ Canvas render_points(const Points& points, const Normals& normals, const std::ve
   double radius = params.splat_radius;
   if (radius <= 0) {
     double spacing = 0;
-    if (points.size() > 8) {
-      const KdTree tree(points);
-      spacing = compute_average_spacing(points, tree);
-    }
+    if (points.size() > 8) spacing = compute_average_spacing(points);
     radius = std::clamp(0.9 * spacing * scale, 1.5, 6.0);
   }
   const Vec3 light = params.light.normalized();
