@@ -97,6 +97,9 @@ int main(int argc, char** argv) {
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
   app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");
+  bool no_vote = false, sharp_normals = false;
+  app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
+  app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "dfnf without the two-plane refinement of feature normals");
   app.add_option("--tables", tables, "tables to write")->delimiter(',')->capture_default_str();
@@ -111,6 +114,8 @@ int main(int argc, char** argv) {
   params.dfnf = !no_dfnf;
   params.inference.perturb = !no_perturb;
   params.inference.refine_features = !no_refine;
+  params.inference.vote = !no_vote;
+  params.inference.hedge = !sharp_normals;
   for (auto* names : {&params.normal_methods, &params.filter_methods})  // --filters "" means none
     names->erase(std::remove(names->begin(), names->end(), std::string()), names->end());
   params.oracle = !no_oracle;

@@ -55,6 +55,9 @@ int main(int argc, char** argv) {
   app.add_flag("--outliers", flag_outliers,
                "flag statistical outliers first (property 'outlier'): they stay out of every neighbourhood, "
                "then move onto the filtered surface; none is dropped");
+  bool no_vote = false, sharp_normals = false;
+  app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
+  app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
   app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
@@ -62,6 +65,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   params.move_points = !normals_only;
   params.refine_features = !no_refine;
+  params.vote = !no_vote;
+  params.hedge = !sharp_normals;
 
   try {
     dfnf::check_orient_method(orient.method);

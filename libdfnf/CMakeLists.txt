@@ -18,6 +18,7 @@ add_library(dfnf_geometry STATIC
   geometry/orient_normals.cpp
   geometry/pca_frame.cpp
   geometry/two_plane_fit.cpp
+  geometry/normal_voting.cpp
   geometry/weld_vertices.cpp
   ground_truth/point_labels.cpp
   ground_truth/sample_mesh.cpp

@@ -15,6 +15,7 @@ add_executable(dfnf_geometry_tests
   geometry/average_spacing_test.cpp
   geometry/pca_frame_test.cpp
   geometry/two_plane_fit_test.cpp
+  geometry/normal_voting_test.cpp
   geometry/orient_normals_test.cpp
   render/point_renderer_test.cpp
   baselines/baselines_test.cpp

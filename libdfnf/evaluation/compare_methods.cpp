@@ -132,14 +132,10 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     const auto start = Clock::now();
     Points cloud = input;
     IterationLog log(scorer, input);
-    filter_point_cloud_excluding(cloud, excluded, *models, inference,
-                                 [&](int iteration, const Points& updated, const PassResult& pass) {
-                                   log.record(iteration, &pass.normals, updated);
-                                 });
-    InferenceParams final_normals = inference;
-    final_normals.move_points = false;
-    Points final_cloud = cloud;
-    const PassResult last = filter_point_cloud_excluding(final_cloud, excluded, *models, final_normals);
+    const PassResult last = filter_point_cloud_excluding(cloud, excluded, *models, inference,
+                                                         [&](int iteration, const Points& updated, const PassResult& pass) {
+                                                           log.record(iteration, &pass.normals, updated);
+                                                         });
     const double seconds = since(start) - log.seconds;
     add("dfnf", "filter", scorer.score(cloud, &last.normals), seconds, std::move(log.scores), cloud, &last.normals,
         &last.feature);

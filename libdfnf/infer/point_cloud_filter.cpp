@@ -132,6 +132,16 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   }
   if (params.refine_features)
     refine_feature_normals(cloud, tree, pass.r_avg, pass.feature, pass.normals, pass.secondary, params.two_plane, params.threads);
+  if (params.vote) {
+    NormalVotingParams voting = params.voting;
+    voting.threads = params.threads;
+    Normals hedged;
+    vote_normals(cloud, tree, pass.r_avg, pass.normals, nullptr, voting, params.hedge ? &hedged : nullptr);
+    pass.sharp = pass.normals;
+    if (params.hedge) pass.normals = std::move(hedged);
+  } else {
+    pass.sharp = pass.normals;
+  }
   t.normals += since(start);
   return pass;
 }
@@ -149,11 +159,12 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
       const auto start = Clock::now();
       PositionUpdateParams update = params.update;
       update.threads = params.threads;
-      update_positions(cloud, pass.normals, update);
+      update_positions(cloud, pass.sharp, update);
       t.update += since(start);
     }
     if (on_pass) on_pass(iteration, cloud, pass);
   }
+  if (params.move_points) pass = estimate_normals(cloud, models, params, &t);
   return pass;
 }
 
@@ -202,6 +213,7 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
     PassResult full;
     full.r_avg = part.r_avg;
     full.normals.assign(cloud.size(), Vec3::UnitZ());
+    full.sharp.assign(cloud.size(), Vec3::UnitZ());
     full.secondary.assign(cloud.size(), Vec3::Zero());
     full.scores.assign(cloud.size(), 0.0f);
     full.feature.assign(cloud.size(), 0);
@@ -209,6 +221,7 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
     for (size_t k = 0; k < rows.size(); ++k) {
       cloud[rows[k]] = filtered[k];
       full.normals[rows[k]] = part.normals[k];
+      full.sharp[rows[k]] = part.sharp[k];
       full.secondary[rows[k]] = part.secondary[k];
       full.scores[rows[k]] = part.scores[k];
       full.feature[rows[k]] = part.feature[k];
@@ -216,7 +229,11 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
     }
     const KdTree tree(filtered);
     for (size_t i = 0; i < cloud.size(); ++i)
-      if (exclude[i]) full.normals[i] = part.normals[tree.nearest(original[i])];
+      if (exclude[i]) {
+        const size_t nearest = tree.nearest(original[i]);
+        full.normals[i] = part.normals[nearest];
+        full.sharp[i] = part.sharp[nearest];
+      }
     return full;
   };
   const PassResult last = filter_point_cloud(kept, models, params,
@@ -227,7 +244,7 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
                                              },
                                              times);
   PassResult full = scatter(kept, last);
-  if (params.move_points) project_onto_inliers(cloud, exclude, kept, last.normals, params.update);
+  if (params.move_points) project_onto_inliers(cloud, exclude, kept, last.sharp, params.update);
   return full;
 }
 

@@ -7,9 +7,12 @@
 ///   4. each feature point's map is remade about p̃ = p + ε·ν/‖ν‖, ε = ϖ·r_avg, where ν points
 ///      to the patch neighbour (within the map radius) with the lowest ϖ; p itself stays;
 ///   5. normals: the feature net's dominant normal (its first 3 outputs) at p̃, the non-feature
-///      net's at p, mapped back to the world frame (n = E·n_local) and normalized;
+///      net's at p, mapped back to the world frame (n = E·n_local) and normalized; then, beyond
+///      the paper, the two-plane refinement of feature normals (geometry/two_plane_fit.h) and
+///      plane voting over every point (geometry/normal_voting.h), whose sharp normals drive the
+///      update and whose hedged normals are reported;
 ///   6. unless normals only: the position update (filter/position_update.h).
-/// filter_point_cloud() runs κ passes. Every stage runs in batches of batch_size maps, so
+/// filter_point_cloud() runs κ passes, then estimates the normals of the final positions. Every stage runs in batches of batch_size maps, so
 /// memory is bounded by the batch, not by N. No point is dropped or reordered.
 #include <functional>
 #include <string>
@@ -18,6 +21,7 @@
 #include "core/types.h"
 #include "filter/position_update.h"
 #include "geometry/average_spacing.h"
+#include "geometry/normal_voting.h"
 #include "geometry/two_plane_fit.h"
 #include "infer/model_set.h"
 
@@ -31,13 +35,17 @@ struct InferenceParams {
   size_t batch_size = 1024;         ///< maps per network call
   bool refine_features = true;      ///< two-plane refinement of feature normals (geometry/two_plane_fit.h)
   TwoPlaneParams two_plane;
+  bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)
+  bool hedge = true;                ///< report the hedged normals; false: the sharp ones that drive the update
+  NormalVotingParams voting;
   PositionUpdateParams update;
   AverageSpacingParams spacing;
   int threads = 0;
 };
 
 struct PassResult {
-  Normals normals;             ///< N×3 unit
+  Normals normals;             ///< N×3 unit: the reported normals (hedged near edges when params.hedge)
+  Normals sharp;               ///< N×3 unit: the normals that drive the position update
   Normals secondary;           ///< N×3: the feature net's second normal at feature points, else 0
   std::vector<float> scores;   ///< N, ϖ
   std::vector<uint8_t> feature;  ///< N, ϖ > threshold
@@ -59,7 +67,9 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
 Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, const std::vector<uint8_t>& feature,
                          double r_avg, double neighbors_radius, int threads = 0);
 
-/// κ passes (or one, for normals only). `on_pass(iteration, cloud, pass)` after each one.
+/// κ passes (or one, for normals only). `on_pass(iteration, cloud, pass)` after each one, with
+/// the normals the pass estimated before it moved the points. When points move, the result is
+/// one more estimate_normals on the final positions, so that its normals belong to them.
 using PassCallback = std::function<void(int iteration, const Points& cloud, const PassResult& pass)>;
 PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params = {},
                               const PassCallback& on_pass = {}, StageTimes* times = nullptr);

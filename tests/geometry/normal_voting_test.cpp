@@ -1,0 +1,194 @@
+#include "geometry/normal_voting.h"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+using namespace dfnf;
+
+namespace {
+
+double angle_deg(const Vec3& a, const Vec3& b) { return std::acos(std::min(1.0, std::abs(a.dot(b)))) * 180 / M_PI; }
+
+// The surface of the cube [-1, 1]³ on a grid of spacing h, each point with its face normal;
+// points on an edge or a corner (on two faces at once) are flagged, as no face is theirs.
+struct GridCube {
+  Points points;
+  Normals normals;
+  std::vector<uint8_t> on_edge;
+  double spacing;
+  explicit GridCube(int cells = 24) : spacing(2.0 / cells) {
+    for (int axis = 0; axis < 3; ++axis)
+      for (const double side : {-1.0, 1.0})
+        for (int i = 0; i <= cells; ++i)
+          for (int j = 0; j <= cells; ++j) {
+            Vec3 p;
+            p[axis] = side;
+            p[(axis + 1) % 3] = -1 + i * spacing;
+            p[(axis + 2) % 3] = -1 + j * spacing;
+            const bool edge = i == 0 || j == 0 || i == cells || j == cells;
+            if (edge && axis > 0) continue;  // each edge point once
+            points.push_back(p);
+            normals.push_back(Vec3::Unit(axis));
+            on_edge.push_back(edge);
+          }
+  }
+  // The face normal of a point not on an edge: the axis where |p| reaches 1.
+  Vec3 face_normal(const Vec3& p) const {
+    int axis = 0;
+    p.cwiseAbs().maxCoeff(&axis);
+    return Vec3::Unit(axis);
+  }
+};
+
+// The share of off-edge points whose normal is within `tolerance` degrees of their face's.
+double share_right(const GridCube& cube, const Points& points, const Normals& normals, double tolerance) {
+  size_t right = 0, counted = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (cube.on_edge[i]) continue;
+    ++counted;
+    if (angle_deg(normals[i], cube.face_normal(cube.points[i])) < tolerance) ++right;
+  }
+  return static_cast<double>(right) / counted;
+}
+
+}  // namespace
+
+TEST_CASE("voting keeps the exact normals of a noise-free cube", "[geometry]") {
+  const GridCube cube;
+  const KdTree tree(cube.points);
+  Normals normals = cube.normals;
+  vote_normals(cube.points, tree, cube.spacing, normals);
+  CHECK(share_right(cube, cube.points, normals, 0.5) == 1.0);
+}
+
+TEST_CASE("voting corrects the wrong face near edges and lone wrong normals", "[geometry]") {
+  const GridCube cube;
+  const KdTree tree(cube.points);
+  Normals normals = cube.normals;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> uniform(0, 1);
+  std::normal_distribution<double> gaussian(0, 1);
+  size_t damaged = 0;
+  for (size_t i = 0; i < normals.size(); ++i) {
+    if (cube.on_edge[i]) continue;
+    const Vec3& p = cube.points[i];
+    const Vec3 face = cube.face_normal(p);
+    // Within 1.5 spacings of an edge, a third take the neighbouring face's normal.
+    int other = -1;
+    for (int axis = 0; axis < 3; ++axis)
+      if (face[axis] == 0 && std::abs(p[axis]) > 1 - 1.5 * cube.spacing) other = axis;
+    if (other >= 0 && uniform(rng) < 1.0 / 3) {
+      normals[i] = Vec3::Unit(other);
+      ++damaged;
+    } else if (uniform(rng) < 0.05) {
+      normals[i] = Vec3(gaussian(rng), gaussian(rng), gaussian(rng)).normalized();
+      ++damaged;
+    }
+  }
+  REQUIRE(damaged > 150);
+  REQUIRE(share_right(cube, cube.points, normals, 2.0) < 0.92);
+  vote_normals(cube.points, tree, cube.spacing, normals);
+  CHECK(share_right(cube, cube.points, normals, 2.0) > 0.99);
+}
+
+TEST_CASE("voting on a noisy cube keeps the faces apart and smooths the normals", "[geometry]") {
+  const GridCube cube;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gaussian(0, 0.25 * cube.spacing);
+  Points noisy = cube.points;
+  for (Vec3& p : noisy) p += Vec3(gaussian(rng), gaussian(rng), gaussian(rng));
+  const KdTree tree(noisy);
+  // Start from the exact normals with 15° of random tilt.
+  Normals normals = cube.normals;
+  std::normal_distribution<double> tilt(0, 15 * M_PI / 180 / std::sqrt(2.0));
+  for (Vec3& n : normals) {
+    const Vec3 axis = n.unitOrthogonal();
+    n = Eigen::AngleAxisd(tilt(rng), axis) * Eigen::AngleAxisd(tilt(rng), n.cross(axis)) * n;
+  }
+  const double before = share_right(cube, noisy, normals, 10.0);
+  vote_normals(noisy, tree, cube.spacing, normals);
+  const double after = share_right(cube, noisy, normals, 10.0);
+  CHECK(after > before + 0.2);
+  CHECK(after > 0.9);
+  // Within 1.5 spacings of an edge, points still take a face, not a blend of the two.
+  size_t blended = 0, near_edge = 0;
+  for (size_t i = 0; i < noisy.size(); ++i) {
+    if (cube.on_edge[i]) continue;
+    const Vec3 face = cube.face_normal(cube.points[i]);
+    if ((cube.points[i].cwiseAbs().array() > 1 - 1.5 * cube.spacing).count() < 2) continue;
+    ++near_edge;
+    if (std::abs(normals[i].dot(face)) < std::cos(30 * M_PI / 180)) ++blended;
+  }
+  REQUIRE(near_edge > 100);
+  CHECK(blended < near_edge / 10);
+}
+
+TEST_CASE("the noise scale of a noisy plane is its noise", "[geometry]") {
+  std::mt19937_64 rng(3);
+  const double sigma = 0.02;
+  std::normal_distribution<double> gaussian(0, sigma);
+  Points points;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) points.emplace_back(i * 0.05, j * 0.05, gaussian(rng));
+  const Normals normals(points.size(), Vec3::UnitZ());
+  const KdTree tree(points);
+  const double estimate = estimate_plane_noise(points, normals, tree, 0.05);
+  CHECK(estimate == Approx(sigma).epsilon(0.25));
+}
+
+TEST_CASE("hedged normals lean towards the other face only next to an edge, and only under noise", "[geometry]") {
+  const GridCube cube;
+  // The distance from an off-edge grid point to its nearest edge, in spacings, and that edge's
+  // other face.
+  auto nearest_edge = [&](const Vec3& p, Vec3& other) {
+    const Vec3 face = cube.face_normal(p);
+    double nearest = 1e9;
+    for (int axis = 0; axis < 3; ++axis)
+      if (face[axis] == 0 && (1 - std::abs(p[axis])) / cube.spacing < nearest) {
+        nearest = (1 - std::abs(p[axis])) / cube.spacing;
+        other = Vec3::Unit(axis);
+      }
+    return nearest;
+  };
+  {  // Noise-free: every point is where its sample is, nothing is ambiguous, nothing is hedged.
+    const KdTree tree(cube.points);
+    Normals sharp = cube.normals, hedged;
+    vote_normals(cube.points, tree, cube.spacing, sharp, nullptr, {}, &hedged);
+    for (size_t i = 0; i < cube.points.size(); ++i)
+      if (!cube.on_edge[i]) CHECK(angle_deg(hedged[i], cube.face_normal(cube.points[i])) < 0.5);
+  }
+  // Noise of a quarter spacing: within a spacing of an edge the face is a gamble, and the
+  // hedged normal turns about the edge towards the other face; far from edges it stays.
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> gaussian(0, 0.25 * cube.spacing);
+  Points noisy = cube.points;
+  for (Vec3& p : noisy) p += Vec3(gaussian(rng), gaussian(rng), gaussian(rng));
+  const KdTree tree(noisy);
+  Normals sharp = cube.normals, hedged;
+  vote_normals(noisy, tree, cube.spacing, sharp, nullptr, {}, &hedged);
+  double near_lean = 0, far_lean = 0;
+  size_t near_count = 0, far_count = 0, off_axis = 0, past_bisector = 0;
+  for (size_t i = 0; i < noisy.size(); ++i) {
+    if (cube.on_edge[i]) continue;
+    Vec3 other;
+    const double distance = nearest_edge(cube.points[i], other);
+    const Vec3 face = cube.face_normal(cube.points[i]);
+    const double lean = angle_deg(hedged[i], face);
+    if (distance > 3.5) {
+      far_lean += lean;
+      ++far_count;
+    } else if (distance < 1.5) {
+      near_lean += lean;
+      ++near_count;
+      if (lean > 46.0) ++past_bisector;  // the sharp normal itself took the other face
+      if (std::abs(hedged[i].dot(face.cross(other))) > std::sin(10 * M_PI / 180)) ++off_axis;
+    }
+  }
+  REQUIRE(near_count > 100);
+  REQUIRE(far_count > 1000);
+  CHECK(near_lean / near_count > 3 * (far_lean / far_count));
+  CHECK(far_lean / far_count < 5.0);
+  CHECK(off_axis < near_count / 10);
+  CHECK(past_bisector < near_count / 50);  // the lean is about the edge, towards the other face
+}
