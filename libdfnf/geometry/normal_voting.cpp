@@ -34,6 +34,7 @@ struct Kernels {
 Vote score_candidate(const Vec3& c, const std::vector<Voter>& voters, const Normals& normals, const Kernels& kernels) {
   double weight_sum = 0, offset_sum = 0;
   for (const Voter& v : voters) {
+    if (v.spatial == 0) continue;  // beyond R_v: the refit's only
     const double w = v.spatial * kernels.agreement(normals[v.index], c);
     weight_sum += w;
     offset_sum += w * c.dot(v.offset);
@@ -44,7 +45,8 @@ Vote score_candidate(const Vec3& c, const std::vector<Voter>& voters, const Norm
   vote.delta = offset_sum / weight_sum;
   double score = 0;
   for (const Voter& v : voters)
-    score += v.spatial * kernels.agreement(normals[v.index], c) * kernels.residual(c.dot(v.offset) - vote.delta);
+    if (v.spatial > 0)
+      score += v.spatial * kernels.agreement(normals[v.index], c) * kernels.residual(c.dot(v.offset) - vote.delta);
   vote.score = score * kernels.residual(vote.delta);
   return vote;
 }
