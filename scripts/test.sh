@@ -2,7 +2,7 @@
 # Installs what dfnf needs, builds it, and runs the whole test suite.
 #   scripts/test.sh              Release build in build/
 #   scripts/test.sh --sanitize   the same suite built with ASan and UBSan in build-sanitize/
-#                                (any report fails the run; about 4 times slower)
+#                                (any report fails the run; .ci/run runs both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
