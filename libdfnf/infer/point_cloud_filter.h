@@ -12,8 +12,9 @@
 ///      plane voting over every point (geometry/normal_voting.h), whose sharp normals drive the
 ///      update and whose hedged normals are reported;
 ///   6. unless normals only: the position update (filter/position_update.h).
-/// filter_point_cloud() runs κ passes, then estimates the normals of the final positions. Every stage runs in batches of batch_size maps, so
-/// memory is bounded by the batch, not by N. No point is dropped or reordered.
+/// filter_point_cloud() runs κ passes, then estimates the normals of the final positions.
+/// Every stage runs in batches of batch_size maps, so memory is bounded by the batch, not by
+/// N. No point is dropped or reordered.
 #include <functional>
 #include <string>
 #include <vector>
