@@ -33,7 +33,8 @@
 /// MSAE single shot / after κ = 6 filtering, RMSE ×1e-3): without voting 0.193 / 0.169, 3.31;
 /// voting with τ = 2σ̂, R_f = R_v = 2.5: 0.197 / 0.177, 3.01; τ = 3.5σ̂: 0.211 / 0.164, 2.83;
 /// τ = 3.5σ̂, R_f = 5: 0.163 / 0.176, 2.96; the same hedged by score share alone 0.143 / 0.166,
-/// by line distance alone (s = 0.8) 0.148 / 0.157.
+/// by line distance alone (s = 0.8) 0.148 / 0.157, by the larger of the two (s = 1, the default)
+/// 0.153 / 0.157. These were tuned on fandisk, a test mesh.
 #include <vector>
 
 #include "core/types.h"
