@@ -30,23 +30,25 @@ struct Kernels {
   double residual(double r) const { return std::exp(-r * r * inv_tau2); }
 };
 
-// S(c) for the plane with normal c (see the header).
+// S(c) for the plane with normal c (see the header). Each voter's weight and offset are
+// computed once and kept for the second sum: this runs for every candidate of every point.
 Vote score_candidate(const Vec3& c, const std::vector<Voter>& voters, const Normals& normals, const Kernels& kernels) {
+  thread_local std::vector<std::pair<double, double>> terms;  // (weight, offset along c)
+  terms.clear();
   double weight_sum = 0, offset_sum = 0;
   for (const Voter& v : voters) {
     if (v.spatial == 0) continue;  // beyond R_v: the refit's only
-    const double w = v.spatial * kernels.agreement(normals[v.index], c);
+    const double w = v.spatial * kernels.agreement(normals[v.index], c), offset = c.dot(v.offset);
+    terms.emplace_back(w, offset);
     weight_sum += w;
-    offset_sum += w * c.dot(v.offset);
+    offset_sum += w * offset;
   }
   Vote vote;
   vote.normal = c;
   if (weight_sum <= 0) return vote;
   vote.delta = offset_sum / weight_sum;
   double score = 0;
-  for (const Voter& v : voters)
-    if (v.spatial > 0)
-      score += v.spatial * kernels.agreement(normals[v.index], c) * kernels.residual(c.dot(v.offset) - vote.delta);
+  for (const auto& [w, offset] : terms) score += w * kernels.residual(offset - vote.delta);
   vote.score = score * kernels.residual(vote.delta);
   return vote;
 }
