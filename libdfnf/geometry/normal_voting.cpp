@@ -18,6 +18,7 @@ struct Voter {
 
 struct Vote {
   double score = -1, delta = 0;
+  double support = 0;  // Σ spatial × normal agreement: how many neighbours share the normal
   Vec3 normal = Vec3::Zero();
 };
 
@@ -47,14 +48,19 @@ Vote score_candidate(const Vec3& c, const std::vector<Voter>& voters, const Norm
   vote.normal = c;
   if (weight_sum <= 0) return vote;
   vote.delta = offset_sum / weight_sum;
+  vote.support = weight_sum;
   double score = 0;
   for (const auto& [w, offset] : terms) score += w * kernels.residual(offset - vote.delta);
   vote.score = score * kernels.residual(vote.delta);
   return vote;
 }
 
-// Weighted PCA of the winning plane's supporters; c itself when they are too few.
-Vec3 refit(const Vote& winner, const std::vector<Voter>& voters, const Normals& normals, const Kernels& kernels) {
+struct Plane {
+  Vec3 normal, point;  // the point (relative to p) is the supporters' weighted centroid
+};
+
+// Weighted PCA of the plane's supporters; c itself when they are too few.
+Plane refit(const Vote& winner, const std::vector<Voter>& voters, const Normals& normals, const Kernels& kernels) {
   const Vec3& c = winner.normal;
   double total = 0;
   Vec3 centroid = Vec3::Zero();
@@ -65,7 +71,7 @@ Vec3 refit(const Vote& winner, const std::vector<Voter>& voters, const Normals& 
     total += weights[j];
     centroid += weights[j] * voters[j].offset;
   }
-  if (total < 3) return c;  // fewer than about three full supporters: no stable plane
+  if (total < 3) return {c, total > 0 ? Vec3(centroid / total) : Vec3(winner.delta * c)};  // too few: no stable plane
   centroid /= total;
   Mat3 covariance = Mat3::Zero();
   for (size_t j = 0; j < voters.size(); ++j) {
@@ -74,38 +80,49 @@ Vec3 refit(const Vote& winner, const std::vector<Voter>& voters, const Normals& 
   }
   const Eigen::SelfAdjointEigenSolver<Mat3> solver(covariance);
   Vec3 normal = solver.eigenvectors().col(0);
-  if (!normal.allFinite() || normal.squaredNorm() == 0) return c;
+  if (!normal.allFinite() || normal.squaredNorm() == 0) return {c, centroid};
   normal.normalize();
-  return normal.dot(c) < 0 ? Vec3(-normal) : normal;
+  return {normal.dot(c) < 0 ? Vec3(-normal) : normal, centroid};
 }
 
-// The winner turned towards the strongest rival face by the hedge share q (see the header).
-Vec3 hedge(const Vec3& sharp, const Vote& winner, const std::vector<Vote>& votes, double r_avg, double edge_scale) {
+// p's (the origin's) distance to the half of `plane` that holds its point, cut by the line through
+// `foot` (the line's point nearest to p) with direction `line`.
+double half_plane_distance(const Plane& plane, const Vec3& foot, const Vec3& line) {
+  Vec3 across = plane.normal.cross(line);
+  if ((plane.point - foot).dot(across) < 0) across = -across;
+  const double delta = plane.normal.dot(plane.point);
+  return (delta * plane.normal - foot).dot(across) >= 0 ? std::abs(delta) : foot.norm();
+}
+
+struct HedgeScales {
+  double edge;   // s: the blur of "which face is nearer", in length units
+  double stray;  // k: the support a stray normal is discounted by
+};
+
+// The sharp normal turned towards the best-supported rival face by q (see the header).
+Vec3 hedge(const Plane& sharp, const Vote& winner, const std::vector<Vote>& votes, const std::vector<Voter>& voters,
+           const Normals& normals, const Kernels& kernels, const HedgeScales& scales) {
   const Vote* rival = nullptr;
   for (const Vote& vote : votes)
     if (std::abs(vote.normal.dot(winner.normal)) < std::cos(M_PI / 6) && vote.score > 0 &&
-        (!rival || vote.score > rival->score))
+        (!rival || vote.support > rival->support))
       rival = &vote;
-  if (!rival) return sharp;
-  double q = rival->score / (rival->score + winner.score);
-  if (edge_scale > 0 && rival->score > 0.05 * winner.score) {
-    // p's distance to the line where the two planes meet: the least-norm x with c_w·x = δ_w,
-    // c_r·x = δ_r (p is the origin).
-    Eigen::Matrix<double, 2, 3> a;
-    a.row(0) = winner.normal.transpose();
-    a.row(1) = rival->normal.transpose();
-    const Eigen::Matrix2d gram = a * a.transpose();
-    if (std::abs(gram.determinant()) > 1e-9) {
-      const double t = (a.transpose() * gram.inverse() * Eigen::Vector2d(winner.delta, rival->delta)).norm();
-      const double s = edge_scale * r_avg;
-      q = std::max(q, 0.5 * std::exp(-t * t / (s * s)));
-    }
-  }
-  const Vec3 other = rival->normal.dot(sharp) < 0 ? Vec3(-rival->normal) : rival->normal;
-  const Vec3 axis = sharp.cross(other);
-  if (axis.norm() < 1e-12) return sharp;
-  const double angle = std::acos(std::clamp(sharp.dot(other), -1.0, 1.0));
-  return (Eigen::AngleAxisd(q * angle, axis.normalized()) * sharp).normalized();
+  if (!rival) return sharp.normal;
+  const Plane other = refit(*rival, voters, normals, kernels);
+  const Vec3 axis = sharp.normal.cross(other.normal);
+  if (axis.norm() < 1e-6) return sharp.normal;
+  const Vec3 line = axis.normalized();
+  Eigen::Matrix<double, 2, 3> a;
+  a.row(0) = sharp.normal.transpose();
+  a.row(1) = other.normal.transpose();
+  const Vec3 foot = a.transpose() * (a * a.transpose()).inverse() *
+                    Eigen::Vector2d(sharp.normal.dot(sharp.point), other.normal.dot(other.point));
+  const double nearer =
+      0.5 * std::erfc((half_plane_distance(other, foot, line) - half_plane_distance(sharp, foot, line)) / (std::sqrt(2.0) * scales.edge));
+  const double q = std::min(0.5, nearer) * rival->support / (rival->support + scales.stray);
+  const Vec3 toward = other.normal.dot(sharp.normal) < 0 ? Vec3(-other.normal) : other.normal;
+  const double angle = std::acos(std::clamp(sharp.normal.dot(toward), -1.0, 1.0));
+  return (Eigen::AngleAxisd(q * angle, sharp.normal.cross(toward).normalized()) * sharp.normal).normalized();
 }
 
 }  // namespace
@@ -141,8 +158,15 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
                   const NormalVotingParams& params, Normals* hedged) {
   const long n = static_cast<long>(points.size());
   const double radius = params.radius * r_avg, fit_radius = params.fit_radius * r_avg;
-  const double tau = std::max(params.min_tolerance * r_avg,
-                              params.tolerance_scale * estimate_plane_noise(points, normals, tree, r_avg, params));
+  const double noise = estimate_plane_noise(points, normals, tree, r_avg, params);
+  const double tau = std::max(params.min_tolerance * r_avg, params.tolerance_scale * noise);
+  // The spacing within the surface: r_avg less the noise across it (a pair's squared distance
+  // gains 2σ² from it), not below r_avg/2. The nearest clean sample is blurred on this scale.
+  const double tangential_spacing = std::sqrt(std::max(r_avg * r_avg - 2 * noise * noise, r_avg * r_avg / 4));
+  // A cloud without measurable noise is taken as exact samples of the surface: each point is
+  // its own nearest sample, so nothing is a gamble.
+  const bool hedging = noise > params.exact_noise * r_avg;
+  const HedgeScales scales{params.edge_scale * tangential_spacing, params.stray_scale * noise / r_avg};
   const Kernels kernels{1 / (params.normal_sigma * params.normal_sigma), 1 / (tau * tau)};
   const Normals input = normals;
   if (hedged) *hedged = normals;
@@ -168,8 +192,9 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
       for (const Vote& vote : votes)
         if (vote.score > 0 && (!winner || vote.score > winner->score)) winner = &vote;
       if (!winner) continue;
-      normals[i] = refit(*winner, voters, input, kernels);
-      if (hedged) (*hedged)[i] = hedge(normals[i], *winner, votes, r_avg, params.edge_scale);
+      const Plane sharp = refit(*winner, voters, input, kernels);
+      normals[i] = sharp.normal;
+      if (hedged) (*hedged)[i] = hedging ? hedge(sharp, *winner, votes, voters, input, kernels, scales) : sharp.normal;
     }
   }
 }

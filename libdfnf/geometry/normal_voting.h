@@ -20,21 +20,39 @@
 /// same step serves a noisy input and a filtered cloud.
 ///
 /// **Hedged normals.** The winner is the most likely face, and the position update needs it
-/// sharp. As an estimate of the surface-GT normal it is a gamble within about an r_avg of an
-/// edge, where the nearest clean sample lies on either face (measured: on fandisk after
-/// filtering, 65 % of the points whose sharp normal is over 60° off have a sample of their
-/// chosen face within 0.5·r_avg more). The hedged normal turns the winner towards the best
-/// rival face (over 30° away, score S_r) by the share q of the angle between them, q =
-/// max(S_r/(S_w + S_r), ½·exp(−t²/(s·r_avg)²)), where t is p's distance to the two planes'
-/// intersection line: the minimiser of the expected squared angle if the rival face is right
-/// with probability q. Far from edges q is about 0 and the hedged normal is the sharp one.
+/// sharp. As an estimate of the surface-GT normal (the normal of the clean sample nearest to
+/// p) it is a gamble within about an r_avg of an edge. The hedged normal turns the winner
+/// towards the rival face (the best-supported candidate over 30° away, refitted like the
+/// winner) by q times the angle between them: the minimiser of the expected squared angle if
+/// the rival is right with probability q. The nearest clean sample lies on the face whose half
+/// plane (cut by the two planes' intersection line, on the side of its supporters) is nearer
+/// to p, blurred by the sample spacing, and a rival made of a few stray normals is no face:
 ///
-/// Measured with `dfnf-compare` on fandisk (1 % noise, 20K points, models/default; surface-GT
-/// MSAE single shot / after κ = 6 filtering, RMSE ×1e-3): without voting 0.193 / 0.169, 3.31;
-/// voting with τ = 2σ̂, R_f = R_v = 2.5: 0.197 / 0.177, 3.01; τ = 3.5σ̂: 0.211 / 0.164, 2.83;
-/// τ = 3.5σ̂, R_f = 5: 0.163 / 0.176, 2.96; the same hedged by score share alone 0.143 / 0.166,
-/// by line distance alone (s = 0.8) 0.148 / 0.157, by the larger of the two (s = 1, the default)
-/// 0.153 / 0.157. These were tuned on fandisk, a test mesh.
+///   q = min(½, ½·erfc((d_r − d_w) / (√2·s))) · S_r / (S_r + k),
+///
+/// with d_w, d_r p's distances to the two half planes, s = edge_scale × the tangential spacing
+/// √(r_avg² − 2σ̂²) (the noise inflates r_avg; a pair's squared distance gains 2σ̂²), S_r the
+/// rival's support (Σ spatial × normal agreement) and k = stray_scale × σ̂/r_avg (stray normals
+/// are common in a noisy cloud and rare in a filtered one). q never passes ½: the winner already
+/// is the face that holds p. Far from edges q is about 0 and the hedged normal is the sharp one.
+/// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
+/// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
+/// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
+///
+/// edge_scale and stray_scale were chosen on training meshes only: anchor, cheese, oblong and
+/// mpi at 1 % noise, 20K points, drawn with seed 7 instead of the training data's 1
+/// (`dfnf-compare --normals jet --filters bilateral`). Surface-GT MSAE, single shot / after
+/// κ = 6 filtering, per mesh in that order:
+///
+///   the hedge before (score share, line distance)  0.239/0.243  0.764/0.965  0.271/0.293  0.220/0.156
+///   edge 0.8, stray 2 (the defaults)               0.219/0.209  0.767/0.948  0.255/0.276  0.187/0.140
+///   edge 0.8, stray 5                              0.224/0.212  0.773/0.950  0.255/0.277  0.191/0.140
+///   edge 1.2, stray 2                              0.224/0.209  0.764/0.945  0.259/0.279  0.192/0.141
+///   jet (single shot) / CGAL bilateral (after)     0.182/0.196  0.706/0.744  0.220/0.265  0.213/0.186
+///
+/// (with planes from the candidates' own normals instead of the refits, stray 0 / 2 / 5 / 10 /
+/// 20 ranked the same way, 2 best). The vote's own parameters (τ, R_v, R_f) were chosen on
+/// fandisk, a test mesh, in an earlier round.
 #include <vector>
 
 #include "core/types.h"
@@ -48,7 +66,9 @@ struct NormalVotingParams {
   double normal_sigma = 0.35;    ///< σ_n, as in the position update
   double tolerance_scale = 3.5;  ///< τ = this × the estimated noise scale σ̂
   double min_tolerance = 0.2;    ///< τ ≥ this × r_avg (a noise-free cloud still needs a band)
-  double edge_scale = 1.0;       ///< s, × r_avg, of the hedge's line-distance term; 0 = score share only
+  double edge_scale = 0.8;       ///< s, × the tangential spacing: the blur of which face is nearer
+  double stray_scale = 2.0;      ///< k = this × σ̂/r_avg: a rival's support is discounted by S/(S + k)
+  double exact_noise = 0.01;     ///< σ̂ below this × r_avg: the points are exact samples, nothing is hedged
   int threads = 0;
 };
 

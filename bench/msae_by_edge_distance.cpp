@@ -1,0 +1,73 @@
+// Where the surface-GT MSAE of a result comes from: its points binned by their distance to the
+// mesh's sharp set Ψ (in units of the dataset's r_avg), with each bin's share of points, its
+// own MSAE and its share of the total. Near an edge the nearest clean sample lies on either
+// face, so a normal that picks one face costs the whole dihedral angle when it picks wrong.
+//
+//   build/bench/msae_by_edge_distance -d build/demo/dataset --mesh fandisk --level 0.01
+//   (continued) -i build/demo/clouds/fandisk_0.01_jet_normals.ply -i build/demo/clouds/fandisk_0.01_dfnf_normals.ply
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.h"
+#include "data/dataset_config.h"
+#include "data/manifest.h"
+#include "geometry/kd_tree.h"
+#include "geometry/weld_vertices.h"
+#include "ground_truth/sharp_set.h"
+#include "io/point_cloud_io.h"
+#include "io/read_mesh.h"
+#include "metrics/evaluate_result.h"
+#include "noise/gaussian_noise.h"
+
+using namespace dfnf;
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  CLI::App app{"surface-GT MSAE binned by the distance to the sharp edges"};
+  std::string dataset, mesh_name, meshes = default_meshes_dir();
+  double level = 0.01;
+  std::vector<std::string> inputs;
+  app.add_option("-d,--dataset", dataset, "dataset folder (with manifest.tsv)")->required();
+  app.add_option("--mesh", mesh_name, "mesh name in the manifest")->required();
+  app.add_option("--level", level, "noise level");
+  app.add_option("--meshes", meshes, "folder of NAME.off");
+  app.add_option("-i,--input", inputs, "result clouds with normals, in the noisy cloud's order")->required();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const std::string manifest = (fs::path(dataset) / "manifest.tsv").string();
+    const ManifestEntry entry = find_manifest_entry(read_manifest(manifest), mesh_name, level, manifest);
+    const ResultScorer scorer(entry, dataset, meshes);
+    TriangleMesh mesh = read_mesh((fs::path(meshes) / (mesh_name + ".off")).string());
+    weld_coincident_vertices(mesh);
+    mesh.vertices = rotate(mesh.vertices, entry.rotation);
+    const Points sharp_set = sample_sharp_set(mesh, detect_sharp_features(mesh), entry.r_avg / 8);
+    const KdTree sharp(sharp_set);  // keeps a reference to sharp_set
+    const std::vector<double> edges = {0, 0.5, 1, 2, 3, 5, 1e300};
+    for (const std::string& path : inputs) {
+      const PointCloud cloud = read_point_cloud(path);
+      if (!cloud.has_normals()) throw Error(path + ": no normals");
+      const std::vector<double> angles = normal_angles(cloud.normals, scorer.surface_normals(cloud.points));
+      std::vector<double> sum(edges.size() - 1, 0.0), count(edges.size() - 1, 0.0);
+      double total = 0;
+      for (size_t i = 0; i < angles.size(); ++i) {
+        double d2 = 0;
+        sharp.nearest(cloud.points[i], &d2);
+        const double d = std::sqrt(d2) / entry.r_avg;
+        size_t bin = 0;
+        while (d >= edges[bin + 1]) ++bin;
+        sum[bin] += angles[i] * angles[i];
+        count[bin] += 1;
+        total += angles[i] * angles[i];
+      }
+      std::printf("%s: MSAE %.4f\n  %-12s %8s %8s %8s\n", path.c_str(), total / angles.size(), "d/r_avg", "points", "MSAE",
+                  "of total");
+      for (size_t b = 0; b < sum.size(); ++b)
+        std::printf("  [%4.1f,%4.1f) %8.3f %8.4f %8.3f\n", edges[b], std::min(edges[b + 1], 99.0), count[b] / angles.size(),
+                    count[b] > 0 ? sum[b] / count[b] : 0.0, sum[b] / total);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "msae_by_edge_distance: %s\n", e.what());
+    return 1;
+  }
+}
