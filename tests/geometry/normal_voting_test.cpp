@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 using namespace dfnf;
@@ -191,4 +192,54 @@ TEST_CASE("hedged normals lean towards the other face only next to an edge, and 
   CHECK(far_lean / far_count < 5.0);
   CHECK(off_axis < near_count / 10);
   CHECK(past_bisector < near_count / 50);  // the lean is about the edge, towards the other face
+}
+
+TEST_CASE("a few stray normals on a noisy face do not turn their neighbours' hedged normals", "[geometry]") {
+  const GridCube cube;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gaussian(0, 0.25 * cube.spacing);
+  Points noisy = cube.points;
+  for (Vec3& p : noisy) p += Vec3(gaussian(rng), gaussian(rng), gaussian(rng));
+  // One point in fifty, away from the edges, gets a normal 45° off its face: what a network
+  // gives on a bad patch. Each stray is a rival plane of one supporter.
+  Normals sharp = cube.normals;
+  std::vector<uint8_t> stray(noisy.size(), 0);
+  auto far_from_edges = [&](const Vec3& p) {
+    Vec3 a = p.cwiseAbs();
+    std::sort(a.data(), a.data() + 3);
+    return a[1] < 1 - 4 * cube.spacing;  // the two in-face coordinates at least 4 spacings in
+  };
+  for (size_t i = 0; i < noisy.size(); i += 50)
+    if (!cube.on_edge[i] && far_from_edges(cube.points[i])) {
+      const Vec3 face = cube.face_normal(cube.points[i]);
+      const Vec3 along = face.unitOrthogonal();
+      sharp[i] = (face + along).normalized();
+      stray[i] = 1;
+    }
+  const KdTree tree(noisy);
+  Normals hedged;
+  vote_normals(noisy, tree, cube.spacing, sharp, nullptr, {}, &hedged);
+  double lean = 0, worst = 0;
+  size_t count = 0;
+  for (size_t i = 0; i < noisy.size(); ++i) {
+    if (stray[i] || cube.on_edge[i] || !far_from_edges(cube.points[i])) continue;
+    const double a = angle_deg(hedged[i], cube.face_normal(cube.points[i]));
+    lean += a;
+    worst = std::max(worst, a);
+    ++count;
+  }
+  REQUIRE(count > 1000);
+  INFO("mean lean " << lean / count << "°, worst " << worst << "°");
+  // A stray is discounted, not ignored: it is one supporter against k = stray_scale·σ̂/r_avg
+  // (0.5 here), so a neighbour that lies on its plane may lean by up to about a third of the
+  // 45° (16° measured, 2.2° on average over the face, noise included).
+  CHECK(lean / count < 3.0);
+  CHECK(worst < 20.0);
+  size_t strays_fixed = 0, strays = 0;
+  for (size_t i = 0; i < noisy.size(); ++i)
+    if (stray[i]) {
+      ++strays;
+      strays_fixed += angle_deg(sharp[i], cube.face_normal(cube.points[i])) < 5.0;
+    }
+  CHECK(strays_fixed == strays);  // and the strays themselves take their face's normal
 }
