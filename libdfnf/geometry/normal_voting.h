@@ -31,10 +31,11 @@
 ///   q = min(½, ½·erfc((d_r − d_w) / (√2·s))) · S_r / (S_r + k),
 ///
 /// with d_w, d_r p's distances to the two half planes, s = edge_scale × the tangential spacing
-/// √(r_avg² − 2σ̂²) (the noise inflates r_avg; a pair's squared distance gains 2σ̂²), S_r the
-/// rival's support (Σ spatial × normal agreement) and k = stray_scale × σ̂/r_avg (stray normals
-/// are common in a noisy cloud and rare in a filtered one). q never passes ½: the winner already
-/// is the face that holds p. Far from edges q is about 0 and the hedged normal is the sharp one.
+/// √(r_avg² − 2σ̂²), not below r_avg/2 (the noise inflates r_avg: a pair's squared distance
+/// gains 2σ̂²), S_r the rival's support (Σ spatial × normal agreement) and k = stray_scale ×
+/// σ̂/r_avg (stray normals are common in a noisy cloud and rare in a filtered one). q never
+/// passes ½: the winner already is the face that holds p. Far from edges q is about 0 and the
+/// hedged normal is the sharp one.
 /// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
 /// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
 /// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
