@@ -13,12 +13,9 @@
 #include "data/dataset_config.h"
 #include "data/manifest.h"
 #include "geometry/kd_tree.h"
-#include "geometry/weld_vertices.h"
 #include "ground_truth/sharp_set.h"
 #include "io/point_cloud_io.h"
-#include "io/read_mesh.h"
 #include "metrics/evaluate_result.h"
-#include "noise/gaussian_noise.h"
 
 using namespace dfnf;
 namespace fs = std::filesystem;
@@ -38,9 +35,7 @@ int main(int argc, char** argv) {
     const std::string manifest = (fs::path(dataset) / "manifest.tsv").string();
     const ManifestEntry entry = find_manifest_entry(read_manifest(manifest), mesh_name, level, manifest);
     const ResultScorer scorer(entry, dataset, meshes);
-    TriangleMesh mesh = read_mesh((fs::path(meshes) / (mesh_name + ".off")).string());
-    weld_coincident_vertices(mesh);
-    mesh.vertices = rotate(mesh.vertices, entry.rotation);
+    const TriangleMesh& mesh = scorer.mesh();
     const Points sharp_set = sample_sharp_set(mesh, detect_sharp_features(mesh), entry.r_avg / 8);
     const KdTree sharp(sharp_set);  // keeps a reference to sharp_set
     const std::vector<double> edges = {0, 0.5, 1, 2, 3, 5, 1e300};

@@ -53,7 +53,10 @@
 ///
 /// (with planes from the candidates' own normals instead of the refits, stray 0 / 2 / 5 / 10 /
 /// 20 ranked the same way, 2 best). The vote's own parameters (τ, R_v, R_f) were chosen on
-/// fandisk, a test mesh, in an earlier round.
+/// fandisk, a test mesh, in an earlier round, with the earlier hedge (`dfnf-compare`, 1 % noise,
+/// 20K points; surface-GT MSAE single shot / after κ = 6 filtering, RMSE ×1e-3): without voting
+/// 0.193 / 0.169, 3.31; τ = 2σ̂, R_f = R_v = 2.5: 0.197 / 0.177, 3.01; τ = 3.5σ̂: 0.211 / 0.164,
+/// 2.83; τ = 3.5σ̂, R_f = 5 (the defaults): 0.163 / 0.176, 2.96.
 #include <vector>
 
 #include "core/types.h"

@@ -56,6 +56,8 @@ class ResultScorer {
   const Points& noisy() const { return noisy_; }
   const PointCloud& clean() const { return clean_; }
   const PointLabels& labels() const { return labels_; }
+  /// The welded mesh, in the dataset's (rotated) frame.
+  const TriangleMesh& mesh() const { return mesh_; }
 
  private:
   ManifestEntry entry_;

@@ -42,6 +42,14 @@ struct GridCube {
   }
 };
 
+// `points` with isotropic Gaussian noise of standard deviation `sigma`.
+Points jittered(const Points& points, double sigma, std::mt19937_64& rng) {
+  std::normal_distribution<double> gaussian(0, sigma);
+  Points noisy = points;
+  for (Vec3& p : noisy) p += Vec3(gaussian(rng), gaussian(rng), gaussian(rng));
+  return noisy;
+}
+
 // The share of off-edge points whose normal is within `tolerance` degrees of their face's.
 double share_right(const GridCube& cube, const Points& points, const Normals& normals, double tolerance) {
   size_t right = 0, counted = 0;
@@ -96,9 +104,7 @@ TEST_CASE("voting corrects the wrong face near edges and lone wrong normals", "[
 TEST_CASE("voting on a noisy cube keeps the faces apart and smooths the normals", "[geometry]") {
   const GridCube cube;
   std::mt19937_64 rng(11);
-  std::normal_distribution<double> gaussian(0, 0.25 * cube.spacing);
-  Points noisy = cube.points;
-  for (Vec3& p : noisy) p += Vec3(gaussian(rng), gaussian(rng), gaussian(rng));
+  const Points noisy = jittered(cube.points, 0.25 * cube.spacing, rng);
   const KdTree tree(noisy);
   // Start from the exact normals with 15° of random tilt.
   Normals normals = cube.normals;
@@ -162,9 +168,7 @@ TEST_CASE("hedged normals lean towards the other face only next to an edge, and 
   // Noise of a quarter spacing: within a spacing of an edge the face is a gamble, and the
   // hedged normal turns about the edge towards the other face; far from edges it stays.
   std::mt19937_64 rng(5);
-  std::normal_distribution<double> gaussian(0, 0.25 * cube.spacing);
-  Points noisy = cube.points;
-  for (Vec3& p : noisy) p += Vec3(gaussian(rng), gaussian(rng), gaussian(rng));
+  const Points noisy = jittered(cube.points, 0.25 * cube.spacing, rng);
   const KdTree tree(noisy);
   Normals sharp = cube.normals, hedged;
   vote_normals(noisy, tree, cube.spacing, sharp, nullptr, {}, &hedged);
@@ -197,9 +201,7 @@ TEST_CASE("hedged normals lean towards the other face only next to an edge, and 
 TEST_CASE("a few stray normals on a noisy face do not turn their neighbours' hedged normals", "[geometry]") {
   const GridCube cube;
   std::mt19937_64 rng(11);
-  std::normal_distribution<double> gaussian(0, 0.25 * cube.spacing);
-  Points noisy = cube.points;
-  for (Vec3& p : noisy) p += Vec3(gaussian(rng), gaussian(rng), gaussian(rng));
+  const Points noisy = jittered(cube.points, 0.25 * cube.spacing, rng);
   // One point in fifty, away from the edges, gets a normal 45° off its face: what a network
   // gives on a bad patch. Each stray is a rival plane of one supporter.
   Normals sharp = cube.normals;
