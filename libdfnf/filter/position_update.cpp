@@ -1,6 +1,8 @@
 #include "filter/position_update.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.h"
@@ -8,6 +10,63 @@
 #include "geometry/kd_tree.h"
 
 namespace dfnf {
+
+namespace {
+
+// Scales every weight by exp(−((n_i·d)² + (n_k·d)²) / (2σ_d²)), d = p_k − p_i: a neighbour
+// further off the point's plane than the noise explains lies on another sheet (the far wall
+// of a thin part, whose normals are parallel and so pass the normal weight).
+// σ_d = max(sheet_scale·σ̂, min_sheet·ρ) (see the header).
+void apply_sheet_weights(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
+                         std::vector<float>& weights, size_t k, const PositionUpdateParams& params, int threads) {
+  if (params.sheet_scale <= 0) return;
+  const long n = static_cast<long>(points.size());
+  std::vector<double> offsets(points.size());
+  double spacing_sum = 0;
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> along(k);
+#pragma omp for schedule(static) reduction(+ : spacing_sum)
+    for (long i = 0; i < n; ++i) {
+      double spacing = 0;
+      for (size_t s = 0; s < k; ++s) {
+        const Vec3 d = points[neighbors[i * k + s]] - points[i];
+        along[s] = std::abs(normals[i].dot(d));
+        spacing += d.norm();
+      }
+      std::nth_element(along.begin(), along.begin() + k / 2, along.end());
+      offsets[i] = along[k / 2];
+      spacing_sum += spacing / static_cast<double>(k);
+    }
+  }
+  // A pair's offset along n_i is N(0, 2σ²) on one sheet, whose median |·| is 0.954σ; the median
+  // over the neighbours ignores a far sheet that holds fewer than half of them.
+  auto middle = offsets.begin() + offsets.size() / 2;
+  std::nth_element(offsets.begin(), middle, offsets.end());
+  const double noise = *middle / 0.954, spacing = spacing_sum / static_cast<double>(n);
+  const double sigma = std::max(params.sheet_scale * noise, params.min_sheet * spacing);
+  const double inv = 1 / (2 * sigma * sigma);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> exponents(k);
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      double least = std::numeric_limits<double>::infinity();
+      for (size_t s = 0; s < k; ++s) {
+        const Vec3 d = points[neighbors[i * k + s]] - points[i];
+        const double a = normals[i].dot(d), b = normals[neighbors[i * k + s]].dot(d);
+        exponents[s] = (a * a + b * b) * inv;
+        if (weights[i * k + s] > 0) least = std::min(least, exponents[s]);
+      }
+      // Relative to the nearest sheet, so that a point far off every neighbour's plane (an
+      // outlier, or a noisy point in a later round) still moves.
+      for (size_t s = 0; s < k; ++s)
+        if (weights[i * k + s] > 0) weights[i * k + s] *= static_cast<float>(std::exp(-(exponents[s] - least)));
+    }
+  }
+}
+
+}  // namespace
 
 void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params) {
   const long n = static_cast<long>(points.size());
@@ -49,6 +108,7 @@ void update_positions(Points& points, const Normals& normals, const PositionUpda
       }
     }
   }
+  apply_sheet_weights(points, normals, neighbors, weights, k, params, threads);
   Points next(points.size());
   for (int iteration = 0; iteration < params.iterations; ++iteration) {
 #pragma omp parallel for schedule(static) num_threads(threads)

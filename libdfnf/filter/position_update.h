@@ -18,6 +18,22 @@
 /// surface / D): noise-free input drifts to 1.12e-3 with the plain update and 0.077e-3 with
 /// σ_n = 0.35 (0.059e-3 at 0.2, 0.13e-3 at 0.5); at 1 % noise both end near 2.7e-3. Larger k
 /// hurts on curved parts (k = 50: 0.36e-3 noise-free, 2.95e-3 at 1 %).
+///
+/// Sheet weights (dfnf's step beyond the paper): w_ik is also scaled by
+/// exp(−((n_i·d)² + (n_k·d)²) / (2σ_d²)), d = p_k − p_i, relative to the point's nearest such
+/// neighbour. The two walls of a thin part have parallel normals, so the normal weight lets each
+/// pull the other in: couplingdown's noise-free floor was 3.08e-3 with exact normals. σ_d =
+/// max(sheet_scale·σ̂, min_sheet·ρ), σ̂ the noise along the normals (the median over points of
+/// the median |n_i·d| over their neighbours, / 0.954: a far sheet holding fewer than half the
+/// neighbours does not count) and ρ the mean neighbour distance, both measured per call, so a
+/// filtered cloud gets a tighter σ_d than a noisy one.
+/// Chosen on training meshes (anchor, cheese, oblong, mpi at 1 %, seed 7; `dfnf-compare --no-dfnf
+/// --normals pca --filters pca+update`), mean RMSE ×1e-3 of PCA+update / oracle / floor:
+/// no sheet weight 6.519 / 3.165 / 1.877; σ_d = max(3σ̂, 0.5ρ) 6.245 / 2.463 / 0.597;
+/// max(2σ̂, 0.5ρ) 6.185 / 2.271 / 0.597; max(2σ̂, 0.25ρ) 5.762 / 2.181 / 0.435;
+/// max(1.5σ̂, 0.25ρ) 5.627 / 2.084 / 0.377; max(2σ̂, 0.1ρ) (the default) 5.168 / 2.288 / 0.388.
+/// Only the last keeps every clean floor but cheese's within 0.3e-3 (couplingdown 0.204e-3,
+/// joint 0.148e-3, checked after the choice).
 #include "core/types.h"
 
 namespace dfnf {
@@ -26,6 +42,8 @@ struct PositionUpdateParams {
   int k = 20;              ///< neighbours per point
   int iterations = 10;     ///< updates per call, with neighbourhoods found once
   double normal_sigma = 0.35;  ///< σ_n; 0 = the paper's unweighted update
+  double sheet_scale = 2.0;    ///< σ_d = max(this × σ̂, min_sheet × ρ); 0 = no sheet weight
+  double min_sheet = 0.1;      ///< × ρ, the mean neighbour distance
   int threads = 0;
 };
 

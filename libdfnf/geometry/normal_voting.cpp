@@ -24,10 +24,14 @@ struct Vote {
 
 struct Kernels {
   double inv_sigma2, inv_tau2;
-  double agreement(const Vec3& n, const Vec3& c) const {
+  double fit_inv_sigma2;  // the refit's normal agreement, against the refitted normal
+  int fit_iterations;
+  static double agreement(const Vec3& n, const Vec3& c, double inv) {
     const double cosine = n.dot(c);
-    return std::exp(-(1 - cosine * cosine) * inv_sigma2);
+    return std::exp(-(1 - cosine * cosine) * inv);
   }
+  double agreement(const Vec3& n, const Vec3& c) const { return agreement(n, c, inv_sigma2); }
+  double fit_agreement(const Vec3& n, const Vec3& c) const { return agreement(n, c, fit_inv_sigma2); }
   double residual(double r) const { return std::exp(-r * r * inv_tau2); }
 };
 
@@ -59,19 +63,21 @@ struct Plane {
   Vec3 normal, point;  // the point (relative to p) is the supporters' weighted centroid
 };
 
-// Weighted PCA of the plane's supporters; c itself when they are too few.
-Plane refit(const Vote& winner, const std::vector<Voter>& voters, const Normals& normals, const Kernels& kernels) {
-  const Vec3& c = winner.normal;
+// One reweighted step of the refit: weighted PCA of the supporters of `current`; `current`
+// itself when they are too few.
+Plane refit_step(const Plane& current, const std::vector<Voter>& voters, const Normals& normals, const Kernels& kernels) {
+  const Vec3& c = current.normal;
+  const double delta = c.dot(current.point);
   double total = 0;
   Vec3 centroid = Vec3::Zero();
   std::vector<double> weights(voters.size());
   for (size_t j = 0; j < voters.size(); ++j) {
-    weights[j] = voters[j].fit_spatial * kernels.agreement(normals[voters[j].index], c) *
-                 kernels.residual(c.dot(voters[j].offset) - winner.delta);
+    weights[j] = voters[j].fit_spatial * kernels.fit_agreement(normals[voters[j].index], c) *
+                 kernels.residual(c.dot(voters[j].offset) - delta);
     total += weights[j];
     centroid += weights[j] * voters[j].offset;
   }
-  if (total < 3) return {c, total > 0 ? Vec3(centroid / total) : Vec3(winner.delta * c)};  // too few: no stable plane
+  if (total < 3) return {c, total > 0 ? Vec3(centroid / total) : Vec3(delta * c)};  // too few: no stable plane
   centroid /= total;
   Mat3 covariance = Mat3::Zero();
   for (size_t j = 0; j < voters.size(); ++j) {
@@ -83,6 +89,13 @@ Plane refit(const Vote& winner, const std::vector<Voter>& voters, const Normals&
   if (!normal.allFinite() || normal.squaredNorm() == 0) return {c, centroid};
   normal.normalize();
   return {normal.dot(c) < 0 ? Vec3(-normal) : normal, centroid};
+}
+
+// The candidate's plane refitted by iteratively reweighted PCA (see the header).
+Plane refit(const Vote& winner, const std::vector<Voter>& voters, const Normals& normals, const Kernels& kernels) {
+  Plane plane{winner.normal, winner.delta * winner.normal};
+  for (int step = 0; step < kernels.fit_iterations; ++step) plane = refit_step(plane, voters, normals, kernels);
+  return plane;
 }
 
 // p's (the origin's) distance to the half of `plane` that holds its point, cut by the line through
@@ -167,7 +180,8 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
   // its own nearest sample, so nothing is a gamble.
   const bool hedging = noise > params.exact_noise * r_avg;
   const HedgeScales scales{params.edge_scale * tangential_spacing, params.stray_scale * noise / r_avg};
-  const Kernels kernels{1 / (params.normal_sigma * params.normal_sigma), 1 / (tau * tau)};
+  const Kernels kernels{1 / (params.normal_sigma * params.normal_sigma), 1 / (tau * tau),
+                        1 / (params.fit_normal_sigma * params.fit_normal_sigma), std::max(1, params.fit_iterations)};
   const Normals input = normals;
   if (hedged) *hedged = normals;
 #pragma omp parallel num_threads(resolve_threads(params.threads))

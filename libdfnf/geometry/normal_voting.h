@@ -15,9 +15,20 @@
 /// plane's distance to p). The face that holds more of p's ball and passes through p wins,
 /// whichever way p's own estimate went, and a lone wrong normal has no supporters. The winner
 /// is refitted by weighted PCA of its supporters' positions within R_f (the same weights, with
-/// R_f as the spatial scale), which averages out the noise of the single candidate. τ is the
-/// cloud's noise scale (estimate_plane_noise) times a factor, estimated once per call, so the
-/// same step serves a noisy input and a filtered cloud.
+/// R_f as the spatial scale), which averages out the noise of the single candidate. The refit
+/// is iteratively reweighted (fit_iterations steps): each step re-selects the supporters by their
+/// agreement with the plane refitted so far, with a looser σ_fit, so that a noisy winning
+/// candidate does not also decide who supports it. Chosen on training meshes (seed 7, 1 %;
+/// CAD-like anchor, cheese, oblong, mpi / smooth bunny00, armadillo, bear, cow, dino, homer,
+/// knot1; mean surface-GT MSAE single shot / after κ = 6, RMSE ×1e-3 of dfnf):
+///   one step, agreement with the candidate σ_n (before)  CAD 0.357/0.393, 5.28  smooth 0.169/0.195, 3.41
+///   3 steps, no agreement                                CAD 0.368/0.390, 5.28  smooth 0.150/0.186, 3.15
+///   3 steps, σ_fit = 0.35 / 0.5                          CAD 0.359/0.383, 5.12 / 0.358/0.387, 5.17
+///                                                        smooth 0.176/0.207, 3.62 / 0.164/0.200, 3.50
+///   3 steps, σ_fit = 0.7 (the default)                   CAD 0.359/0.389, 5.20  smooth 0.156/0.195, 3.36
+/// (RMSE before the sheet weights of the position update). τ is the cloud's noise scale
+/// (estimate_plane_noise) times a factor, estimated once per call, so the same step serves a
+/// noisy input and a filtered cloud.
 ///
 /// **Hedged normals.** The winner is the most likely face, and the position update needs it
 /// sharp. As an estimate of the surface-GT normal (the normal of the clean sample nearest to
@@ -67,6 +78,8 @@ namespace dfnf {
 struct NormalVotingParams {
   double radius = 2.5;           ///< R_v, × r_avg: the candidates, the voters and their spatial scale
   double fit_radius = 5.0;       ///< R_f, × r_avg: the refit's ball and spatial scale
+  double fit_normal_sigma = 0.7; ///< the refit's normal agreement, against the refitted normal
+  int fit_iterations = 3;        ///< reweighted PCA steps of the refit
   double normal_sigma = 0.35;    ///< σ_n, as in the position update
   double tolerance_scale = 3.5;  ///< τ = this × the estimated noise scale σ̂
   double min_tolerance = 0.2;    ///< τ ≥ this × r_avg (a noise-free cloud still needs a band)

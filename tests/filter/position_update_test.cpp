@@ -59,3 +59,26 @@ TEST_CASE("the position update keeps order and checks its input", "[filter][erro
   Points few(10, Vec3::Zero());
   REQUIRE_THROWS_WITH(update_positions(few, Normals(10, Vec3::UnitZ())), Contains("10 points"));
 }
+
+TEST_CASE("with exact normals the two walls of a thin slab stay apart", "[filter]") {
+  // Two 2×2 sheets 0.04 apart (about 1.4 sample spacings): every point's 20 nearest
+  // neighbours reach the far wall, whose normals are parallel and pass the normal weight.
+  const double gap = 0.04;
+  Points points = sample_mesh_by_area(test::make_square(), {5000, 1}).points;
+  const size_t half = points.size();
+  for (size_t i = 0; i < half; ++i) points.push_back(points[i] + Vec3(0.013, 0.007, gap));
+  const Normals normals(points.size(), Vec3::UnitZ());
+  auto rms_off_wall = [&](const Points& moved) {
+    double sum2 = 0;
+    for (size_t i = 0; i < moved.size(); ++i) sum2 += std::pow(moved[i].z() - (i < half ? 0.0 : gap), 2);
+    return std::sqrt(sum2 / moved.size());
+  };
+  Points weighted = points;
+  update_positions(weighted, normals);
+  CHECK(rms_off_wall(weighted) < 0.05 * gap);
+  PositionUpdateParams params;
+  params.sheet_scale = 0;  // without the sheet weight the walls pull each other in
+  Points plain = points;
+  update_positions(plain, normals, params);
+  CHECK(rms_off_wall(plain) > 0.2 * gap);
+}
