@@ -32,8 +32,9 @@
 /// no sheet weight 6.519 / 3.165 / 1.877; σ_d = max(3σ̂, 0.5ρ) 6.245 / 2.463 / 0.597;
 /// max(2σ̂, 0.5ρ) 6.185 / 2.271 / 0.597; max(2σ̂, 0.25ρ) 5.762 / 2.181 / 0.435;
 /// max(1.5σ̂, 0.25ρ) 5.627 / 2.084 / 0.377; max(2σ̂, 0.1ρ) (the default) 5.168 / 2.288 / 0.388.
-/// Only the last keeps every clean floor but cheese's within 0.3e-3 (couplingdown 0.204e-3,
-/// joint 0.148e-3, checked after the choice).
+/// The default has the lowest PCA+update RMSE and the lowest floors (anchor 0.094e-3, oblong
+/// 0.081e-3, mpi 0.028e-3; cheese 1.35e-3, above 0.3e-3 with every setting). On the test
+/// meshes, checked after the choice: couplingdown 0.204e-3, joint 0.148e-3.
 #include "core/types.h"
 
 namespace dfnf {
