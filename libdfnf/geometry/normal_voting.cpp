@@ -70,7 +70,8 @@ Plane refit_step(const Plane& current, const std::vector<Voter>& voters, const N
   const double delta = c.dot(current.point);
   double total = 0;
   Vec3 centroid = Vec3::Zero();
-  std::vector<double> weights(voters.size());
+  thread_local std::vector<double> weights;  // this runs fit_iterations times per refit, per point
+  weights.resize(voters.size());
   for (size_t j = 0; j < voters.size(); ++j) {
     weights[j] = voters[j].fit_spatial * kernels.fit_agreement(normals[voters[j].index], c) *
                  kernels.residual(c.dot(voters[j].offset) - delta);
