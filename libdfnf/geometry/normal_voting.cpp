@@ -113,16 +113,17 @@ struct HedgeScales {
   double stray;  // k: the support a stray normal is discounted by
 };
 
-// The sharp normal turned towards the best-supported rival face by q (see the header).
-Vec3 hedge(const Plane& sharp, const Vote& winner, const std::vector<Vote>& votes, const std::vector<Voter>& voters,
-           const Normals& normals, const Kernels& kernels, const HedgeScales& scales) {
+// Which of the two faces holds p, and the hedge between them (see the header). `sharp` becomes
+// the rival's plane when the rival's half plane is the nearer; the result is the hedged normal.
+Vec3 decide_face(Plane& sharp, const Vote& winner, const std::vector<Vote>& votes, const std::vector<Voter>& voters,
+                 const Normals& normals, const Kernels& kernels, const HedgeScales& scales) {
   const Vote* rival = nullptr;
   for (const Vote& vote : votes)
     if (std::abs(vote.normal.dot(winner.normal)) < std::cos(M_PI / 6) && vote.score > 0 &&
         (!rival || vote.support > rival->support))
       rival = &vote;
   if (!rival) return sharp.normal;
-  const Plane other = refit(*rival, voters, normals, kernels);
+  Plane other = refit(*rival, voters, normals, kernels);
   const Vec3 axis = sharp.normal.cross(other.normal);
   if (axis.norm() < 1e-6) return sharp.normal;
   const Vec3 line = axis.normalized();
@@ -131,12 +132,16 @@ Vec3 hedge(const Plane& sharp, const Vote& winner, const std::vector<Vote>& vote
   a.row(1) = other.normal.transpose();
   const Vec3 foot = a.transpose() * (a * a.transpose()).inverse() *
                     Eigen::Vector2d(sharp.normal.dot(sharp.point), other.normal.dot(other.point));
-  const double nearer =
-      0.5 * std::erfc((half_plane_distance(other, foot, line) - half_plane_distance(sharp, foot, line)) / (std::sqrt(2.0) * scales.edge));
-  const double q = std::min(0.5, nearer) * rival->support / (rival->support + scales.stray);
-  const Vec3 toward = other.normal.dot(sharp.normal) < 0 ? Vec3(-other.normal) : other.normal;
-  const double angle = std::acos(std::clamp(sharp.normal.dot(toward), -1.0, 1.0));
-  return (Eigen::AngleAxisd(q * angle, sharp.normal.cross(toward).normalized()) * sharp.normal).normalized();
+  if (other.normal.dot(sharp.normal) < 0) other.normal = -other.normal;
+  const double margin = half_plane_distance(other, foot, line) - half_plane_distance(sharp, foot, line);
+  const double q = 0.5 * std::erfc(margin / (std::sqrt(2.0) * scales.edge)) * rival->support / (rival->support + scales.stray);
+  const bool rival_likelier = q > 0.5;
+  const Vec3& from = rival_likelier ? other.normal : sharp.normal;
+  const Vec3& to = rival_likelier ? sharp.normal : other.normal;
+  const double turn = std::min(q, 1 - q) * std::acos(std::clamp(from.dot(to), -1.0, 1.0));
+  const Vec3 hedged = (Eigen::AngleAxisd(turn, from.cross(to).normalized()) * from).normalized();
+  if (margin < 0) sharp = other;
+  return hedged;
 }
 
 }  // namespace
@@ -207,9 +212,10 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
       for (const Vote& vote : votes)
         if (vote.score > 0 && (!winner || vote.score > winner->score)) winner = &vote;
       if (!winner) continue;
-      const Plane sharp = refit(*winner, voters, input, kernels);
+      Plane sharp = refit(*winner, voters, input, kernels);
+      const Vec3 hedged_normal = hedging ? decide_face(sharp, *winner, votes, voters, input, kernels, scales) : sharp.normal;
       normals[i] = sharp.normal;
-      if (hedged) (*hedged)[i] = hedging ? hedge(sharp, *winner, votes, voters, input, kernels, scales) : sharp.normal;
+      if (hedged) (*hedged)[i] = hedged_normal;
     }
   }
 }

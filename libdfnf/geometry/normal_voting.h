@@ -30,34 +30,47 @@
 /// (estimate_plane_noise) times a factor, estimated once per call, so the same step serves a
 /// noisy input and a filtered cloud.
 ///
-/// **Hedged normals.** The winner is the most likely face, and the position update needs it
-/// sharp. As an estimate of the surface-GT normal (the normal of the clean sample nearest to
-/// p) it is a gamble within about an r_avg of an edge. The hedged normal turns the winner
-/// towards the rival face (the best-supported candidate over 30° away, refitted like the
-/// winner) by q times the angle between them: the minimiser of the expected squared angle if
-/// the rival is right with probability q. The nearest clean sample lies on the face whose half
-/// plane (cut by the two planes' intersection line, on the side of its supporters) is nearer
-/// to p, blurred by the sample spacing, and a rival made of a few stray normals is no face:
+/// **Which face, and hedged normals.** The winner is the face that holds more of p's ball. Within
+/// about an r_avg of an edge that is not always the face p lies on: the noise carries points
+/// over to the other side of the edge, and their ball still holds mostly the face they were
+/// sampled on. So the winner is compared with the rival face (the best-supported candidate over
+/// 30° away, refitted like the winner): the nearest clean sample lies on the face whose half
+/// plane (cut by the two planes' intersection line, on the side of its supporters) is nearer to
+/// p, and that face's plane becomes the sharp one that drives the update. As an estimate of the
+/// surface-GT normal (the normal of the clean sample nearest to p) the face is still a gamble
+/// near the edge. The hedged normal turns the likelier face towards the other by the other's
+/// probability times the angle between them: the minimiser of the expected squared angle. The
+/// probability that the rival is p's face is blurred by the sample spacing, and a rival made of a
+/// few stray normals is no face:
 ///
-///   q = min(½, ½·erfc((d_r − d_w) / (√2·s))) · S_r / (S_r + k),
+///   q = ½·erfc((d_r − d_w) / (√2·s)) · S_r / (S_r + k),
 ///
 /// with d_w, d_r p's distances to the two half planes, s = edge_scale × the tangential spacing
 /// √(r_avg² − 2σ̂²), not below r_avg/2 (the noise inflates r_avg: a pair's squared distance
 /// gains 2σ̂²), S_r the rival's support (Σ spatial × normal agreement) and k = stray_scale ×
-/// σ̂/r_avg (stray normals are common in a noisy cloud and rare in a filtered one). q never
-/// passes ½: the winner already is the face that holds p. Far from edges q is about 0 and the
-/// hedged normal is the sharp one.
+/// σ̂/r_avg (stray normals are common in a noisy cloud and rare in a filtered one). The hedge
+/// turns by min(q, 1 − q); the sharp face is the nearer one (d_r < d_w), without the stray
+/// discount, which only keeps a few strays from turning the reported normal. Far from edges q
+/// is about 0 and the hedged normal is the sharp one.
+/// The nearer-face rule and s were chosen on training meshes only (the CAD-like and smooth sets
+/// of the refit's grid above, seed 7, 1 %; dfnf-infer with and without --normals-only on each
+/// noisy cloud, then dfnf-eval; mean surface-GT MSAE single shot / after κ = 6, RMSE ×1e-3):
+///   winner always sharp, q capped at ½, s = 0.8 (before)  CAD 0.359/0.364, 4.88  smooth 0.156/0.191, 3.42
+///   the likelier face (q > ½) sharp, s = 0.8              CAD 0.353/0.331, 4.59  smooth 0.159/0.185, 3.35
+///   as above, stray discount 0 (k = 0)                    CAD 0.358/0.323, 4.46
+///   the nearer face sharp, hedge by q, s = 0.4 (default)  CAD 0.351/0.325, 4.46  smooth 0.159/0.182, 3.28
+///   the nearer face sharp, s = 0.25                       CAD 0.351/0.328, 4.46
 /// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
 /// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
 /// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
 ///
-/// edge_scale and stray_scale were chosen on training meshes only: anchor, cheese, oblong and
+/// edge_scale (0.8 then) and stray_scale were first chosen on training meshes only: anchor, cheese, oblong and
 /// mpi at 1 % noise, 20K points, drawn with seed 7 instead of the training data's 1
 /// (`dfnf-compare --normals jet --filters bilateral`). Surface-GT MSAE, single shot / after
 /// κ = 6 filtering, per mesh in that order:
 ///
 ///   the hedge before (score share, line distance)  0.239/0.243  0.764/0.965  0.271/0.293  0.220/0.156
-///   edge 0.8, stray 2 (the defaults)               0.219/0.209  0.767/0.948  0.255/0.276  0.187/0.140
+///   edge 0.8, stray 2 (the defaults then)          0.219/0.209  0.767/0.948  0.255/0.276  0.187/0.140
 ///   edge 0.8, stray 5                              0.224/0.212  0.773/0.950  0.255/0.277  0.191/0.140
 ///   edge 1.2, stray 2                              0.224/0.209  0.764/0.945  0.259/0.279  0.192/0.141
 ///   jet (single shot) / CGAL bilateral (after)     0.182/0.196  0.706/0.744  0.220/0.265  0.213/0.186
@@ -83,7 +96,7 @@ struct NormalVotingParams {
   double normal_sigma = 0.35;    ///< σ_n, as in the position update
   double tolerance_scale = 3.5;  ///< τ = this × the estimated noise scale σ̂
   double min_tolerance = 0.2;    ///< τ ≥ this × r_avg (a noise-free cloud still needs a band)
-  double edge_scale = 0.8;       ///< s, × the tangential spacing: the blur of which face is nearer
+  double edge_scale = 0.4;       ///< s, × the tangential spacing: the blur of which face is nearer
   double stray_scale = 2.0;      ///< k = this × σ̂/r_avg: a rival's support is discounted by S/(S + k)
   double exact_noise = 0.01;     ///< σ̂ below this × r_avg: the points are exact samples, nothing is hedged
   int threads = 0;

@@ -245,3 +245,47 @@ TEST_CASE("a few stray normals on a noisy face do not turn their neighbours' hed
     }
   CHECK(strays_fixed == strays);  // and the strays themselves take their face's normal
 }
+
+TEST_CASE("next to an edge the sharp normal is the face nearer to the point, not the one with more of its ball",
+          "[geometry]") {
+  const GridCube cube;
+  std::mt19937_64 rng(13);
+  // Noise of 0.6 spacings, about what a 1 % training cloud has (σ̂ ≈ 0.5 r_avg): the noise
+  // carries some points over to the other face's side of an edge.
+  const Points noisy = jittered(cube.points, 0.6 * cube.spacing, rng);
+  // The distance from p to the square face of the cube [-1, 1]³ on `axis`, on p's side.
+  auto face_distance = [](const Vec3& p, int axis) {
+    Vec3 nearest = p.cwiseMax(Vec3::Constant(-1)).cwiseMin(Vec3::Constant(1));
+    nearest[axis] = p[axis] < 0 ? -1.0 : 1.0;
+    return (p - nearest).norm();
+  };
+  const KdTree tree(noisy);
+  Normals sharp = cube.normals;
+  vote_normals(noisy, tree, cube.spacing, sharp);
+  size_t near_edge = 0, nearer_face = 0;
+  for (size_t i = 0; i < noisy.size(); ++i) {
+    const Vec3 a = cube.points[i].cwiseAbs();
+    if ((a.array() > 1 - 2.5 * cube.spacing).count() != 2) continue;  // within 2.5 spacings of one edge
+    int best_axis = 0;
+    double best = 1e9, second = 1e9;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double d = face_distance(noisy[i], axis);
+      if (d < best) {
+        second = best;
+        best = d;
+        best_axis = axis;
+      } else {
+        second = std::min(second, d);
+      }
+    }
+    if (second - best < 0.1 * cube.spacing) continue;  // too close to call
+    ++near_edge;
+    nearer_face += angle_deg(sharp[i], Vec3::Unit(best_axis)) < 10.0;
+  }
+  REQUIRE(near_edge > 500);
+  INFO(nearer_face << " of " << near_edge << " points next to an edge take the nearer face");
+  // Measured: 874 of 927. Taking the face with the higher vote, as before 2026-12-14, gave 857
+  // (the points that the noise carried over keep the face of their sample, which holds more of
+  // their ball).
+  CHECK(nearer_face > 0.93 * near_edge);
+}
