@@ -111,6 +111,7 @@ double half_plane_distance(const Plane& plane, const Vec3& foot, const Vec3& lin
 struct HedgeScales {
   double edge;   // s: the blur of "which face is nearer", in length units
   double stray;  // k: the support a stray normal is discounted by
+  double credible_rival;  // a rival whose score is below this × the winner's cannot take p
 };
 
 // Which of the two faces holds p, and the hedge between them (see the header). `sharp` becomes
@@ -134,13 +135,15 @@ Vec3 decide_face(Plane& sharp, const Vote& winner, const std::vector<Vote>& vote
                     Eigen::Vector2d(sharp.normal.dot(sharp.point), other.normal.dot(other.point));
   if (other.normal.dot(sharp.normal) < 0) other.normal = -other.normal;
   const double margin = half_plane_distance(other, foot, line) - half_plane_distance(sharp, foot, line);
-  const double q = 0.5 * std::erfc(margin / (std::sqrt(2.0) * scales.edge)) * rival->support / (rival->support + scales.stray);
+  const bool credible = rival->score > scales.credible_rival * winner.score;
+  double q = 0.5 * std::erfc(margin / (std::sqrt(2.0) * scales.edge)) * rival->support / (rival->support + scales.stray);
+  if (!credible) q = std::min(q, 0.5);
   const bool rival_likelier = q > 0.5;
   const Vec3& from = rival_likelier ? other.normal : sharp.normal;
   const Vec3& to = rival_likelier ? sharp.normal : other.normal;
   const double turn = std::min(q, 1 - q) * std::acos(std::clamp(from.dot(to), -1.0, 1.0));
   const Vec3 hedged = (Eigen::AngleAxisd(turn, from.cross(to).normalized()) * from).normalized();
-  if (margin < 0) sharp = other;
+  if (margin < 0 && credible) sharp = other;
   return hedged;
 }
 
@@ -185,7 +188,7 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
   // A cloud without measurable noise is taken as exact samples of the surface: each point is
   // its own nearest sample, so nothing is a gamble.
   const bool hedging = noise > params.exact_noise * r_avg;
-  const HedgeScales scales{params.edge_scale * tangential_spacing, params.stray_scale * noise / r_avg};
+  const HedgeScales scales{params.edge_scale * tangential_spacing, params.stray_scale * noise / r_avg, params.credible_rival};
   const Kernels kernels{1 / (params.normal_sigma * params.normal_sigma), 1 / (tau * tau),
                         1 / (params.fit_normal_sigma * params.fit_normal_sigma), std::max(1, params.fit_iterations)};
   const Normals input = normals;

@@ -51,7 +51,10 @@
 /// σ̂/r_avg (stray normals are common in a noisy cloud and rare in a filtered one). The hedge
 /// turns by min(q, 1 − q); the sharp face is the nearer one (d_r < d_w), without the stray
 /// discount, which only keeps a few strays from turning the reported normal. Far from edges q
-/// is about 0 and the hedged normal is the sharp one.
+/// is about 0 and the hedged normal is the sharp one. A rival whose vote S scores below
+/// credible_rival × the winner's is not taken as a face that can hold p (on a thin part such as
+/// blade it is often a plane of the other wall or of a few strays): it never becomes the sharp
+/// face, and q stops at ½ for it, as before.
 /// The nearer-face rule and s were chosen on training meshes only (the CAD-like and smooth sets
 /// of the refit's grid above, seed 7, 1 %; dfnf-infer with and without --normals-only on each
 /// noisy cloud, then dfnf-eval; mean surface-GT MSAE single shot / after κ = 6, RMSE ×1e-3):
@@ -60,6 +63,13 @@
 ///   as above, stray discount 0 (k = 0)                    CAD 0.358/0.323, 4.46
 ///   the nearer face sharp, hedge by q, s = 0.4 (default)  CAD 0.351/0.325, 4.46  smooth 0.159/0.182, 3.28
 ///   the nearer face sharp, s = 0.25                       CAD 0.351/0.328, 4.46
+/// On four more CAD-like training meshes (icosahedron, tetrahedron, blade, dragknob) the nearer
+/// face without a credibility test hurt blade, a thin part (RMSE 3.98 → 5.11), hence the test:
+///   before                                                 poly 0.069/0.064, 2.57
+///   the nearer face sharp, s = 0.4                         poly 0.074/0.089, 2.82
+///   + rival credible at a score ≥ 0.8 × the winner's       poly 0.074/0.063, 2.55 (sharp only)
+///   + credible at ≥ 0.5 for the sharp face and q (default) poly 0.071/0.063, 2.55
+///                                                          CAD 0.353/0.349, 4.70  smooth 0.158/0.186, 3.34
 /// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
 /// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
 /// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
@@ -98,6 +108,7 @@ struct NormalVotingParams {
   double min_tolerance = 0.2;    ///< τ ≥ this × r_avg (a noise-free cloud still needs a band)
   double edge_scale = 0.4;       ///< s, × the tangential spacing: the blur of which face is nearer
   double stray_scale = 2.0;      ///< k = this × σ̂/r_avg: a rival's support is discounted by S/(S + k)
+  double credible_rival = 0.5;   ///< a rival scoring below this × the winner's vote neither takes p nor passes q = ½
   double exact_noise = 0.01;     ///< σ̂ below this × r_avg: the points are exact samples, nothing is hedged
   int threads = 0;
 };

@@ -284,7 +284,7 @@ TEST_CASE("next to an edge the sharp normal is the face nearer to the point, not
   }
   REQUIRE(near_edge > 500);
   INFO(nearer_face << " of " << near_edge << " points next to an edge take the nearer face");
-  // Measured: 874 of 927. Taking the face with the higher vote, as before 2026-12-14, gave 857
+  // Measured: 881 of 927. Taking the face with the higher vote, as before 2026-12-14, gave 857
   // (the points that the noise carried over keep the face of their sample, which holds more of
   // their ball).
   CHECK(nearer_face > 0.93 * near_edge);
