@@ -56,8 +56,8 @@
 /// blade it is often a plane of the other wall or of a few strays): it never becomes the sharp
 /// face, and q stops at ½ for it, as before.
 /// The nearer-face rule and s were chosen on training meshes only (the CAD-like and smooth sets
-/// of the refit's grid above, seed 7, 1 %; dfnf-infer with and without --normals-only on each
-/// noisy cloud, then dfnf-eval; mean surface-GT MSAE single shot / after κ = 6, RMSE ×1e-3):
+/// of the refit's grid above, seed 7, 1 %; `scripts/score_training_meshes.sh cad|poly|smooth`;
+/// mean surface-GT MSAE single shot / after κ = 6, RMSE ×1e-3):
 ///   winner always sharp, q capped at ½, s = 0.8 (before)  CAD 0.359/0.364, 4.88  smooth 0.156/0.191, 3.42
 ///   the likelier face (q > ½) sharp, s = 0.8              CAD 0.353/0.331, 4.59  smooth 0.159/0.185, 3.35
 ///   as above, stray discount 0 (k = 0)                    CAD 0.358/0.323, 4.46
