@@ -2,10 +2,16 @@
 // mesh's sharp set Ψ (in units of the dataset's r_avg), with each bin's share of points, its
 // own MSAE and its share of the total. Near an edge the nearest clean sample lies on either
 // face, so a normal that picks one face costs the whole dihedral angle when it picks wrong.
+// A second table sorts the feature points (by their source sample's label) that are 30° or
+// more off by what went wrong: the surface GT is neither of the source's two face normals (the
+// nearest clean sample lies on a third face, or the surface is curved there), the normal is the
+// other face's, it lies between the two faces (a hedge), or it is off both.
 //
 //   build/bench/msae_by_edge_distance -d build/demo/dataset --mesh fandisk --level 0.01
 //   (continued) -i build/demo/clouds/fandisk_0.01_jet_normals.ply -i build/demo/clouds/fandisk_0.01_dfnf_normals.ply
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -19,6 +25,35 @@
 
 using namespace dfnf;
 namespace fs = std::filesystem;
+
+namespace {
+
+double unoriented_angle(const Vec3& a, const Vec3& b) { return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))); }
+
+void print_wrong_feature_normals(const PointLabels& labels, const Normals& surface, const Normals& normals,
+                                 const std::vector<double>& angles, double total) {
+  const double wrong = 30 * M_PI / 180, near = 15 * M_PI / 180;
+  const char* kinds[] = {"GT on neither face", "the other face", "between the faces", "off both faces"};
+  double count[4] = {0, 0, 0, 0}, sum[4] = {0, 0, 0, 0};
+  for (size_t i = 0; i < angles.size(); ++i) {
+    if (!labels.feature[i] || angles[i] < wrong) continue;
+    const Vec3 &n1 = labels.n1[i], &n2 = labels.n2[i];
+    const Vec3 axis = n1.cross(n2);
+    int kind = 3;
+    if (std::min(unoriented_angle(surface[i], n1), unoriented_angle(surface[i], n2)) > near)
+      kind = 0;
+    else if (std::min(unoriented_angle(normals[i], n1), unoriented_angle(normals[i], n2)) < near)
+      kind = 1;
+    else if (axis.norm() > 1e-9 && unoriented_angle(normals[i], axis) > M_PI / 2 - near)
+      kind = 2;
+    count[kind] += 1;
+    sum[kind] += angles[i] * angles[i];
+  }
+  std::printf("  feature points off by 30 deg or more:\n  %-20s %8s %8s\n", "what went wrong", "points", "of total");
+  for (int k = 0; k < 4; ++k) std::printf("  %-20s %8.3f %8.3f\n", kinds[k], count[k] / angles.size(), sum[k] / total);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"surface-GT MSAE binned by the distance to the sharp edges"};
@@ -42,7 +77,8 @@ int main(int argc, char** argv) {
     for (const std::string& path : inputs) {
       const PointCloud cloud = read_point_cloud(path);
       if (!cloud.has_normals()) throw Error(path + ": no normals");
-      const std::vector<double> angles = normal_angles(cloud.normals, scorer.surface_normals(cloud.points));
+      const Normals surface = scorer.surface_normals(cloud.points);
+      const std::vector<double> angles = normal_angles(cloud.normals, surface);
       std::vector<double> sum(edges.size() - 1, 0.0), count(edges.size() - 1, 0.0);
       double total = 0;
       for (size_t i = 0; i < angles.size(); ++i) {
@@ -60,6 +96,7 @@ int main(int argc, char** argv) {
       for (size_t b = 0; b < sum.size(); ++b)
         std::printf("  [%4.1f,%4.1f) %8.3f %8.4f %8.3f\n", edges[b], std::min(edges[b + 1], 99.0), count[b] / angles.size(),
                     count[b] > 0 ? sum[b] / count[b] : 0.0, sum[b] / total);
+      print_wrong_feature_normals(scorer.labels(), surface, cloud.normals, angles, total);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "msae_by_edge_distance: %s\n", e.what());

@@ -75,7 +75,7 @@ ValidationResult validate_model(Model& model, const PatchDataset& data, int batc
   torch::NoGradGuard no_grad;
   model.module().eval();
   PatchBatch batch;
-  double loss_sum = 0, angle2_sum = 0;
+  double loss_sum = 0, angle2_sum = 0, pca_angle2_sum = 0;
   size_t tp = 0, fp = 0, fn = 0;
   for (size_t begin = 0; begin < refs.size(); begin += batch_size) {
     const size_t count = std::min<size_t>(batch_size, refs.size() - begin);
@@ -93,6 +93,9 @@ ValidationResult validate_model(Model& model, const PatchDataset& data, int batc
       const torch::Tensor n = torch::nn::functional::normalize(out.slice(1, 0, 3), torch::nn::functional::NormalizeFuncOptions().dim(1));
       const torch::Tensor cos = (n * t.targets.slice(1, 0, 3)).sum(1).abs().clamp(0, 1);
       angle2_sum += torch::acos(cos).pow(2).sum().item<double>();
+      // Labels live in the patch's PCA frame, so (0, 0, 1) is the PCA normal of the patch.
+      const torch::Tensor pca_cos = t.targets.select(1, 2).abs().clamp(0, 1);
+      pca_angle2_sum += torch::acos(pca_cos).pow(2).sum().item<double>();
     }
   }
   model.module().train();
@@ -101,6 +104,7 @@ ValidationResult validate_model(Model& model, const PatchDataset& data, int batc
   r.precision = tp + fp ? static_cast<double>(tp) / (tp + fp) : 0.0;
   r.recall = tp + fn ? static_cast<double>(tp) / (tp + fn) : 0.0;
   r.rms_angle_deg = std::sqrt(angle2_sum / r.count) * 180.0 / M_PI;
+  r.pca_rms_angle_deg = std::sqrt(pca_angle2_sum / r.count) * 180.0 / M_PI;
   return r;
 }
 
@@ -255,7 +259,8 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
       write_file_atomically(dir + "/metrics.csv", [&](std::ostream& out) { out << metrics_csv(state.history); });
       const std::string metric = config.kind == ModelKind::Classifier
                                      ? fmt::format("precision {:.3f} recall {:.3f}", v.precision, v.recall)
-                                     : fmt::format("RMS angle {:.2f} deg", v.rms_angle_deg);
+                                     : fmt::format("RMS angle {:.2f} deg (the patch's PCA normal: {:.2f})",
+                                                   v.rms_angle_deg, v.pca_rms_angle_deg);
       write_loss_plot(dir + "/loss.png", state.history, fmt::format("{}  {}", kind, metric));
       const std::string summary = fmt::format("loss {:.4g}  val {:.4g}  {}  {:.0f} samples/s  loader {:.0f} %{}", m.train_loss,
                                               m.val_loss, metric, m.samples_per_s, 100 * m.loader_share, best ? "  *best" : "");

@@ -47,6 +47,8 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options =
 /// The evaluation the trainer runs after each epoch, over the validation patches.
 struct ValidationResult {
   double loss = 0, precision = 0, recall = 0, rms_angle_deg = 0;
+  /// The same angle for the patch's own PCA normal, (0, 0, 1) in its frame: what the net must beat.
+  double pca_rms_angle_deg = 0;
   size_t count = 0;
 };
 
