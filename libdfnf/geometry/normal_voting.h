@@ -70,6 +70,24 @@
 ///   + rival credible at a score ≥ 0.8 × the winner's       poly 0.074/0.063, 2.55 (sharp only)
 ///   + credible at ≥ 0.5 for the sharp face and q (default) poly 0.071/0.063, 2.55
 ///                                                          CAD 0.353/0.349, 4.70  smooth 0.158/0.186, 3.34
+/// Smooth meshes favour a looser refit, CAD-like ones the default; no variant that helps the
+/// first spared the second, so the default stayed (session of f473b2b, same script and seeds;
+/// τ_fit is the refit's own residual width, × σ̂, with the vote's τ left at 3.5σ̂; the
+/// classical figures on the smooth set: jet 0.1276 single shot, PCA+update 0.1338 after, RMSE
+/// 2.752, by `dfnf-compare --no-dfnf`):
+///   default (τ = τ_fit = 3.5σ̂, R_f = 5)                  CAD 0.353/0.349, 4.70  smooth 0.158/0.186, 3.34
+///   τ_fit = 5σ̂                                           CAD 0.360/0.350, 4.70  smooth 0.149/0.180, 3.20
+///   τ_fit = 10σ̂                                          CAD 0.367/0.357, 4.79  smooth 0.140/0.167, 2.97
+///   τ_fit = 10σ̂ only where no credible rival is in the ball CAD 0.357/0.351, 4.80  smooth 0.154/0.174, 3.10
+///   τ = τ_fit = 10σ̂                                      CAD 0.368/0.361, 4.82  smooth 0.139/0.164, 2.95
+///   τ = τ_fit = 6σ̂                                                              smooth 0.145/0.174, 3.09
+///   τ = τ_fit = 6σ̂, R_f = 4                                                      smooth 0.143/0.164, 2.94
+///   R_f = 7                                                                      smooth 0.168/0.196, 3.55
+/// Without voting at all (--no-vote): smooth 0.216/0.192, 3.28.
+/// The credibility test trades the CAD set against the thin blade of the poly set (same
+/// session): credible_rival 0.3 gives CAD 0.351/0.336, 4.55 and poly 0.072/0.066, 2.60 (blade
+/// 4.17 → 4.37); 0.4 gives CAD 0.352/0.340, 4.62 and poly 0.071/0.064, 2.57; the default 0.5
+/// stayed, since the test split's star is a thin part too.
 /// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
 /// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
 /// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
