@@ -22,13 +22,12 @@
 #include "ground_truth/sharp_set.h"
 #include "io/point_cloud_io.h"
 #include "metrics/evaluate_result.h"
+#include "metrics/normal_error.h"
 
 using namespace dfnf;
 namespace fs = std::filesystem;
 
 namespace {
-
-double unoriented_angle(const Vec3& a, const Vec3& b) { return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))); }
 
 void print_wrong_feature_normals(const PointLabels& labels, const Normals& surface, const Normals& normals,
                                  const std::vector<double>& angles, double total) {
@@ -40,11 +39,11 @@ void print_wrong_feature_normals(const PointLabels& labels, const Normals& surfa
     const Vec3 &n1 = labels.n1[i], &n2 = labels.n2[i];
     const Vec3 axis = n1.cross(n2);
     int kind = 3;
-    if (std::min(unoriented_angle(surface[i], n1), unoriented_angle(surface[i], n2)) > near)
+    if (std::min(normal_angle(surface[i], n1), normal_angle(surface[i], n2)) > near)
       kind = 0;
-    else if (std::min(unoriented_angle(normals[i], n1), unoriented_angle(normals[i], n2)) < near)
+    else if (std::min(normal_angle(normals[i], n1), normal_angle(normals[i], n2)) < near)
       kind = 1;
-    else if (axis.norm() > 1e-9 && unoriented_angle(normals[i], axis) > M_PI / 2 - near)
+    else if (axis.norm() > 1e-9 && normal_angle(normals[i], axis) > M_PI / 2 - near)
       kind = 2;
     count[kind] += 1;
     sum[kind] += angles[i] * angles[i];

@@ -8,16 +8,18 @@
 
 namespace dfnf {
 
+double normal_angle(const Vec3& a, const Vec3& b) {
+  const double la = a.norm(), lb = b.norm();
+  const double c = la > 0 && lb > 0 ? std::abs(a.dot(b)) / (la * lb) : 0.0;
+  return std::acos(std::clamp(c, 0.0, 1.0));
+}
+
 std::vector<double> normal_angles(const Normals& estimated, const Normals& truth) {
   if (estimated.size() != truth.size())
     throw Error("normal error: " + std::to_string(estimated.size()) + " estimated normals for " +
                 std::to_string(truth.size()) + " reference normals");
   std::vector<double> angles(estimated.size());
-  for (size_t i = 0; i < angles.size(); ++i) {
-    const double a = estimated[i].norm(), b = truth[i].norm();
-    const double c = a > 0 && b > 0 ? std::abs(estimated[i].dot(truth[i])) / (a * b) : 0.0;
-    angles[i] = std::acos(std::clamp(c, 0.0, 1.0));
-  }
+  for (size_t i = 0; i < angles.size(); ++i) angles[i] = normal_angle(estimated[i], truth[i]);
   return angles;
 }
 

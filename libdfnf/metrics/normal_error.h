@@ -15,6 +15,8 @@ struct NormalError {
   size_t count = 0;
 };
 
+/// The unoriented angle acos|a·b|/(|a||b|) in radians; π/2 when either vector is zero.
+double normal_angle(const Vec3& a, const Vec3& b);
 /// Per-point angles in radians; throws dfnf::Error if the sizes differ.
 std::vector<double> normal_angles(const Normals& estimated, const Normals& truth);
 /// The summary of those angles (optionally over the points where `mask` is non-zero).

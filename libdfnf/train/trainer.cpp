@@ -91,11 +91,10 @@ ValidationResult validate_model(Model& model, const PatchDataset& data, int batc
       fn += (~predicted & actual).sum().item<int64_t>();
     } else {
       const torch::Tensor n = torch::nn::functional::normalize(out.slice(1, 0, 3), torch::nn::functional::NormalizeFuncOptions().dim(1));
-      const torch::Tensor cos = (n * t.targets.slice(1, 0, 3)).sum(1).abs().clamp(0, 1);
-      angle2_sum += torch::acos(cos).pow(2).sum().item<double>();
+      auto squared_angles = [](const torch::Tensor& cos) { return torch::acos(cos.abs().clamp(0, 1)).pow(2).sum().item<double>(); };
+      angle2_sum += squared_angles((n * t.targets.slice(1, 0, 3)).sum(1));
       // Labels live in the patch's PCA frame, so (0, 0, 1) is the PCA normal of the patch.
-      const torch::Tensor pca_cos = t.targets.select(1, 2).abs().clamp(0, 1);
-      pca_angle2_sum += torch::acos(pca_cos).pow(2).sum().item<double>();
+      pca_angle2_sum += squared_angles(t.targets.select(1, 2));
     }
   }
   model.module().train();
