@@ -35,3 +35,12 @@ run:
 # 10,790 against 9,563 samples/s, loader share 1 % against 35 %, README "Measured training speed").
 classifier:
   run: {loader_threads: 1}
+# The non-feature net's maps use the PCA frame about the patch's centroid, not about p (paper
+# Eq. 1): on the smooth training meshes at 1 % noise the point-centred frame alone scores
+# surface-GT MSAE 0.366 and the centroid frame 0.135 (README, "The non-feature net's frame"),
+# and a net can only refine the frame it is given. The feature net keeps the paper's frame: on
+# its validation patches the centroid frame's normal is 38.0 deg off the dominant normal, the
+# point-centred one 31.3 deg. 50 epochs: the point-frame net had its best validation loss at 41.
+nonfeature:
+  height_map: {frame_center: centroid}
+  run: {epochs: 50}

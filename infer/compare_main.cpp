@@ -97,8 +97,10 @@ int main(int argc, char** argv) {
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
   app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");
-  bool no_vote = false, sharp_normals = false;
+  bool no_vote = false, sharp_normals = false, no_fallback = false;
   app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
+  app.add_flag("--no-fallback", no_fallback,
+               "vote at every point, also where its ball holds no second face (default there: the non-feature net's normal)");
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "dfnf without the two-plane refinement of feature normals");
@@ -115,6 +117,7 @@ int main(int argc, char** argv) {
   params.inference.perturb = !no_perturb;
   params.inference.refine_features = !no_refine;
   params.inference.vote = !no_vote;
+  params.inference.no_rival_fallback = !no_fallback;
   params.inference.hedge = !sharp_normals;
   for (auto* names : {&params.normal_methods, &params.filter_methods})  // --filters "" means none
     names->erase(std::remove(names->begin(), names->end(), std::string()), names->end());

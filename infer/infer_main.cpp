@@ -55,8 +55,10 @@ int main(int argc, char** argv) {
   app.add_flag("--outliers", flag_outliers,
                "flag statistical outliers first (property 'outlier'): they stay out of every neighbourhood, "
                "then move onto the filtered surface; none is dropped");
-  bool no_vote = false, sharp_normals = false;
+  bool no_vote = false, sharp_normals = false, no_fallback = false;
   app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
+  app.add_flag("--no-fallback", no_fallback,
+               "vote at every point, also where its ball holds no second face (default there: the non-feature net's normal)");
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   params.move_points = !normals_only;
   params.refine_features = !no_refine;
   params.vote = !no_vote;
+  params.no_rival_fallback = !no_fallback;
   params.hedge = !sharp_normals;
 
   try {

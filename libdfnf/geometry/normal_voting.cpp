@@ -108,6 +108,16 @@ double half_plane_distance(const Plane& plane, const Vec3& foot, const Vec3& lin
   return (delta * plane.normal - foot).dot(across) >= 0 ? std::abs(delta) : foot.norm();
 }
 
+bool differs_by_30_degrees(const Vec3& a, const Vec3& b) { return std::abs(a.dot(b)) < std::cos(M_PI / 6); }
+
+// Whether the ball holds a second face: a candidate 30° or more from the winner whose vote
+// scores at least `credible` × the winner's.
+bool has_credible_rival(const Vote& winner, const std::vector<Vote>& votes, double credible) {
+  for (const Vote& vote : votes)
+    if (differs_by_30_degrees(vote.normal, winner.normal) && vote.score > credible * winner.score) return true;
+  return false;
+}
+
 struct HedgeScales {
   double edge;   // s: the blur of "which face is nearer", in length units
   double stray;  // k: the support a stray normal is discounted by
@@ -120,7 +130,7 @@ Vec3 decide_face(Plane& sharp, const Vote& winner, const std::vector<Vote>& vote
                  const Normals& normals, const Kernels& kernels, const HedgeScales& scales) {
   const Vote* rival = nullptr;
   for (const Vote& vote : votes)
-    if (std::abs(vote.normal.dot(winner.normal)) < std::cos(M_PI / 6) && vote.score > 0 &&
+    if (differs_by_30_degrees(vote.normal, winner.normal) && vote.score > 0 &&
         (!rival || vote.support > rival->support))
       rival = &vote;
   if (!rival) return sharp.normal;
@@ -177,7 +187,7 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
 }
 
 void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normals& normals, const std::vector<uint8_t>* mask,
-                  const NormalVotingParams& params, Normals* hedged) {
+                  const NormalVotingParams& params, Normals* hedged, const Normals* no_rival_normals) {
   const long n = static_cast<long>(points.size());
   const double radius = params.radius * r_avg, fit_radius = params.fit_radius * r_avg;
   const double noise = estimate_plane_noise(points, normals, tree, r_avg, params);
@@ -215,6 +225,11 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
       for (const Vote& vote : votes)
         if (vote.score > 0 && (!winner || vote.score > winner->score)) winner = &vote;
       if (!winner) continue;
+      if (no_rival_normals && !has_credible_rival(*winner, votes, params.credible_rival)) {
+        normals[i] = (*no_rival_normals)[i];
+        if (hedged) (*hedged)[i] = (*no_rival_normals)[i];
+        continue;
+      }
       Plane sharp = refit(*winner, voters, input, kernels);
       const Vec3 hedged_normal = hedging ? decide_face(sharp, *winner, votes, voters, input, kernels, scales) : sharp.normal;
       normals[i] = sharp.normal;

@@ -88,6 +88,15 @@
 /// session): credible_rival 0.3 gives CAD 0.351/0.336, 4.55 and poly 0.072/0.066, 2.60 (blade
 /// 4.17 → 4.37); 0.4 gives CAD 0.352/0.340, 4.62 and poly 0.071/0.064, 2.57; the default 0.5
 /// stayed, since the test split's star is a thin part too.
+/// **Away from edges** (session of this note's commit; `scripts/score_training_meshes.sh`, the
+/// model with the centroid-frame non-feature net; mean single / after, RMSE ×1e-3): where the
+/// ball holds no credible second face, the non-feature net's normal at p, run for the feature
+/// points as well, is kept instead of the plane refit. Voting everywhere: smooth 0.137/0.169,
+/// 3.11, CAD 0.346/0.340, 4.57; keeping the input normal there, except at feature points:
+/// smooth 0.134/0.149, 2.78; the non-feature net's normal there (the default): smooth
+/// 0.130/0.134, 2.63, CAD 0.344/0.329, 4.60, poly 0.059/0.066, 2.22. Without voting and with
+/// every point through the non-feature net (--no-vote --threshold 1.01): smooth 0.112/0.126,
+/// 2.49, so on smooth meshes the feature path itself still costs.
 /// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
 /// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
 /// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
@@ -138,10 +147,14 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
 
 /// Replaces normals[i] by the voted, refitted normal for every i with mask[i] (every point when
 /// `mask` is null); `hedged`, when given, gets the hedged normals (the input normal where the
-/// mask is 0). Every vote sees the input normals, so the result does not depend on the order
-/// or the thread count. Normals stay unit and unoriented.
+/// mask is 0). Where `no_rival_normals` is given and p's ball holds no credible second face (no
+/// candidate 30° or more from the winner scoring credible_rival × its vote), both become
+/// (*no_rival_normals)[i] instead: on a smooth or flat stretch a plane refit has nothing to
+/// decide and, on a curved surface, is biased by the curvature (see "Away from edges" above).
+/// Every vote sees the input normals, so the result does not depend on the order or the thread
+/// count. Normals stay unit and unoriented.
 void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normals& normals,
                   const std::vector<uint8_t>* mask = nullptr, const NormalVotingParams& params = {},
-                  Normals* hedged = nullptr);
+                  Normals* hedged = nullptr, const Normals* no_rival_normals = nullptr);
 
 }  // namespace dfnf

@@ -2,14 +2,23 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "core/error.h"
+
 namespace dfnf {
 
-PcaFrame compute_pca_frame(const Points& points, const std::vector<Neighbor>& neighbors, const Vec3& p) {
+PcaFrame compute_pca_frame(const Points& points, const std::vector<Neighbor>& neighbors, const Vec3& p,
+                           FrameCenter center) {
   PcaFrame frame;
   if (neighbors.empty()) return frame;
+  Vec3 origin = p;
+  if (center == FrameCenter::Centroid) {
+    Vec3 offset = Vec3::Zero();  // summed about p, so that large coordinates cost no precision
+    for (const Neighbor& nb : neighbors) offset += points[nb.first] - p;
+    origin = p + offset / static_cast<double>(neighbors.size());
+  }
   Mat3 covariance = Mat3::Zero();
   for (const Neighbor& nb : neighbors) {
-    const Vec3 d = points[nb.first] - p;
+    const Vec3 d = points[nb.first] - origin;
     covariance.noalias() += d * d.transpose();
   }
   covariance /= static_cast<double>(neighbors.size());
@@ -31,5 +40,13 @@ PcaFrame compute_pca_frame(const Points& points, const std::vector<Neighbor>& ne
   frame.eigenvalues = {solver.eigenvalues()(2), solver.eigenvalues()(1), solver.eigenvalues()(0)};
   return frame;
 }
+
+FrameCenter parse_frame_center(const std::string& name, const std::string& where) {
+  if (name == "point") return FrameCenter::Point;
+  if (name == "centroid") return FrameCenter::Centroid;
+  throw Error(where + ": '" + name + "' is not a frame centre; use point or centroid");
+}
+
+const char* frame_center_name(FrameCenter center) { return center == FrameCenter::Centroid ? "centroid" : "point"; }
 
 }  // namespace dfnf

@@ -1,6 +1,8 @@
 #pragma once
 /// \file
-/// The PCA frame of a patch about its centre point (paper Eq. 1), made unique.
+/// The PCA frame of a patch about its centre point (paper Eq. 1), made unique; or, as an
+/// option, about the centroid of the patch.
+#include <string>
 #include <vector>
 
 #include "core/types.h"
@@ -21,7 +23,19 @@ struct PcaFrame {
   Vec3 eigenvalues = Vec3::Zero();  ///< λ1, λ2, λ3
 };
 
-/// `neighbors` index into `points`; the centre `p` need not be one of the points.
-PcaFrame compute_pca_frame(const Points& points, const std::vector<Neighbor>& neighbors, const Vec3& p);
+/// Where the covariance is taken. About p is the paper's Eq. 1. About the patch's centroid, a
+/// noisy p's own offset from the surface, δ, does not add δ² to the normal's variance: at
+/// σ ≈ r_avg and r = 5 r_avg that term brings λ3 close to λ2, and μ3 then often lies in the
+/// surface (README, "Shipped models", measures both frames).
+enum class FrameCenter { Point, Centroid };
+
+/// `neighbors` index into `points`; the centre `p` need not be one of the points. The sign
+/// rules above use moments about p whichever `center` the covariance uses.
+PcaFrame compute_pca_frame(const Points& points, const std::vector<Neighbor>& neighbors, const Vec3& p,
+                           FrameCenter center = FrameCenter::Point);
+
+/// "point" or "centroid"; anything else throws dfnf::Error naming `where`.
+FrameCenter parse_frame_center(const std::string& name, const std::string& where);
+const char* frame_center_name(FrameCenter center);
 
 }  // namespace dfnf

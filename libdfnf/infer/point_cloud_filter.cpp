@@ -81,16 +81,23 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   AverageSpacingParams spacing = params.spacing;
   spacing.threads = params.threads;
   pass.r_avg = compute_average_spacing(cloud, tree, spacing);
-  HeightMapParams hm = models.classifier.config.height_map;
-  hm.threads = params.threads;
-  const HeightMapGenerator generator(cloud, tree, pass.r_avg, hm);
+  // Each model sees maps made the way it was trained (the frame centre may differ; the radius
+  // is the same for all three, checked by load_model_set).
+  auto maps_for = [&](const LoadedModel& model) {
+    HeightMapParams hm = model.config.height_map;
+    hm.threads = params.threads;
+    return HeightMapGenerator(cloud, tree, pass.r_avg, hm);
+  };
+  const HeightMapGenerator classifier_maps = maps_for(models.classifier);
+  const HeightMapGenerator feature_maps = maps_for(models.feature);
+  const HeightMapGenerator nonfeature_maps = maps_for(models.nonfeature);
   t.spacing += since(start);
 
   const size_t n = cloud.size();
   start = Clock::now();
   pass.scores.resize(n);
   pass.feature.resize(n);
-  run_batches(generator, cloud, models.classifier, params.batch_size,
+  run_batches(classifier_maps, cloud, models.classifier, params.batch_size,
               [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>&) {
                 const torch::Tensor score = LeNetImpl::score(out);
                 const float* s = score.data_ptr<float>();
@@ -102,30 +109,38 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   t.classify += since(start);
 
   start = Clock::now();
-  pass.centers = params.perturb ? perturbed_centers(cloud, pass.scores, pass.feature, pass.r_avg, generator.radius(), params.threads)
+  pass.centers = params.perturb ? perturbed_centers(cloud, pass.scores, pass.feature, pass.r_avg, classifier_maps.radius(), params.threads)
                                 : cloud;
   t.perturb += since(start);
 
   start = Clock::now();
   pass.normals.assign(n, Vec3::Zero());
   pass.secondary.assign(n, Vec3::Zero());
+  // The non-feature net also runs at the feature points (about p itself, unperturbed) for the
+  // fallback: where voting finds no second face in the ball, its normal is the better one.
+  const bool fallback = params.vote && params.no_rival_fallback;
+  Normals plain(fallback ? n : 0, Vec3::Zero());
   for (const bool feature_net : {true, false}) {
     std::vector<size_t> indices;
     for (size_t i = 0; i < n; ++i)
-      if (static_cast<bool>(pass.feature[i]) == feature_net) indices.push_back(i);
+      if (static_cast<bool>(pass.feature[i]) == feature_net || (!feature_net && fallback)) indices.push_back(i);
     Points centers(indices.size());
-    for (size_t k = 0; k < indices.size(); ++k) centers[k] = pass.centers[indices[k]];
-    run_batches(generator, centers, feature_net ? models.feature : models.nonfeature, params.batch_size,
+    for (size_t k = 0; k < indices.size(); ++k) centers[k] = feature_net ? pass.centers[indices[k]] : cloud[indices[k]];
+    run_batches(feature_net ? feature_maps : nonfeature_maps, centers, feature_net ? models.feature : models.nonfeature,
+                params.batch_size,
                 [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>& frames) {
                   const float* o = out.data_ptr<float>();
                   const int64_t stride = out.size(1);
                   for (int64_t b = 0; b < out.size(0); ++b) {
+                    const size_t i = indices[first + b];
                     const Vec3 local(o[b * stride], o[b * stride + 1], o[b * stride + 2]);  // the dominant normal
                     Vec3 normal = patch_output_to_normal(frames[b], local);
                     if (normal.squaredNorm() == 0) normal = frames[b].col(2);  // a degenerate output: the PCA normal
-                    pass.normals[indices[first + b]] = normal;
+                    if (!feature_net && fallback) plain[i] = normal;
+                    if (static_cast<bool>(pass.feature[i]) != feature_net) continue;
+                    pass.normals[i] = normal;
                     if (stride >= 6)
-                      pass.secondary[indices[first + b]] =
+                      pass.secondary[i] =
                           patch_output_to_normal(frames[b], Vec3(o[b * stride + 3], o[b * stride + 4], o[b * stride + 5]));
                   }
                 });
@@ -136,7 +151,8 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
     NormalVotingParams voting = params.voting;
     voting.threads = params.threads;
     Normals hedged;
-    vote_normals(cloud, tree, pass.r_avg, pass.normals, nullptr, voting, params.hedge ? &hedged : nullptr);
+    vote_normals(cloud, tree, pass.r_avg, pass.normals, nullptr, voting, params.hedge ? &hedged : nullptr,
+                 fallback ? &plain : nullptr);
     pass.sharp = pass.normals;
     if (params.hedge) pass.normals = std::move(hedged);
   } else {

@@ -38,6 +38,9 @@ struct InferenceParams {
   TwoPlaneParams two_plane;
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)
   bool hedge = true;                ///< report the hedged normals; false: the sharp ones that drive the update
+  /// With voting: where a point's ball holds no second face, the non-feature net's normal at p,
+  /// feature points included, instead of the plane refit (geometry/normal_voting.h).
+  bool no_rival_fallback = true;
   NormalVotingParams voting;
   PositionUpdateParams update;
   AverageSpacingParams spacing;

@@ -45,7 +45,7 @@ bool HeightMapGenerator::compute_one(const Vec3& center, float* map, Mat3& frame
     frame = Mat3::Identity();
     return false;
   }
-  frame = compute_pca_frame(cloud_, ws.neighbors, center).axes;
+  frame = compute_pca_frame(cloud_, ws.neighbors, center, params_.frame_center).axes;
 
   ws.best_abs.assign(cells, INFINITY);
   ws.filled.clear();

@@ -4,7 +4,8 @@
 ///
 /// For a centre p (a cloud point, or a perturbed copy p̃ of one):
 ///   1. χ = the cloud points within r = radius_scale·r_avg of p (kd-tree radius search);
-///   2. E = [μ1 μ2 μ3], the unique PCA frame about p (geometry/pca_frame.h);
+///   2. E = [μ1 μ2 μ3], the unique PCA frame of χ (geometry/pca_frame.h), its covariance about
+///      p (the paper) or about χ's centroid (frame_center);
 ///   3. each p_i goes to cell (col, row) = ⌊((p_i−p)·μ1 + r)/(2r)·m⌋, ⌊((p_i−p)·μ2 + r)/(2r)·m⌋
 ///      with height (p_i−p)·μ3 / r, so that maps do not depend on the cloud's scale; when two
 ///      points share a cell the smaller |height| wins;
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "geometry/pca_frame.h"
 
 namespace dfnf {
 
@@ -31,6 +33,7 @@ struct HeightMapParams {
   double eta_cells = 8.0;     ///< η, in cells (paper: m/6 = 8)
   double sigma_ratio = 2.5;   ///< σ_g = η / sigma_ratio
   int min_points = 4;         ///< fewer points in the patch (centre included) → invalid patch
+  FrameCenter frame_center = FrameCenter::Point;  ///< the covariance about p (paper Eq. 1) or χ's centroid
   int threads = 0;            ///< for the batch calls; 0 = all cores
 };
 

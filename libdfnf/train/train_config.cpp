@@ -27,6 +27,9 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
 
   const ConfigNode hm = root.section("height_map");
   hm.read("radius_scale", c.height_map.radius_scale);
+  std::string frame_center = frame_center_name(c.height_map.frame_center);
+  hm.read("frame_center", frame_center);
+  c.height_map.frame_center = parse_frame_center(frame_center, hm.where("frame_center"));
 
   const ConfigNode data = root.section("data");
   data.read("manifest", c.data.manifest);
@@ -120,7 +123,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
   for (const auto& m : c.data.validation_meshes) val += fmt::format("{}\"{}\"", val.empty() ? "" : ", ", m);
   return fmt::format(
       "models: [{}]\noutput_is_final: true\nmodel:\n  stem: {}\n  width: {}\n  input_size: {}\n"
-      "height_map:\n  radius_scale: {}\n"
+      "height_map:\n  radius_scale: {}\n  frame_center: {}\n"
       "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
       "  validation_patches_per_mesh: {}\n"
       "augment:\n  swap_axes: {}\n  flip_axes: {}\n"
@@ -128,6 +131,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       "run:\n  output: \"{}\"\n  epochs: {}\n  batch_size: {}\n  seed: {}\n  threads: {}\n  loader_threads: {}\n  max_steps: {}\n"
       "  max_minutes: {}\n",
       model_kind_name(c.kind), c.resnet.stem, c.resnet.width, c.resnet.input_size, c.height_map.radius_scale,
+      frame_center_name(c.height_map.frame_center),
       c.data.manifest, c.data.patches_per_mesh, val, c.data.validation_fraction, c.data.validation_patches_per_mesh,
       c.augment.swap_axes, c.augment.flip_axes, c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,
       c.optimizer.weight_decay, c.optimizer.lr_decay, c.optimizer.lr_decay_every, c.run.output, c.run.epochs,

@@ -12,7 +12,7 @@ using Catch::Matchers::Contains;
 TEST_CASE("a config names its models, with shared sections and per-model overrides", "[train][config]") {
   const auto configs = parse_train_configs(
       "models: [classifier, feature]\nmodel: {stem: imagenet, width: 16}\nrun: {epochs: 100, output: out}\n"
-      "feature:\n  run: {epochs: 300}\n  model: {width: 32}\n",
+      "feature:\n  run: {epochs: 300}\n  model: {width: 32}\n  height_map: {frame_center: centroid}\n",
       "t.yaml");
   REQUIRE(configs.size() == 2);
   CHECK(configs[0].kind == ModelKind::Classifier);
@@ -23,12 +23,15 @@ TEST_CASE("a config names its models, with shared sections and per-model overrid
   CHECK(configs[1].resnet.width == 32);
   CHECK(configs[1].resnet.stem == "imagenet");
   CHECK(configs[1].outputs() == 6);
+  CHECK(configs[0].height_map.frame_center == FrameCenter::Point);  // the paper's, by default
+  CHECK(configs[1].height_map.frame_center == FrameCenter::Centroid);
   // The resolved YAML reads back to the same config.
   const auto back = parse_train_configs(train_config_to_yaml(configs[1]), "resolved");
   REQUIRE(back.size() == 1);
   CHECK(back[0].run.output == "out/feature");
   CHECK(back[0].resnet.width == 32);
   CHECK(back[0].run.epochs == 300);
+  CHECK(back[0].height_map.frame_center == FrameCenter::Centroid);
 }
 
 TEST_CASE("bad training configs give errors naming the key", "[train][config][errors]") {
@@ -39,6 +42,8 @@ TEST_CASE("bad training configs give errors naming the key", "[train][config][er
   REQUIRE_THROWS_WITH(parse_train_configs("models: [classifer]\n", "t.yaml"), Contains("classifer"));
   REQUIRE_THROWS_WITH(parse_train_configs("models: [feature]\nmodel: {stem: vgg}\n", "t.yaml"), Contains("vgg"));
   REQUIRE_THROWS_WITH(parse_train_configs("optimizer: {lr: -1}\n", "t.yaml"), Contains("'optimizer.lr'"));
+  REQUIRE_THROWS_WITH(parse_train_configs("height_map: {frame_center: middle}\n", "t.yaml"),
+                      Contains("height_map.frame_center") && Contains("middle"));
 }
 
 TEST_CASE("the shipped configs load", "[train][config]") {
@@ -53,4 +58,9 @@ TEST_CASE("the shipped configs load", "[train][config]") {
   CHECK(paper[1].resnet.stem == "cifar");
   CHECK(paper[1].resnet.width == 64);
   CHECK(paper[2].resnet.input_size == 48);
+  CHECK(paper[1].height_map.frame_center == FrameCenter::Point);
+  const auto cpu = load_train_configs(std::string(DFNF_SOURCE_DIR) + "/configs/cpu.yaml");
+  CHECK(cpu[0].height_map.frame_center == FrameCenter::Point);  // the shipped classifier's
+  CHECK(cpu[1].height_map.frame_center == FrameCenter::Point);
+  CHECK(cpu[2].height_map.frame_center == FrameCenter::Centroid);
 }
