@@ -6,6 +6,7 @@ model:
   input_size: 48
 height_map:
   radius_scale: 5
+  frame_center: centroid
 data:
   manifest: "build/datasets/train/manifest.tsv"
   patches_per_mesh: 2000
@@ -23,8 +24,8 @@ optimizer:
   lr_decay: 0.9
   lr_decay_every: 100
 run:
-  output: "build/runs/cpu/nonfeature"
-  epochs: 100
+  output: "build/runs/centroid/nonfeature"
+  epochs: 50
   batch_size: 64
   seed: 1
   threads: 0
