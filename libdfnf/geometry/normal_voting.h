@@ -88,8 +88,8 @@
 /// session): credible_rival 0.3 gives CAD 0.351/0.336, 4.55 and poly 0.072/0.066, 2.60 (blade
 /// 4.17 → 4.37); 0.4 gives CAD 0.352/0.340, 4.62 and poly 0.071/0.064, 2.57; the default 0.5
 /// stayed, since the test split's star is a thin part too.
-/// **Away from edges** (session of this note's commit; `scripts/score_training_meshes.sh`, the
-/// model with the centroid-frame non-feature net; mean single / after, RMSE ×1e-3): where the
+/// **Away from edges** (commit 58ee9c4; `scripts/score_training_meshes.sh`, the models of
+/// 7ae15c6, whose non-feature net uses the centroid frame; mean single / after, RMSE ×1e-3): where the
 /// ball holds no credible second face, the non-feature net's normal at p, run for the feature
 /// points as well, is kept instead of the plane refit. Voting everywhere: smooth 0.137/0.169,
 /// 3.11, CAD 0.346/0.340, 4.57; keeping the input normal there, except at feature points:

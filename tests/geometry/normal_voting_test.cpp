@@ -289,3 +289,40 @@ TEST_CASE("next to an edge the sharp normal is the face nearer to the point, not
   // their ball).
   CHECK(nearer_face > 0.93 * near_edge);
 }
+
+TEST_CASE("where no second face is in the ball, voting hands over the fallback normal; next to an edge it still votes",
+          "[geometry]") {
+  const GridCube cube;
+  std::mt19937_64 rng(13);
+  const Points noisy = jittered(cube.points, 0.25 * cube.spacing, rng);
+  const KdTree tree(noisy);
+  // The fallback is each face normal turned by 20°, so that it is told apart from any vote.
+  Normals fallback = cube.normals;
+  for (Vec3& n : fallback) n = Eigen::AngleAxisd(20 * M_PI / 180, n.unitOrthogonal()) * n;
+  Normals normals = cube.normals, hedged;
+  vote_normals(noisy, tree, cube.spacing, normals, nullptr, {}, &hedged, &fallback);
+  size_t far = 0, far_fallback = 0, near = 0, near_voted = 0;
+  for (size_t i = 0; i < noisy.size(); ++i) {
+    if (cube.on_edge[i]) continue;
+    const Vec3 a = cube.points[i].cwiseAbs();
+    const int at_side = (a.array() > 1 - 1e-9).count();
+    const double to_edge = [&] {
+      double d = 2;
+      for (int axis = 0; axis < 3; ++axis)
+        if (a[axis] < 1 - 1e-9) d = std::min(d, 1 - a[axis]);
+      return d;
+    }();
+    REQUIRE(at_side == 1);
+    if (to_edge > 4 * cube.spacing) {  // the vote's ball (2.5 spacings) holds one face only
+      ++far;
+      if (normals[i] == fallback[i] && hedged[i] == fallback[i]) ++far_fallback;
+    } else if (to_edge < 1.5 * cube.spacing) {  // the first row beside an edge
+      ++near;
+      if (angle_deg(normals[i], fallback[i]) > 5) ++near_voted;
+    }
+  }
+  REQUIRE(far > 1000);
+  CHECK(far_fallback == far);
+  REQUIRE(near > 100);
+  CHECK(near_voted > near / 2);
+}
