@@ -44,6 +44,33 @@ void run_batches(const HeightMapGenerator& generator, const Points& centers, Loa
   }
 }
 
+// The net's dominant normal (its first 3 outputs) at each centre, in the world frame, and, for
+// a 6-output net, its second normal into `second` (zero otherwise).
+void predict_normals(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
+                     Normals& dominant, Normals* second = nullptr) {
+  dominant.assign(centers.size(), Vec3::Zero());
+  if (second) second->assign(centers.size(), Vec3::Zero());
+  run_batches(generator, centers, loaded, batch_size,
+              [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>& frames) {
+                const float* o = out.data_ptr<float>();
+                const int64_t stride = out.size(1);
+                for (int64_t b = 0; b < out.size(0); ++b) {
+                  Vec3 normal = patch_output_to_normal(frames[b], Vec3(o[b * stride], o[b * stride + 1], o[b * stride + 2]));
+                  if (normal.squaredNorm() == 0) normal = frames[b].col(2);  // a degenerate output: the PCA normal
+                  dominant[first + b] = normal;
+                  if (second && stride >= 6)
+                    (*second)[first + b] =
+                        patch_output_to_normal(frames[b], Vec3(o[b * stride + 3], o[b * stride + 4], o[b * stride + 5]));
+                }
+              });
+}
+
+Points gather(const Points& points, const std::vector<size_t>& rows) {
+  Points out(rows.size());
+  for (size_t k = 0; k < rows.size(); ++k) out[k] = points[rows[k]];
+  return out;
+}
+
 }  // namespace
 
 Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, const std::vector<uint8_t>& feature,
@@ -116,34 +143,24 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   start = Clock::now();
   pass.normals.assign(n, Vec3::Zero());
   pass.secondary.assign(n, Vec3::Zero());
-  // The non-feature net also runs at the feature points (about p itself, unperturbed) for the
-  // fallback: where voting finds no second face in the ball, its normal is the better one.
+  std::vector<size_t> feature_rows, other_rows;
+  for (size_t i = 0; i < n; ++i) (pass.feature[i] ? feature_rows : other_rows).push_back(i);
+  Normals dominant, second;
+  predict_normals(feature_maps, gather(pass.centers, feature_rows), models.feature, params.batch_size, dominant, &second);
+  for (size_t k = 0; k < feature_rows.size(); ++k) {
+    pass.normals[feature_rows[k]] = dominant[k];
+    pass.secondary[feature_rows[k]] = second[k];
+  }
+  // The non-feature net, about p itself. For the voting fallback it runs at every point, the
+  // feature points too: where voting finds no second face in the ball, its normal is the better one.
   const bool fallback = params.vote && params.no_rival_fallback;
-  Normals plain(fallback ? n : 0, Vec3::Zero());
-  for (const bool feature_net : {true, false}) {
-    std::vector<size_t> indices;
-    for (size_t i = 0; i < n; ++i)
-      if (static_cast<bool>(pass.feature[i]) == feature_net || (!feature_net && fallback)) indices.push_back(i);
-    Points centers(indices.size());
-    for (size_t k = 0; k < indices.size(); ++k) centers[k] = feature_net ? pass.centers[indices[k]] : cloud[indices[k]];
-    run_batches(feature_net ? feature_maps : nonfeature_maps, centers, feature_net ? models.feature : models.nonfeature,
-                params.batch_size,
-                [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>& frames) {
-                  const float* o = out.data_ptr<float>();
-                  const int64_t stride = out.size(1);
-                  for (int64_t b = 0; b < out.size(0); ++b) {
-                    const size_t i = indices[first + b];
-                    const Vec3 local(o[b * stride], o[b * stride + 1], o[b * stride + 2]);  // the dominant normal
-                    Vec3 normal = patch_output_to_normal(frames[b], local);
-                    if (normal.squaredNorm() == 0) normal = frames[b].col(2);  // a degenerate output: the PCA normal
-                    if (!feature_net && fallback) plain[i] = normal;
-                    if (static_cast<bool>(pass.feature[i]) != feature_net) continue;
-                    pass.normals[i] = normal;
-                    if (stride >= 6)
-                      pass.secondary[i] =
-                          patch_output_to_normal(frames[b], Vec3(o[b * stride + 3], o[b * stride + 4], o[b * stride + 5]));
-                  }
-                });
+  Normals plain;
+  if (fallback) {
+    predict_normals(nonfeature_maps, cloud, models.nonfeature, params.batch_size, plain);
+    for (const size_t i : other_rows) pass.normals[i] = plain[i];
+  } else {
+    predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, dominant);
+    for (size_t k = 0; k < other_rows.size(); ++k) pass.normals[other_rows[k]] = dominant[k];
   }
   if (params.refine_features)
     refine_feature_normals(cloud, tree, pass.r_avg, pass.feature, pass.normals, pass.secondary, params.two_plane, params.threads);
