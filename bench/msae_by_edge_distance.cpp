@@ -9,6 +9,8 @@
 //
 //   build/bench/msae_by_edge_distance -d build/demo/dataset --mesh fandisk --level 0.01
 //   (continued) -i build/demo/clouds/fandisk_0.01_jet_normals.ply -i build/demo/clouds/fandisk_0.01_dfnf_normals.ply
+// --exact-surface replaces each input's normals by the normal of the mesh triangle nearest to each
+// point: what a perfect estimator of the true surface scores against the sample-based surface GT.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -23,6 +25,7 @@
 #include "io/point_cloud_io.h"
 #include "metrics/evaluate_result.h"
 #include "metrics/normal_error.h"
+#include "metrics/surface_distance.h"
 
 using namespace dfnf;
 namespace fs = std::filesystem;
@@ -59,11 +62,14 @@ int main(int argc, char** argv) {
   std::string dataset, mesh_name, meshes = default_meshes_dir();
   double level = 0.01;
   std::vector<std::string> inputs;
+  bool exact_surface = false;
   app.add_option("-d,--dataset", dataset, "dataset folder (with manifest.tsv)")->required();
   app.add_option("--mesh", mesh_name, "mesh name in the manifest")->required();
   app.add_option("--level", level, "noise level");
   app.add_option("--meshes", meshes, "folder of NAME.off");
   app.add_option("-i,--input", inputs, "result clouds with normals, in the noisy cloud's order")->required();
+  app.add_flag("--exact-surface", exact_surface,
+               "also score, at each input's positions, the normal of the mesh triangle nearest to each point");
   CLI11_PARSE(app, argc, argv);
   try {
     const std::string manifest = (fs::path(dataset) / "manifest.tsv").string();
@@ -74,8 +80,9 @@ int main(int argc, char** argv) {
     const KdTree sharp(sharp_set);  // keeps a reference to sharp_set
     const std::vector<double> edges = {0, 0.5, 1, 2, 3, 5, 1e300};
     for (const std::string& path : inputs) {
-      const PointCloud cloud = read_point_cloud(path);
+      PointCloud cloud = read_point_cloud(path);
       if (!cloud.has_normals()) throw Error(path + ": no normals");
+      if (exact_surface) cloud.normals = nearest_face_normals(cloud.points, mesh);
       const Normals surface = scorer.surface_normals(cloud.points);
       const std::vector<double> angles = normal_angles(cloud.normals, surface);
       std::vector<double> sum(edges.size() - 1, 0.0), count(edges.size() - 1, 0.0);
@@ -90,7 +97,8 @@ int main(int argc, char** argv) {
         count[bin] += 1;
         total += angles[i] * angles[i];
       }
-      std::printf("%s: MSAE %.4f\n  %-12s %8s %8s %8s\n", path.c_str(), total / angles.size(), "d/r_avg", "points", "MSAE",
+      std::printf("%s%s: MSAE %.4f\n  %-12s %8s %8s %8s\n", path.c_str(),
+                  exact_surface ? " (the nearest triangle's normal)" : "", total / angles.size(), "d/r_avg", "points", "MSAE",
                   "of total");
       for (size_t b = 0; b < sum.size(); ++b)
         std::printf("  [%4.1f,%4.1f) %8.3f %8.4f %8.3f\n", edges[b], std::min(edges[b + 1], 99.0), count[b] / angles.size(),

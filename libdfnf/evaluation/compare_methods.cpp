@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "filter/statistical_outliers.h"
+#include "metrics/surface_distance.h"
 
 namespace dfnf {
 
@@ -102,6 +103,16 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     const double seconds = since(start);
     add("dfnf", "normals", scorer.score(input, &pass.normals, &pass.feature), seconds, {}, input, &pass.normals, &pass.feature);
   }
+  // The exact surface's normal at the same positions: a reference, not a method. Against the
+  // sample-based surface GT it is not perfect near an edge, and what it scores bounds how far
+  // any estimator of the true surface can go below the baselines.
+  auto add_exact_surface = [&](const std::string& protocol, const Points& points) {
+    announce("exact-surface");
+    const auto start = Clock::now();
+    const Normals exact = nearest_face_normals(points, scorer.mesh(), params.threads);
+    add("exact-surface", protocol, scorer.score(points, &exact), since(start), {}, points, &exact);
+  };
+  if (params.oracle) add_exact_surface("normals", input);
 
   for (const std::string& method : params.filter_methods) {
     announce(method);
@@ -139,6 +150,7 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     const double seconds = since(start) - log.seconds;
     add("dfnf", "filter", scorer.score(cloud, &last.normals), seconds, std::move(log.scores), cloud, &last.normals,
         &last.feature);
+    if (params.oracle) add_exact_surface("filter", cloud);  // at dfnf's filtered points
   }
 
   if (params.oracle) {

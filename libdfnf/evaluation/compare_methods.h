@@ -8,7 +8,10 @@
 ///     dfnf, oracle) share one position update and κ; their final normals are estimated once
 ///     more on their own filtered cloud and scored there (Table 1's second protocol);
 ///   - "oracle": the same update driven by the surface-GT normals at the current positions;
-///     "floor": the oracle started from the clean samples, the update's own drift.
+///     "floor": the oracle started from the clean samples, the update's own drift;
+///   - "exact-surface" (with the oracle): the normal of the mesh triangle nearest to each point,
+///     under "normals" at the noisy input, under "filter" at dfnf's filtered cloud. It is what a
+///     perfect estimator of the true surface scores against the sample-based surface GT.
 /// Update-driven filters also record MSAE (of the normals each round used, at the positions they
 /// were estimated at) and RMSE/Chamfer (after the round) per iteration.
 #include <functional>
@@ -26,7 +29,7 @@ struct ComparisonParams {
   std::vector<std::string> normal_methods{"pca", "jet", "vcm", "bf"};
   std::vector<std::string> filter_methods{"jet-smooth", "bilateral", "wlop", "pca+update", "bf+update"};
   bool dfnf = true;    ///< needs models
-  bool oracle = true;  ///< also runs "floor"
+  bool oracle = true;  ///< also runs "floor" and "exact-surface"
   bool outlier_step = false;  ///< dfnf flags statistical outliers first (dfnf-infer --outliers)
   InferenceParams inference;  ///< its `update` and `iterations` drive every update-driven filter
   PositionBaselineParams baselines;

@@ -86,6 +86,18 @@ std::vector<std::pair<std::string, std::string>> present(const std::vector<Cloud
   return out;
 }
 
+// `method`'s MSAE over the lowest of the `baselines`' in the same row.
+std::optional<double> ratio_to_best(const CloudComparison& row, const std::string& method,
+                                    const std::vector<std::pair<std::string, std::string>>& baselines,
+                                    const std::string& protocol) {
+  const auto value = msae(row, method, protocol);
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& b : baselines)
+    if (const auto v = msae(row, b.first, protocol)) best = std::min(best, *v);
+  if (!value || !std::isfinite(best) || best <= 0) return std::nullopt;
+  return *value / best;
+}
+
 }  // namespace
 
 std::string normals_table(const std::vector<CloudComparison>& rows, const RowLabel& label, const std::string& protocol) {
@@ -94,14 +106,15 @@ std::string normals_table(const std::vector<CloudComparison>& rows, const RowLab
   for (const auto& [method, title] : others)
     columns.push_back({title, [m = method, protocol](const CloudComparison& r) { return msae(r, m, protocol); }});
   columns.push_back({"**dfnf**", [protocol](const CloudComparison& r) { return msae(r, "dfnf", protocol); }});
-  columns.push_back({"dfnf / best", [others, protocol](const CloudComparison& r) -> std::optional<double> {
-                       const auto ours = msae(r, "dfnf", protocol);
-                       double best = std::numeric_limits<double>::infinity();
-                       for (const auto& o : others)
-                         if (const auto v = msae(r, o.first, protocol)) best = std::min(best, *v);
-                       if (!ours || !std::isfinite(best) || best <= 0) return std::nullopt;
-                       return *ours / best;
-                     }, 2});
+  columns.push_back(
+      {"dfnf / best", [others, protocol](const CloudComparison& r) { return ratio_to_best(r, "dfnf", others, protocol); }, 2});
+  if (std::any_of(rows.begin(), rows.end(), [&](const CloudComparison& r) { return msae(r, "exact-surface", protocol); })) {
+    columns.push_back({protocol == "filter" ? "exact surface at dfnf's points" : "exact surface",
+                       [protocol](const CloudComparison& r) { return msae(r, "exact-surface", protocol); }});
+    columns.push_back({"exact / best",
+                       [others, protocol](const CloudComparison& r) { return ratio_to_best(r, "exact-surface", others, protocol); },
+                       2});
+  }
   return render(rows, label, "mesh", columns);
 }
 

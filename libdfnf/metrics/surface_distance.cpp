@@ -31,25 +31,53 @@ double mean_nearest_squared(const Points& from, const Points& to, int threads) {
   for (double v : d2) sum += v;
   return sum / static_cast<double>(from.size());
 }
+
+// The mesh's non-degenerate triangles, in an AABB tree ready for read-only distance queries.
+class TriangleTree {
+ public:
+  explicit TriangleTree(const TriangleMesh& mesh) {
+    triangles_.reserve(mesh.faces.size());
+    auto point = [&](int v) { return Kernel::Point_3(mesh.vertices[v].x(), mesh.vertices[v].y(), mesh.vertices[v].z()); };
+    for (const auto& f : mesh.faces) {
+      const Kernel::Triangle_3 t(point(f[0]), point(f[1]), point(f[2]));
+      if (!t.is_degenerate()) triangles_.push_back(t);
+    }
+    if (triangles_.empty()) throw Error("distance to mesh: the mesh has no non-degenerate triangle");
+    tree_.insert(triangles_.cbegin(), triangles_.cend());
+    tree_.build();
+    tree_.accelerate_distance_queries();  // built once here, so that the queries are read-only
+  }
+  const Tree& tree() const { return tree_; }
+
+ private:
+  Triangles triangles_;
+  Tree tree_;
+};
+
+Kernel::Point_3 to_cgal(const Vec3& p) { return Kernel::Point_3(p.x(), p.y(), p.z()); }
+
 }  // namespace
 
 std::vector<double> distances_to_mesh(const Points& points, const TriangleMesh& mesh, int threads) {
-  Triangles triangles;
-  triangles.reserve(mesh.faces.size());
-  auto point = [&](int v) { return Kernel::Point_3(mesh.vertices[v].x(), mesh.vertices[v].y(), mesh.vertices[v].z()); };
-  for (const auto& f : mesh.faces) {
-    const Kernel::Triangle_3 t(point(f[0]), point(f[1]), point(f[2]));
-    if (!t.is_degenerate()) triangles.push_back(t);
-  }
-  if (triangles.empty()) throw Error("distance to mesh: the mesh has no non-degenerate triangle");
-  Tree tree(triangles.cbegin(), triangles.cend());
-  tree.accelerate_distance_queries();  // built once here, so that the queries below are read-only
+  const TriangleTree triangles(mesh);
   std::vector<double> distances(points.size());
   const long n = static_cast<long>(points.size());
 #pragma omp parallel for schedule(dynamic, 256) num_threads(resolve_threads(threads))
-  for (long i = 0; i < n; ++i)
-    distances[i] = std::sqrt(tree.squared_distance(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z())));
+  for (long i = 0; i < n; ++i) distances[i] = std::sqrt(triangles.tree().squared_distance(to_cgal(points[i])));
   return distances;
+}
+
+Normals nearest_face_normals(const Points& points, const TriangleMesh& mesh, int threads) {
+  const TriangleTree triangles(mesh);
+  Normals normals(points.size());
+  const long n = static_cast<long>(points.size());
+#pragma omp parallel for schedule(dynamic, 256) num_threads(resolve_threads(threads))
+  for (long i = 0; i < n; ++i) {
+    const Kernel::Triangle_3& t = *triangles.tree().closest_point_and_primitive(to_cgal(points[i])).second;
+    const Kernel::Vector_3 normal = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+    normals[i] = Vec3(normal.x(), normal.y(), normal.z()).normalized();
+  }
+  return normals;
 }
 
 double rmse_per_mille(const std::vector<double>& distances, double diagonal) {

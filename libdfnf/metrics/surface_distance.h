@@ -10,6 +10,11 @@ namespace dfnf {
 /// Distance from each point to the mesh surface (CGAL AABB tree), N.
 std::vector<double> distances_to_mesh(const Points& points, const TriangleMesh& mesh, int threads = 0);
 
+/// The unit normal of the mesh triangle nearest to each point (CGAL AABB tree), N: the exact
+/// surface's normal where the point projects onto it, the reference a perfect estimator of the
+/// true surface would give (see bench/msae_by_edge_distance, --exact-surface).
+Normals nearest_face_normals(const Points& points, const TriangleMesh& mesh, int threads = 0);
+
 /// √(mean d²) / D × 10³: the paper's RMSE with the bounding-box diagonal D scaled to 1.
 double rmse_per_mille(const std::vector<double>& distances, double diagonal);
 

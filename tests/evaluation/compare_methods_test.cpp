@@ -52,6 +52,12 @@ TEST_CASE("the baselines, the oracle and the floor side by side on a small real 
   REQUIRE(pca->iterations.size() == 2);
   CHECK(pca->iterations[0].msae == Approx(c.find("pca", "normals")->report.surface.msae));
   CHECK_FALSE(c.find("dfnf", "normals"));
+  // The exact surface's normals beat every estimator at the noisy positions; without dfnf there
+  // are no filtered points of its own to score them at.
+  const MethodScore* exact = c.find("exact-surface", "normals");
+  REQUIRE(exact);
+  for (const std::string& m : params.normal_methods) CHECK(exact->report.surface.msae < c.find(m, "normals")->report.surface.msae);
+  CHECK_FALSE(c.find("exact-surface", "filter"));
 
   const std::vector<CloudComparison> rows{c};
   const RowLabel label = [](const CloudComparison& r) { return r.mesh; };
@@ -59,6 +65,7 @@ TEST_CASE("the baselines, the oracle and the floor side by side on a small real 
   CHECK_THAT(normals, Contains("| dragknob |"));
   CHECK_THAT(normals, Contains("| PCA | jet | VCM | BF | **dfnf** |"));
   CHECK_THAT(normals, Contains("–"));  // dfnf did not run
+  CHECK_THAT(normals, Contains("| exact surface | exact / best |"));
   CHECK_THAT(filter_table(rows, label, PositionMetric::rmse), Contains("oracle headroom"));
   CHECK_THAT(iteration_table(rows), Contains("| 2 |"));
   CHECK_THAT(comparison_json(c), Contains("\"mesh\": \"dragknob\""));

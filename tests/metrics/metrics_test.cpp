@@ -49,3 +49,19 @@ TEST_CASE("distances to a mesh and the Chamfer distance on hand-made offsets", "
   CHECK(chamfer_e5(s.points, shifted, 1.0) > 0);
   CHECK(chamfer_e5(s.points, shifted, 1.0) <= 2 * 1e-8 / 2000 * 1e5 + 1e-12);
 }
+
+TEST_CASE("the nearest triangle's normal is the face normal, lifted points included", "[metrics]") {
+  const SurfaceSamples s = sample_mesh_by_area(test::make_cube(), {2000, 4});
+  Points lifted = s.points;
+  for (size_t i = 0; i < lifted.size(); ++i) lifted[i] += (i % 2 ? 0.02 : -0.02) * s.normals[i];  // either side of the face
+  const Normals exact = nearest_face_normals(lifted, test::make_cube());
+  REQUIRE(exact.size() == lifted.size());
+  size_t agree = 0;
+  for (size_t i = 0; i < exact.size(); ++i) {
+    CHECK(exact[i].norm() == Approx(1.0));
+    agree += std::abs(exact[i].dot(s.normals[i])) > 1 - 1e-9;
+  }
+  // Inside the cube a point within 0.02 of an edge is nearer the other face; few points are.
+  CHECK(agree > 0.97 * exact.size());
+  CHECK(agree < exact.size());
+}
