@@ -97,6 +97,19 @@
 /// 0.130/0.134, 2.63, CAD 0.344/0.329, 4.60, poly 0.059/0.066, 2.22. Without voting and with
 /// every point through the non-feature net (--no-vote --threshold 1.01): smooth 0.112/0.126,
 /// 2.49, so on smooth meshes the feature path itself still costs.
+/// Which balls hold a second face (same script and models; the commit after 52bb934): the test
+/// above used the vote S, whose last factor exp(−δ_c²/τ²) wants the plane to pass through p. On
+/// a filtered cloud τ is about 0.2 r_avg, so a point one r_avg or more from an edge saw no
+/// second face and kept the non-feature net's normal, which its 5 r_avg patch rounds at the edge
+/// (anchor after κ = 6: MSAE 0.105 at 1–2 r_avg from the edges, where the exact surface's normal
+/// scores 0.008; bench/msae_by_edge_distance --exact-surface). The test now scores each plane
+/// without that factor and asks for second_face × the winner's:
+///   the vote S, 0.5 (before)     CAD 0.344/0.329, 4.60  smooth 0.130/0.134, 2.63  poly 0.059/0.066, 2.22
+///   plane score, 0.5             CAD 0.345/0.323, 4.52  smooth 0.130/0.138, 2.67  poly 0.058/0.062, 2.23
+///   plane score, 0.6             CAD 0.345/0.322, 4.55  smooth 0.127/0.135, 2.61
+///   plane score, 0.7 (default)   CAD 0.344/0.325, 4.59  smooth 0.123/0.133, 2.57  poly 0.061/0.065, 2.17
+///   plane score, 0.85            CAD 0.343/0.329, 4.68  smooth 0.118/0.130, 2.53
+/// 0.7 is the lowest share that is no worse than before on either the CAD-like or the smooth set.
 /// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
 /// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
 /// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
@@ -136,6 +149,7 @@ struct NormalVotingParams {
   double edge_scale = 0.4;       ///< s, × the tangential spacing: the blur of which face is nearer
   double stray_scale = 2.0;      ///< k = this × σ̂/r_avg: a rival's support is discounted by S/(S + k)
   double credible_rival = 0.5;   ///< a rival scoring below this × the winner's vote neither takes p nor passes q = ½
+  double second_face = 0.7;      ///< the fallback's test: a rival whose plane scores this × the winner's is a second face
   double exact_noise = 0.01;     ///< σ̂ below this × r_avg: the points are exact samples, nothing is hedged
   int threads = 0;
 };
@@ -147,8 +161,8 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
 
 /// Replaces normals[i] by the voted, refitted normal for every i with mask[i] (every point when
 /// `mask` is null); `hedged`, when given, gets the hedged normals (the input normal where the
-/// mask is 0). Where `no_rival_normals` is given and p's ball holds no credible second face (no
-/// candidate 30° or more from the winner scoring credible_rival × its vote), both become
+/// mask is 0). Where `no_rival_normals` is given and p's ball holds no second face (no candidate
+/// 30° or more from the winner whose plane scores second_face × the winner's), both become
 /// (*no_rival_normals)[i] instead: on a smooth or flat stretch a plane refit has nothing to
 /// decide and, on a curved surface, is biased by the curvature (see "Away from edges" above).
 /// Every vote sees the input normals, so the result does not depend on the order or the thread

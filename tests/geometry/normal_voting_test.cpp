@@ -326,3 +326,36 @@ TEST_CASE("where no second face is in the ball, voting hands over the fallback n
   REQUIRE(near > 100);
   CHECK(near_voted > near / 2);
 }
+
+TEST_CASE("on a nearly clean cloud the second face is seen beyond the plane tolerance", "[geometry]") {
+  // A filtered cloud has σ̂ well below r_avg, so τ is about 0.2 r_avg: the other face's plane,
+  // one spacing or more away, scores nothing in the vote. Whether the ball holds a second face
+  // must not depend on that, or the points beside an edge take the fallback.
+  const GridCube cube;
+  std::mt19937_64 rng(17);
+  const Points near_clean = jittered(cube.points, 0.02 * cube.spacing, rng);
+  const KdTree tree(near_clean);
+  Normals fallback = cube.normals;
+  for (Vec3& n : fallback) n = Eigen::AngleAxisd(20 * M_PI / 180, n.unitOrthogonal()) * n;
+  Normals normals = cube.normals, hedged;
+  vote_normals(near_clean, tree, cube.spacing, normals, nullptr, {}, &hedged, &fallback);
+  size_t beside = 0, voted = 0, on_face = 0;
+  for (size_t i = 0; i < near_clean.size(); ++i) {
+    if (cube.on_edge[i]) continue;
+    const Vec3 a = cube.points[i].cwiseAbs();
+    double to_edge = 2;
+    for (int axis = 0; axis < 3; ++axis)
+      if (a[axis] < 1 - 1e-9) to_edge = std::min(to_edge, 1 - a[axis]);
+    if (to_edge < 0.9 * cube.spacing || to_edge > 1.6 * cube.spacing) continue;  // one to 1.5 spacings from an edge
+    ++beside;
+    if (angle_deg(normals[i], fallback[i]) > 5) ++voted;
+    if (angle_deg(normals[i], cube.normals[i]) < 5) ++on_face;
+  }
+  REQUIRE(beside > 200);
+  INFO(voted << " of " << beside << " voted, " << on_face << " on their own face");
+  // Measured: 184 of 528 vote, all on their own face (the rival face's plane scores 0.4-0.5 of
+  // the winner's one spacing from the edge, below the share of 0.7 that spares smooth shapes).
+  // Testing the vote S instead, with its factor for the plane's distance to p, 0 of 528 voted.
+  CHECK(voted > 0.3 * beside);
+  CHECK(on_face > 0.95 * voted);
+}
