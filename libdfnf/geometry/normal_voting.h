@@ -97,7 +97,7 @@
 /// 0.130/0.134, 2.63, CAD 0.344/0.329, 4.60, poly 0.059/0.066, 2.22. Without voting and with
 /// every point through the non-feature net (--no-vote --threshold 1.01): smooth 0.112/0.126,
 /// 2.49, so on smooth meshes the feature path itself still costs.
-/// Which balls hold a second face (same script and models; the commit after 52bb934): the test
+/// Which balls hold a second face (same script and models; commit 3bc91f9): the test
 /// above used the vote S, whose last factor exp(−δ_c²/τ²) wants the plane to pass through p. On
 /// a filtered cloud τ is about 0.2 r_avg, so a point one r_avg or more from an edge saw no
 /// second face and kept the non-feature net's normal, which its 5 r_avg patch rounds at the edge
@@ -105,6 +105,7 @@
 /// scores 0.008; bench/msae_by_edge_distance --exact-surface). The test now scores each plane
 /// without that factor and asks for second_face × the winner's:
 ///   the vote S, 0.5 (before)     CAD 0.344/0.329, 4.60  smooth 0.130/0.134, 2.63  poly 0.059/0.066, 2.22
+///   plane score, 0.4             CAD 0.344/0.327, 4.54  smooth 0.133/0.143, 2.73
 ///   plane score, 0.5             CAD 0.345/0.323, 4.52  smooth 0.130/0.138, 2.67  poly 0.058/0.062, 2.23
 ///   plane score, 0.6             CAD 0.345/0.322, 4.55  smooth 0.127/0.135, 2.61
 ///   plane score, 0.7 (default)   CAD 0.344/0.325, 4.59  smooth 0.123/0.133, 2.57  poly 0.061/0.065, 2.17
