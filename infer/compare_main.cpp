@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
   app.add_option("--normals", params.normal_methods, "single-shot normal baselines")->delimiter(',')->capture_default_str();
   app.add_option("--filters", params.filter_methods, "filter baselines")->delimiter(',')->capture_default_str();
   app.add_flag("--no-dfnf", no_dfnf, "baselines only");
-  app.add_flag("--no-oracle", no_oracle, "skip the oracle and floor updates");
+  app.add_flag("--no-oracle", no_oracle, "skip the oracle and floor updates and the exact-surface reference");
   app.add_option("-k,--iterations", params.inference.iterations, "kappa for every update-driven filter")->capture_default_str();
   app.add_option("--threshold", params.inference.feature_threshold, "dfnf feature score threshold")->capture_default_str();
   bool no_perturb = false;
