@@ -1,22 +1,27 @@
 // Where the surface-GT MSAE of a result comes from: its points binned by their distance to the
 // mesh's sharp set Ψ (in units of the dataset's r_avg), with each bin's share of points, its
-// own MSAE and its share of the total. Near an edge the nearest clean sample lies on either
+// own MSAE, its share of the total, the share of its points off by 30° or more (a wrong face,
+// mostly) and the MSAE of the rest (the rounding). Near an edge the nearest clean sample lies on either
 // face, so a normal that picks one face costs the whole dihedral angle when it picks wrong.
 // A second table sorts the feature points (by their source sample's label) that are 30° or
 // more off by what went wrong: the surface GT is neither of the source's two face normals (the
 // nearest clean sample lies on a third face, or the surface is curved there), the normal is the
-// other face's, it lies between the two faces (a hedge), or it is off both.
+// other face's, it lies between the two faces (a hedge), or it is off both. A last line gives the
+// share of points off the mesh by more than 0.4 r_avg and their share of the squared distance.
 //
 //   build/bench/msae_by_edge_distance -d build/demo/dataset --mesh fandisk --level 0.01
 //   (continued) -i build/demo/clouds/fandisk_0.01_jet_normals.ply -i build/demo/clouds/fandisk_0.01_dfnf_normals.ply
 // --exact-surface replaces each input's normals by the normal of the mesh triangle nearest to each
 // point: what a perfect estimator of the true surface scores against the sample-based surface GT.
+// --baseline NAME [--baseline-k K] replaces them by a classical estimator's at the same positions
+// (a filtered cloud's, say: how much of the error is the geometry's and how much the estimator's).
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
+#include "baselines/normal_baselines.h"
 #include "core/error.h"
 #include "data/dataset_config.h"
 #include "data/manifest.h"
@@ -52,7 +57,27 @@ void print_wrong_feature_normals(const PointLabels& labels, const Normals& surfa
     sum[kind] += angles[i] * angles[i];
   }
   std::printf("  feature points off by 30 deg or more:\n  %-20s %8s %8s\n", "what went wrong", "points", "of total");
-  for (int k = 0; k < 4; ++k) std::printf("  %-20s %8.3f %8.3f\n", kinds[k], count[k] / angles.size(), sum[k] / total);
+  for (int k = 0; k < 4; ++k) std::printf("  %-20s %8.3f %8.3f\n", kinds[k], count[k] / angles.size(), total > 0 ? sum[k] / total : 0.0);
+}
+
+// Where the RMSE comes from: the points that the filter left off the surface by more than
+// 0.4 r_avg, and their share of the squared distance. On anchor at 1 % (seed 7) they were 7 % of
+// dfnf's points after κ = 6 and 56 % of its squared distance; with the oracle's exact normals,
+// 2.4 % and 75 % (mostly points that the noise carried across a concave edge, which the update
+// slides along their own face's plane, never onto the other face).
+void print_lifted_points(const std::vector<double>& distances, const ManifestEntry& entry) {
+  const double lifted_at = 0.4 * entry.r_avg;
+  double lifted = 0, squared = 0, lifted_squared = 0;
+  for (const double d : distances) {
+    squared += d * d;
+    if (d > lifted_at) {
+      lifted += 1;
+      lifted_squared += d * d;
+    }
+  }
+  std::printf("  off the mesh by more than 0.4 r_avg: %.3f of the points, %.3f of the squared distance (RMSE %.3f x1e-3 D)\n",
+              lifted / distances.size(), squared > 0 ? lifted_squared / squared : 0.0,
+              rmse_per_mille(distances, entry.diagonal));
 }
 
 }  // namespace
@@ -63,13 +88,17 @@ int main(int argc, char** argv) {
   double level = 0.01;
   std::vector<std::string> inputs;
   bool exact_surface = false;
+  std::string baseline;
+  int baseline_k = 100;
   app.add_option("-d,--dataset", dataset, "dataset folder (with manifest.tsv)")->required();
   app.add_option("--mesh", mesh_name, "mesh name in the manifest")->required();
   app.add_option("--level", level, "noise level");
   app.add_option("--meshes", meshes, "folder of NAME.off");
   app.add_option("-i,--input", inputs, "result clouds with normals, in the noisy cloud's order")->required();
   app.add_flag("--exact-surface", exact_surface,
-               "also score, at each input's positions, the normal of the mesh triangle nearest to each point");
+               "score, at each input's positions, the normal of the mesh triangle nearest to each point instead of its own");
+  app.add_option("--baseline", baseline, "score, at each input's positions, this classical estimator's normals instead of its own (pca, jet, vcm, bf)");
+  app.add_option("--baseline-k", baseline_k, "the neighbour count of pca and jet (and of bf's initial normals)");
   CLI11_PARSE(app, argc, argv);
   try {
     const std::string manifest = (fs::path(dataset) / "manifest.tsv").string();
@@ -82,10 +111,21 @@ int main(int argc, char** argv) {
     for (const std::string& path : inputs) {
       PointCloud cloud = read_point_cloud(path);
       if (!cloud.has_normals()) throw Error(path + ": no normals");
-      if (exact_surface) cloud.normals = nearest_face_normals(cloud.points, mesh);
+      std::string source;
+      if (exact_surface) {
+        cloud.normals = nearest_face_normals(cloud.points, mesh);
+        source = " (the nearest triangle's normal)";
+      } else if (!baseline.empty()) {
+        NormalBaselineParams params;
+        params.pca.k = params.jet.k = params.bilateral.initial.k = baseline_k;
+        cloud.normals = estimate_baseline_normals(baseline, cloud.points, params);
+        source = " (" + baseline + " at its positions)";
+      }
       const Normals surface = scorer.surface_normals(cloud.points);
       const std::vector<double> angles = normal_angles(cloud.normals, surface);
+      // Per bin: all points, and those off by 30° or more (a wrong face, say) apart from the rest.
       std::vector<double> sum(edges.size() - 1, 0.0), count(edges.size() - 1, 0.0);
+      std::vector<double> wrong_sum(edges.size() - 1, 0.0), wrong_count(edges.size() - 1, 0.0);
       double total = 0;
       for (size_t i = 0; i < angles.size(); ++i) {
         double d2 = 0;
@@ -95,15 +135,23 @@ int main(int argc, char** argv) {
         while (d >= edges[bin + 1]) ++bin;
         sum[bin] += angles[i] * angles[i];
         count[bin] += 1;
+        if (angles[i] >= M_PI / 6) {
+          wrong_sum[bin] += angles[i] * angles[i];
+          wrong_count[bin] += 1;
+        }
         total += angles[i] * angles[i];
       }
-      std::printf("%s%s: MSAE %.4f\n  %-12s %8s %8s %8s\n", path.c_str(),
-                  exact_surface ? " (the nearest triangle's normal)" : "", total / angles.size(), "d/r_avg", "points", "MSAE",
-                  "of total");
-      for (size_t b = 0; b < sum.size(); ++b)
-        std::printf("  [%4.1f,%4.1f) %8.3f %8.4f %8.3f\n", edges[b], std::min(edges[b + 1], 99.0), count[b] / angles.size(),
-                    count[b] > 0 ? sum[b] / count[b] : 0.0, sum[b] / total);
+      std::printf("%s%s: MSAE %.4f\n  %-12s %8s %8s %8s %8s %8s\n", path.c_str(),
+                  source.c_str(), total / angles.size(), "d/r_avg", "points", "MSAE",
+                  "of total", ">=30deg", "MSAE<30");
+      for (size_t b = 0; b < sum.size(); ++b) {
+        const double rest = count[b] - wrong_count[b];
+        std::printf("  [%4.1f,%4.1f) %8.3f %8.4f %8.3f %8.3f %8.4f\n", edges[b], std::min(edges[b + 1], 99.0),
+                    count[b] / angles.size(), count[b] > 0 ? sum[b] / count[b] : 0.0, total > 0 ? sum[b] / total : 0.0,
+                    count[b] > 0 ? wrong_count[b] / count[b] : 0.0, rest > 0 ? (sum[b] - wrong_sum[b]) / rest : 0.0);
+      }
       print_wrong_feature_normals(scorer.labels(), surface, cloud.normals, angles, total);
+      print_lifted_points(distances_to_mesh(cloud.points, mesh), entry);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "msae_by_edge_distance: %s\n", e.what());
