@@ -111,6 +111,17 @@
 ///   plane score, 0.7 (default)   CAD 0.344/0.325, 4.59  smooth 0.123/0.133, 2.57  poly 0.061/0.065, 2.17
 ///   plane score, 0.85            CAD 0.343/0.329, 4.68  smooth 0.118/0.130, 2.53
 /// 0.7 is the lowest share that is no worse than before on either the CAD-like or the smooth set.
+/// On a filtered cloud the fallback is taken at most points within an r_avg of an edge (anchor
+/// after κ = 6: 3195 of some 4000), where the vote's own normal scores better (MSAE 0.444
+/// against the net's 0.450 there, 0.077 against 0.090 at 1–2 r_avg). A share of its own for
+/// filtered clouds (σ̂ < 0.2 r_avg; the single shot is unchanged) trades the two sets again
+/// (same script, commit 9c7647b; after κ = 6, RMSE ×1e-3):
+///   0.7, as on noisy clouds (default)    CAD 0.3253, 4.59  smooth 0.1326, 2.57
+///   0.5                                  CAD 0.3222, 4.53  smooth 0.1342, 2.57
+///   0.3                                  CAD 0.3200, 4.47  smooth 0.1365, 2.60
+///   0 (the vote at every point)          CAD 0.3235, 4.43  smooth 0.1431, 2.64
+///   0.3 / 0 at feature points only       CAD 0.3225, 4.51 / 0.3256, 4.49  smooth 0.1346, 2.58 / 0.1393, 2.60
+/// No share spares the smooth set, so the default stayed.
 /// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
 /// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
 /// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
