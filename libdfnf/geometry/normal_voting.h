@@ -121,7 +121,9 @@
 ///   0.3                                  CAD 0.3200, 4.47  smooth 0.1365, 2.60
 ///   0 (the vote at every point)          CAD 0.3235, 4.43  smooth 0.1431, 2.64
 ///   0.3 / 0 at feature points only       CAD 0.3225, 4.51 / 0.3256, 4.49  smooth 0.1346, 2.58 / 0.1393, 2.60
-/// No share spares the smooth set, so the default stayed.
+/// No share spares the smooth set, so the default stayed. Nor did averaging the net's and the
+/// vote's normals where even a share of 0.1 finds no second face help (smooth 0.1229 / 0.1332,
+/// RMSE 2.59; anchor's single shot 0.1687 → 0.1682).
 /// A cloud whose σ̂ is below exact_noise·r_avg is taken as exact samples of the surface (each
 /// point its own nearest sample): its hedged normals are the sharp ones. A filtered cloud has
 /// σ̂ ≈ 0.065·r_avg (fandisk at 1 %, after κ = 6), a noisy one 0.5·r_avg.
