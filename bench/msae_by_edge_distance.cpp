@@ -63,8 +63,8 @@ void print_wrong_feature_normals(const PointLabels& labels, const Normals& surfa
 // Where the RMSE comes from: the points that the filter left off the surface by more than
 // 0.4 r_avg, and their share of the squared distance. On anchor at 1 % (seed 7) they were 7 % of
 // dfnf's points after κ = 6 and 56 % of its squared distance; with the oracle's exact normals,
-// 2.4 % and 75 % (mostly points that the noise carried across a concave edge, which the update
-// slides along their own face's plane, never onto the other face).
+// 2.4 % and 75 % (among them points that the noise carried across a concave edge, which the
+// update slides along their own face's plane, never onto the other face).
 void print_lifted_points(const std::vector<double>& distances, const ManifestEntry& entry) {
   const double lifted_at = 0.4 * entry.r_avg;
   double lifted = 0, squared = 0, lifted_squared = 0;
