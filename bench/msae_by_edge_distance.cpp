@@ -37,6 +37,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// a / b, or 0 for an empty bin (a perfect input has total 0).
+double ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
+
 void print_wrong_feature_normals(const PointLabels& labels, const Normals& surface, const Normals& normals,
                                  const std::vector<double>& angles, double total) {
   const double wrong = 30 * M_PI / 180, near = 15 * M_PI / 180;
@@ -57,7 +60,7 @@ void print_wrong_feature_normals(const PointLabels& labels, const Normals& surfa
     sum[kind] += angles[i] * angles[i];
   }
   std::printf("  feature points off by 30 deg or more:\n  %-20s %8s %8s\n", "what went wrong", "points", "of total");
-  for (int k = 0; k < 4; ++k) std::printf("  %-20s %8.3f %8.3f\n", kinds[k], count[k] / angles.size(), total > 0 ? sum[k] / total : 0.0);
+  for (int k = 0; k < 4; ++k) std::printf("  %-20s %8.3f %8.3f\n", kinds[k], count[k] / angles.size(), ratio(sum[k], total));
 }
 
 // Where the RMSE comes from: the points that the filter left off the surface by more than
@@ -76,7 +79,7 @@ void print_lifted_points(const std::vector<double>& distances, const ManifestEnt
     }
   }
   std::printf("  off the mesh by more than 0.4 r_avg: %.3f of the points, %.3f of the squared distance (RMSE %.3f x1e-3 D)\n",
-              lifted / distances.size(), squared > 0 ? lifted_squared / squared : 0.0,
+              lifted / distances.size(), ratio(lifted_squared, squared),
               rmse_per_mille(distances, entry.diagonal));
 }
 
@@ -95,9 +98,10 @@ int main(int argc, char** argv) {
   app.add_option("--level", level, "noise level");
   app.add_option("--meshes", meshes, "folder of NAME.off");
   app.add_option("-i,--input", inputs, "result clouds with normals, in the noisy cloud's order")->required();
-  app.add_flag("--exact-surface", exact_surface,
+  CLI::Option* exact_option = app.add_flag("--exact-surface", exact_surface,
                "score, at each input's positions, the normal of the mesh triangle nearest to each point instead of its own");
-  app.add_option("--baseline", baseline, "score, at each input's positions, this classical estimator's normals instead of its own (pca, jet, vcm, bf)");
+  app.add_option("--baseline", baseline, "score, at each input's positions, this classical estimator's normals instead of its own (pca, jet, vcm, bf)")
+      ->excludes(exact_option);
   app.add_option("--baseline-k", baseline_k, "the neighbour count of pca and jet (and of bf's initial normals)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -147,8 +151,8 @@ int main(int argc, char** argv) {
       for (size_t b = 0; b < sum.size(); ++b) {
         const double rest = count[b] - wrong_count[b];
         std::printf("  [%4.1f,%4.1f) %8.3f %8.4f %8.3f %8.3f %8.4f\n", edges[b], std::min(edges[b + 1], 99.0),
-                    count[b] / angles.size(), count[b] > 0 ? sum[b] / count[b] : 0.0, total > 0 ? sum[b] / total : 0.0,
-                    count[b] > 0 ? wrong_count[b] / count[b] : 0.0, rest > 0 ? (sum[b] - wrong_sum[b]) / rest : 0.0);
+                    count[b] / angles.size(), ratio(sum[b], count[b]), ratio(sum[b], total), ratio(wrong_count[b], count[b]),
+                    ratio(sum[b] - wrong_sum[b], rest));
       }
       print_wrong_feature_normals(scorer.labels(), surface, cloud.normals, angles, total);
       print_lifted_points(distances_to_mesh(cloud.points, mesh), entry);
