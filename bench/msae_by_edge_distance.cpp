@@ -40,13 +40,16 @@ namespace {
 // a / b, or 0 for an empty bin (a perfect input has total 0).
 double ratio(double a, double b) { return b > 0 ? a / b : 0.0; }
 
+// A normal this far off has mostly picked the wrong face; below it, the error is rounding.
+constexpr double kWrongAngle = 30 * M_PI / 180;
+
 void print_wrong_feature_normals(const PointLabels& labels, const Normals& surface, const Normals& normals,
                                  const std::vector<double>& angles, double total) {
-  const double wrong = 30 * M_PI / 180, near = 15 * M_PI / 180;
+  const double near = 15 * M_PI / 180;
   const char* kinds[] = {"GT on neither face", "the other face", "between the faces", "off both faces"};
   double count[4] = {0, 0, 0, 0}, sum[4] = {0, 0, 0, 0};
   for (size_t i = 0; i < angles.size(); ++i) {
-    if (!labels.feature[i] || angles[i] < wrong) continue;
+    if (!labels.feature[i] || angles[i] < kWrongAngle) continue;
     const Vec3 &n1 = labels.n1[i], &n2 = labels.n2[i];
     const Vec3 axis = n1.cross(n2);
     int kind = 3;
@@ -139,7 +142,7 @@ int main(int argc, char** argv) {
         while (d >= edges[bin + 1]) ++bin;
         sum[bin] += angles[i] * angles[i];
         count[bin] += 1;
-        if (angles[i] >= M_PI / 6) {
+        if (angles[i] >= kWrongAngle) {
           wrong_sum[bin] += angles[i] * angles[i];
           wrong_count[bin] += 1;
         }
