@@ -15,8 +15,14 @@ sampling:
   num_points: 20000         # area samples per mesh (the paper: 10K-30K)
 ground_truth:
   sharp_angle_deg: 18       # Thuermer normal vs face normal
+  crease_scale: 3.0         # creases must show over 3 x the clean spacing (0 = every mesh-level sharp edge, the paper)
+  crease_min_length: 5.0    # and form feature curves at least 5 x the clean spacing long
   spacing_k: 6              # r_avg = mean distance to the k nearest neighbours
   patch_radius: 5.0         # x r_avg, the patch for n1/n2 and the priorities
   feature_band: 2.0         # r_f, x r_avg
   sigma_f: 2.0              # x r_avg
   balance_threshold: 0.06   # |w1-w2|/(w1+w2) below this is a balance point
+procedural:                 # CAD-like shapes drawn by libdfnf/ground_truth/procedural_cad.h
+  count: 0                  # none here; scripts/train_default.sh adds them with --procedural
+  seed: 1
+  levels_per_shape: 2       # noise levels per shape, drawn from noise_levels (0 = all)

@@ -21,6 +21,7 @@ add_executable(dfnf_geometry_tests
   baselines/baselines_test.cpp
   ground_truth/sample_mesh_test.cpp
   ground_truth/sharp_set_test.cpp
+  ground_truth/resolved_creases_test.cpp
   ground_truth/point_labels_test.cpp
   noise/gaussian_noise_test.cpp
   noise/outliers_test.cpp

@@ -1,5 +1,6 @@
 #include "fixtures.h"
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <random>
@@ -25,6 +26,26 @@ TriangleMesh make_cube(double s) {
   for (const auto& q : quads) {
     mesh.faces.push_back({q[0], q[1], q[2]});
     mesh.faces.push_back({q[0], q[2], q[3]});
+  }
+  return mesh;
+}
+
+TriangleMesh make_cylinder(int segments, double radius, double half_height) {
+  TriangleMesh mesh;
+  for (int k = 0; k < segments; ++k) {
+    const double a = 2 * M_PI * k / segments;
+    mesh.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), -half_height);
+    mesh.vertices.emplace_back(radius * std::cos(a), radius * std::sin(a), half_height);
+  }
+  const int bottom = static_cast<int>(mesh.vertices.size());
+  mesh.vertices.emplace_back(0, 0, -half_height);
+  mesh.vertices.emplace_back(0, 0, half_height);
+  for (int k = 0; k < segments; ++k) {
+    const int b0 = 2 * k, t0 = 2 * k + 1, b1 = 2 * ((k + 1) % segments), t1 = b1 + 1;
+    mesh.faces.push_back({b0, b1, t1});
+    mesh.faces.push_back({b0, t1, t0});
+    mesh.faces.push_back({bottom, b1, b0});
+    mesh.faces.push_back({bottom + 1, t0, t1});
   }
   return mesh;
 }

@@ -11,6 +11,9 @@ namespace dfnf::test {
 TriangleMesh make_square(double s = 1.0);
 /// The cube [-s, s]³, 12 triangles, outward normals.
 TriangleMesh make_cube(double s = 1.0);
+/// A closed cylinder of `radius` and height 2·half_height along z, its side a `segments`-gon
+/// (fan-triangulated caps), outward normals.
+TriangleMesh make_cylinder(int segments = 48, double radius = 1.0, double half_height = 1.0);
 /// A unit icosphere with `subdivisions` rounds of 4-to-1 splits (3: 1280 faces).
 TriangleMesh make_icosphere(int subdivisions = 3, double radius = 1.0);
 

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <numeric>
+#include <random>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -23,36 +26,71 @@ std::string dataset_config_to_yaml(const DatasetConfig& c) {
   return fmt::format(
       "dataset:\n  meshes_dir: \"{}\"\n  split: \"{}\"\n  output: \"{}\"\n  noise_levels: [{}]\n  seed: {}\n"
       "  ascii: {}\n  rotate: {}\n  threads: {}\nsampling:\n  num_points: {}\nground_truth:\n"
-      "  sharp_angle_deg: {}\n  spacing_k: {}\n  patch_radius: {}\n  feature_band: {}\n  sigma_f: {}\n"
-      "  balance_threshold: {}\n",
+      "  sharp_angle_deg: {}\n  crease_scale: {}\n  crease_min_length: {}\n  spacing_k: {}\n  patch_radius: {}\n  feature_band: {}\n  sigma_f: {}\n"
+      "  balance_threshold: {}\nprocedural:\n  count: {}\n  seed: {}\n  levels_per_shape: {}\n",
       c.meshes_dir, c.split, c.output, levels, c.seed, c.ascii, g.rotate, g.threads, g.sampling.num_points,
-      g.sharp.angle_deg, g.spacing.k, g.labels.patch_radius, g.labels.feature_band, g.labels.sigma_f,
-      g.labels.balance_threshold);
+      g.sharp.angle_deg, g.crease_scale, g.crease_min_length, g.spacing.k, g.labels.patch_radius, g.labels.feature_band, g.labels.sigma_f,
+      g.labels.balance_threshold, c.procedural.count, c.procedural.seed, c.procedural.levels_per_shape);
 }
+
+namespace {
+
+// One mesh of the dataset: a file of the split, or procedural shape `procedural_index`.
+struct DatasetMesh {
+  std::string name, file;
+  long procedural_index = -1;
+};
+
+// The noise levels of one mesh: all of them, or levels_per_shape drawn for a procedural shape.
+std::vector<size_t> levels_of(const DatasetConfig& config, const DatasetMesh& mesh) {
+  std::vector<size_t> levels(config.noise_levels.size());
+  std::iota(levels.begin(), levels.end(), 0);
+  const size_t keep = config.procedural.levels_per_shape;
+  if (mesh.procedural_index < 0 || keep == 0 || keep >= levels.size()) return levels;
+  std::mt19937_64 rng(derive_seed(config.procedural.seed, mesh.name, 3));
+  std::shuffle(levels.begin(), levels.end(), rng);
+  levels.resize(keep);
+  std::sort(levels.begin(), levels.end());
+  return levels;
+}
+
+}  // namespace
 
 std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const DatasetProgress& progress) {
   const std::string meshes_dir = config.meshes_dir.empty() ? default_meshes_dir() : config.meshes_dir;
-  const std::vector<std::string> names = read_split(config.split);
+  std::vector<DatasetMesh> meshes;
+  if (!config.split.empty())
+    for (const std::string& name : read_split(config.split))
+      meshes.push_back({name, (fs::path(meshes_dir) / (name + ".off")).string()});
   // Fail before any work if a mesh is missing, not halfway through.
-  for (const std::string& name : names) {
-    const fs::path file = fs::path(meshes_dir) / (name + ".off");
-    if (!fs::exists(file))
-      throw Error(file.string() + ": mesh '" + name + "' of split " + config.split +
+  for (const DatasetMesh& m : meshes)
+    if (!fs::exists(m.file))
+      throw Error(m.file + ": mesh '" + m.name + "' of split " + config.split +
                   " not found; run datasets/get_meshes.sh, or set dataset.meshes_dir");
-  }
+  for (size_t k = 0; k < config.procedural.count; ++k)
+    meshes.push_back({procedural_name(config.procedural.seed, k), "", static_cast<long>(k)});
   const PlyWriteOptions ply{!config.ascii};
   std::vector<ManifestEntry> entries;
-  const size_t total = names.size() * config.noise_levels.size();
-  for (const std::string& name : names) {
-    const std::string mesh_file = (fs::path(meshes_dir) / (name + ".off")).string();
-    MeshGroundTruth truth = prepare_mesh_ground_truth(name, read_mesh(mesh_file), config.seed, config.ground_truth);
+  size_t total = 0;
+  for (const DatasetMesh& m : meshes) total += levels_of(config, m).size();
+  for (const DatasetMesh& m : meshes) {
+    const std::string& name = m.name;
     const fs::path folder = fs::path(config.output) / name;
+    TriangleMesh source;
+    if (m.procedural_index >= 0) {
+      throw Error("procedural shapes: not built in yet");
+      fs::create_directories(folder);
+      write_mesh((folder / "mesh.off").string(), source);
+    } else {
+      source = read_mesh(m.file);
+    }
+    MeshGroundTruth truth = prepare_mesh_ground_truth(name, std::move(source), config.seed, config.ground_truth);
     PointCloud clean;
     clean.points = truth.clean.points;
     clean.normals = truth.clean.normals;
     clean.set_scalar("face", std::vector<float>(truth.clean.faces.begin(), truth.clean.faces.end()));
     write_point_cloud((folder / "clean.ply").string(), clean, ply);
-    for (size_t l = 0; l < config.noise_levels.size(); ++l) {
+    for (const size_t l : levels_of(config, m)) {
       const double level = config.noise_levels[l];
       const uint64_t noise_seed = derive_seed(config.seed, name, 100 + l);
       const LabeledCloud cloud = make_labeled_cloud(truth, level, noise_seed, config.ground_truth);

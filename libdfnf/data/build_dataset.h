@@ -1,6 +1,8 @@
 #pragma once
 /// \file
-/// The dataset builder: for each mesh of a split and each noise level, writes
+/// The dataset builder: for each mesh of a split (and each procedural shape, data/dataset_config.h)
+/// and each of its noise levels, writes
+///   OUTPUT/MESH/mesh.off               the mesh, for procedural shapes only
 ///   OUTPUT/MESH/clean.ply              clean samples + GT (face) normals + `face` index
 ///   OUTPUT/MESH/noise_LEVEL.ply        noisy cloud + labels (data/labeled_cloud_io.h)
 ///   OUTPUT/manifest.tsv                one row per noisy cloud (data/manifest.h)

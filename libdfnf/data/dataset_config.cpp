@@ -1,5 +1,6 @@
 #include "data/dataset_config.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <utility>
@@ -25,18 +26,30 @@ DatasetConfig load_dataset_config(const std::string& path) {
   s.read("num_points", config.ground_truth.sampling.num_points);
   const ConfigNode g = root.section("ground_truth");
   g.read("sharp_angle_deg", config.ground_truth.sharp.angle_deg);
+  g.read("crease_scale", config.ground_truth.crease_scale);
+  g.read("crease_min_length", config.ground_truth.crease_min_length);
   g.read("spacing_k", config.ground_truth.spacing.k);
   g.read("patch_radius", config.ground_truth.labels.patch_radius);
   g.read("feature_band", config.ground_truth.labels.feature_band);
   g.read("sigma_f", config.ground_truth.labels.sigma_f);
   g.read("balance_threshold", config.ground_truth.labels.balance_threshold);
+  const ConfigNode proc = root.section("procedural");
+  proc.read("count", config.procedural.count);
+  proc.read("seed", config.procedural.seed);
+  proc.read("levels_per_shape", config.procedural.levels_per_shape);
   root.finish();
 
+  if (config.split.empty() && config.procedural.count == 0)
+    throw Error(d.where("split") + " is empty and procedural.count is 0: the dataset would hold no mesh");
+  if (config.procedural.levels_per_shape > config.noise_levels.size())
+    throw Error(proc.where("levels_per_shape") + " exceeds the number of noise_levels");
   if (config.noise_levels.empty()) throw Error(d.where("noise_levels") + " must list at least one level");
   for (double level : config.noise_levels)
     if (!(level >= 0 && level < 1)) throw Error(d.where("noise_levels") + " must hold fractions of the diagonal in [0, 1)");
   if (config.ground_truth.sampling.num_points < 16) throw Error(s.where("num_points") + " must be at least 16");
   if (config.ground_truth.threads < 0) throw Error(d.where("threads") + " must be 0 (all cores) or positive");
+  if (!(config.ground_truth.crease_scale >= 0)) throw Error(g.where("crease_scale") + " must be 0 (off) or positive");
+  if (!(config.ground_truth.crease_min_length >= 0)) throw Error(g.where("crease_min_length") + " must be 0 or positive");
   if (config.ground_truth.spacing.k < 1) throw Error(g.where("spacing_k") + " must be at least 1");
   const auto& l = config.ground_truth.labels;
   const std::pair<const char*, double> positive[] = {
@@ -46,6 +59,12 @@ DatasetConfig load_dataset_config(const std::string& path) {
   if (!(config.ground_truth.sharp.angle_deg > 0 && config.ground_truth.sharp.angle_deg < 90))
     throw Error(g.where("sharp_angle_deg") + " must be in (0, 90)");
   return config;
+}
+
+std::string procedural_name(uint64_t seed, size_t k) {
+  char digits[32];
+  std::snprintf(digits, sizeof digits, "%04zu", k);
+  return "cad" + std::to_string(seed) + "-" + digits;
 }
 
 std::string default_meshes_dir() {

@@ -9,14 +9,28 @@
 
 namespace dfnf {
 
+/// Procedural CAD-like shapes (ground_truth/procedural_cad.h) added after the split's meshes.
+/// Shape k is named procedural_name(seed, k), is drawn from a seed derived from (seed, k), and
+/// goes through the same ground-truth code as a mesh read from a file; its mesh is written as
+/// OUTPUT/NAME/mesh.off.
+struct ProceduralShapesParams {
+  size_t count = 0;             ///< 0: none
+  uint64_t seed = 1;
+  size_t levels_per_shape = 0;  ///< noise levels per shape, drawn from noise_levels; 0: all of them
+};
+
+/// "cad<seed>-<k, 4 digits>", e.g. "cad1-0007".
+std::string procedural_name(uint64_t seed, size_t k);
+
 struct DatasetConfig {
   std::string meshes_dir;  ///< "" = default_meshes_dir()
-  std::string split = "datasets/splits/train.txt";
+  std::string split = "datasets/splits/train.txt";  ///< "": no named meshes (procedural shapes only)
   std::string output = "build/datasets/train";
   std::vector<double> noise_levels{0.005, 0.01, 0.015, 0.02};  ///< σ / D
   uint64_t seed = 1;
   bool ascii = false;  ///< write ASCII PLY instead of binary
   GroundTruthParams ground_truth;
+  ProceduralShapesParams procedural;
 };
 
 /// Reads and validates a config. Relative paths are taken from the working directory.

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "geometry/weld_vertices.h"
+#include "ground_truth/resolved_creases.h"
 #include "noise/gaussian_noise.h"
 
 namespace dfnf {
@@ -33,6 +34,13 @@ MeshGroundTruth prepare_mesh_ground_truth(const std::string& name, TriangleMesh 
   truth.clean = sample_mesh_by_area(truth.mesh, sampling);
   truth.clean_tree = std::make_unique<KdTree>(truth.clean.points);
   truth.sharp = detect_sharp_features(truth.mesh, params.sharp);
+  AverageSpacingParams spacing = params.spacing;
+  spacing.threads = params.threads;
+  truth.clean_spacing = compute_average_spacing(truth.clean.points, *truth.clean_tree, spacing);
+  if (params.crease_scale > 0)
+    truth.sharp = keep_resolved_creases(truth.mesh, truth.sharp, truth.clean, *truth.clean_tree,
+                                        {params.crease_scale * truth.clean_spacing,
+                                         params.crease_min_length * truth.clean_spacing, params.sharp.angle_deg});
   return truth;
 }
 

@@ -4,7 +4,8 @@
 /// labels of every noisy point (DESIGN.md "Ground truth").
 ///
 /// Pipeline, per mesh:  weld coincident vertices (polygon soups) → rotate the mesh by a random R → sample N points by area (GT normal =
-/// face normal) → detect sharp vertices and edges.  Per noise level:  add N(0, σ²I) with
+/// face normal) → detect sharp vertices and edges → keep those that are creases at the
+/// sampling's scale (ground_truth/resolved_creases.h).  Per noise level:  add N(0, σ²I) with
 /// σ = level·D, D = the bounding-box diagonal of the *unrotated* mesh (the diagonal of a
 /// rotated box would change with R) → r_avg of the noisy cloud → Ψ sampled at r_avg/2 →
 /// labels. Point i of the noisy cloud is clean sample i plus noise (its "source" sample).
@@ -26,6 +27,10 @@ struct GroundTruthParams {
   SharpSetParams sharp;
   AverageSpacingParams spacing;
   LabelParams labels;
+  /// The crease test (ground_truth/resolved_creases.h): its radius, × the clean samples'
+  /// r_avg; 0 keeps every mesh-level sharp feature, as the paper does.
+  double crease_scale = 3.0;
+  double crease_min_length = 5.0;  ///< the shortest feature curve kept, × the clean samples' r_avg
   bool rotate = true;  ///< apply a random rotation (training augmentation, paper §7.1)
   int threads = 0;
 };
@@ -38,7 +43,8 @@ struct MeshGroundTruth {
   double diagonal = 0;        ///< D, of the unrotated mesh
   SurfaceSamples clean;       ///< in the rotated frame
   std::unique_ptr<KdTree> clean_tree;
-  SharpFeatures sharp;
+  SharpFeatures sharp;        ///< after the crease test when crease_scale > 0
+  double clean_spacing = 0;   ///< r_avg of the clean samples
   uint64_t seed = 0;
 };
 
