@@ -18,6 +18,8 @@ data:
 augment:
   swap_axes: true
   flip_axes: true
+loss:
+  feature_target: ordered   # the paper's (dominant, secondary) l2 target
 optimizer:
   lr: 0.001
   beta1: 0.9

@@ -28,10 +28,10 @@ struct PatchDataset::Cloud {
 
 namespace {
 
-bool eligible(PatchTask task, const PointLabels& labels, size_t i) {
+bool eligible(PatchTask task, bool pair_targets, const PointLabels& labels, size_t i) {
   switch (task) {
     case PatchTask::Classify: return true;
-    case PatchTask::FeatureNormals: return labels.feature[i] && !labels.balance[i];
+    case PatchTask::FeatureNormals: return labels.feature[i] && (pair_targets || !labels.balance[i]);
     case PatchTask::NonFeatureNormals: return !labels.feature[i];
   }
   return false;
@@ -56,7 +56,13 @@ void draw_patches(const std::vector<uint32_t>& clouds, size_t count, PointsOf po
 }  // namespace
 
 int PatchDataset::targets_per_sample() const {
-  return params_.task == PatchTask::Classify ? 2 : params_.task == PatchTask::FeatureNormals ? 6 : 3;
+  if (params_.task == PatchTask::Classify) return 2;
+  if (params_.task == PatchTask::NonFeatureNormals) return 3;
+  return params_.pair_targets ? 7 : 6;
+}
+
+size_t PatchDataset::patches_per_epoch() const {
+  return params_.patches_per_epoch > 0 ? params_.patches_per_epoch : training_mesh_count_ * params_.patches_per_mesh;
 }
 
 PatchDataset::~PatchDataset() = default;
@@ -81,7 +87,7 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
     const bool validation_mesh = hold_out_meshes && std::count(params.validation_meshes.begin(),
                                                                params.validation_meshes.end(), e.mesh);
     for (size_t i = 0; i < cloud->noisy.size(); ++i) {
-      if (!eligible(params.task, cloud->labels, i)) continue;
+      if (!eligible(params.task, params.pair_targets, cloud->labels, i)) continue;
       const bool held_out = validation_mesh || (!hold_out_meshes && unit_hash(params.seed, e.mesh, i) < params.validation_fraction);
       (held_out ? cloud->validation_points : cloud->train_points).push_back(static_cast<uint32_t>(i));
     }
@@ -112,11 +118,18 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
 std::vector<PatchRef> PatchDataset::epoch_patches(int epoch) const {
   std::mt19937_64 rng(derive_seed(params_.seed, "epoch", static_cast<uint64_t>(epoch)));
   std::vector<PatchRef> refs;
-  refs.reserve(training_mesh_count_ * params_.patches_per_mesh);
-  for (const auto& clouds : training_clouds_of_mesh_)
-    if (!clouds.empty())
-      draw_patches(clouds, params_.patches_per_mesh,
-                   [&](uint32_t c) -> const std::vector<uint32_t>& { return clouds_[c]->train_points; }, rng, refs);
+  refs.reserve(patches_per_epoch());
+  auto points_of = [&](uint32_t c) -> const std::vector<uint32_t>& { return clouds_[c]->train_points; };
+  if (params_.patches_per_epoch > 0) {
+    std::vector<size_t> meshes;
+    for (size_t m = 0; m < training_clouds_of_mesh_.size(); ++m)
+      if (!training_clouds_of_mesh_[m].empty()) meshes.push_back(m);
+    for (size_t s = 0; s < params_.patches_per_epoch; ++s)
+      draw_patches(training_clouds_of_mesh_[meshes[rng() % meshes.size()]], 1, points_of, rng, refs);
+  } else {
+    for (const auto& clouds : training_clouds_of_mesh_)
+      if (!clouds.empty()) draw_patches(clouds, params_.patches_per_mesh, points_of, rng, refs);
+  }
   std::shuffle(refs.begin(), refs.end(), rng);
   return refs;
 }
@@ -168,6 +181,8 @@ void PatchDataset::make_batch(const PatchRef* refs, size_t count, const uint64_t
             target[d] = static_cast<float>(a[d]);
             target[3 + d] = static_cast<float>(c[d]);
           }
+          if (params_.pair_targets)
+            target[6] = std::abs(l.normal[i].dot(l.n1[i])) >= std::abs(l.normal[i].dot(l.n2[i])) ? 1.0f : 0.0f;
           out.weights[b] = 1.0f;
           break;
         }

@@ -5,7 +5,13 @@
 /// never stored.
 ///
 /// Which points a model trains on: the classifier all points; the feature net feature points
-/// that are not balance points; the non-feature net non-feature points.
+/// (with ordered targets, only those that are not balance points: their dominant normal is a
+/// coin toss; with pair targets all of them); the non-feature net non-feature points.
+///
+/// Targets per patch, in the patch's eigen-space (patch/patch_frame_labels.h): classifier (1, 0)
+/// or (0, 1); feature net, ordered: (n1, n2); pair: (n1, n2, m) with m = 1 when the point's
+/// surface-GT normal is n1's face (the nearer of the two by unoriented angle), else 0;
+/// non-feature net: its surface-GT normal.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -27,6 +33,8 @@ struct PatchDatasetParams {
   HeightMapParams height_map;
   int input_size = 48;             ///< 48, or 32 (bilinear resize)
   size_t patches_per_mesh = 2000;  ///< per training mesh per epoch
+  size_t patches_per_epoch = 0;    ///< > 0: this many per epoch, from uniformly drawn meshes
+  bool pair_targets = false;       ///< feature net: (n1, n2, m) targets and balance points kept
   std::vector<std::string> validation_meshes;
   double validation_fraction = 0.1;  ///< used when validation_meshes is empty
   size_t validation_patches_per_mesh = 500;
@@ -57,7 +65,8 @@ class PatchDataset {
   ~PatchDataset();
 
   /// The shuffled patches of one epoch: patches_per_mesh for every training mesh that has
-  /// eligible points, each from a uniformly drawn noise level. A function of (seed, epoch).
+  /// eligible points (or patches_per_epoch from uniformly drawn ones), each from a uniformly
+  /// drawn noise level. A function of (seed, epoch).
   std::vector<PatchRef> epoch_patches(int epoch) const;
   /// A fixed set, validation_patches_per_mesh per validation mesh (or per mesh, held-out points).
   const std::vector<PatchRef>& validation_patches() const { return validation_; }
@@ -68,6 +77,7 @@ class PatchDataset {
   void make_batch(const PatchRef* refs, size_t count, const uint64_t* augment_keys, PatchBatch& out) const;
 
   size_t training_meshes() const { return training_mesh_count_; }
+  size_t patches_per_epoch() const;
   size_t clouds() const { return clouds_.size(); }
   int targets_per_sample() const;
   const PatchDatasetParams& params() const { return params_; }

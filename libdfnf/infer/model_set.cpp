@@ -29,6 +29,7 @@ LoadedModel load_model(const std::string& path) {
   loaded.config = configs.at(0);
   loaded.model = std::make_unique<Model>(loaded.config.kind, loaded.config.resnet);
   load_weights(path, *loaded.model);
+  loaded.threshold = load_threshold(path);
   loaded.model->module().eval();
   return loaded;
 }

@@ -15,6 +15,7 @@ namespace dfnf {
 struct LoadedModel {
   std::unique_ptr<Model> model;
   TrainConfig config;
+  double threshold = 0;  ///< a classifier's feature threshold chosen on validation; 0 if none stored
 };
 
 /// One weights file (best.pt or checkpoint.pt). Throws dfnf::Error naming the file when it is

@@ -2,7 +2,9 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "core/error.h"
 #include "core/threads.h"
@@ -44,23 +46,36 @@ void run_batches(const HeightMapGenerator& generator, const Points& centers, Loa
   }
 }
 
-// The net's dominant normal (its first 3 outputs) at each centre, in the world frame, and, for
-// a 6-output net, its second normal into `second` (zero otherwise).
+// The net's normal at each centre, in the world frame, and, for a feature net, its second
+// normal into `second` and the probability that the point lies on the first one's face into
+// `membership`. A 6-output net (ordered pair) gives its dominant normal first, with
+// membership 1. A 7-output net (unordered pair plus a membership logit) gives its likelier face
+// first, with that face's probability (≥ ½).
 void predict_normals(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
-                     Normals& dominant, Normals* second = nullptr) {
+                     Normals& dominant, Normals* second = nullptr, std::vector<float>* membership = nullptr) {
   dominant.assign(centers.size(), Vec3::Zero());
   if (second) second->assign(centers.size(), Vec3::Zero());
+  if (membership) membership->assign(centers.size(), 1.0f);
   run_batches(generator, centers, loaded, batch_size,
               [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>& frames) {
                 const float* o = out.data_ptr<float>();
                 const int64_t stride = out.size(1);
                 for (int64_t b = 0; b < out.size(0); ++b) {
-                  Vec3 normal = patch_output_to_normal(frames[b], Vec3(o[b * stride], o[b * stride + 1], o[b * stride + 2]));
+                  const float* row = o + b * stride;
+                  Vec3 normal = patch_output_to_normal(frames[b], Vec3(row[0], row[1], row[2]));
                   if (normal.squaredNorm() == 0) normal = frames[b].col(2);  // a degenerate output: the PCA normal
+                  Vec3 other = stride >= 6 ? patch_output_to_normal(frames[b], Vec3(row[3], row[4], row[5])) : Vec3::Zero();
+                  float p = 1.0f;
+                  if (stride >= 7) {
+                    p = 1.0f / (1.0f + std::exp(-row[6]));
+                    if (p < 0.5f && other.squaredNorm() > 0) {
+                      std::swap(normal, other);
+                      p = 1.0f - p;
+                    }
+                  }
                   dominant[first + b] = normal;
-                  if (second && stride >= 6)
-                    (*second)[first + b] =
-                        patch_output_to_normal(frames[b], Vec3(o[b * stride + 3], o[b * stride + 4], o[b * stride + 5]));
+                  if (second) (*second)[first + b] = other;
+                  if (membership) (*membership)[first + b] = p;
                 }
               });
 }
@@ -72,6 +87,22 @@ Points gather(const Points& points, const std::vector<size_t>& rows) {
 }
 
 }  // namespace
+
+double feature_threshold(const InferenceParams& params, const ModelSet& models) {
+  if (params.feature_threshold > 0) return params.feature_threshold;
+  return models.classifier.threshold > 0 ? models.classifier.threshold : kPaperFeatureThreshold;
+}
+
+Vec3 expected_angle_minimizer(const Vec3& likelier, const Vec3& other, double p) {
+  if (other.squaredNorm() == 0 || !(p < 1)) return likelier;
+  const Vec3 b = likelier.dot(other) < 0 ? Vec3(-other) : other;  // unoriented: the nearer sign
+  const double angle = std::acos(std::clamp(likelier.dot(b.normalized()), -1.0, 1.0));
+  if (angle < 1e-9) return likelier;
+  // The minimiser of p·∠(n, a)² + (1 − p)·∠(n, b)² on the arc from a to b lies at (1 − p)·angle.
+  const Vec3 ortho = (b.normalized() - likelier * likelier.dot(b.normalized())).normalized();
+  const double t = (1 - p) * angle;
+  return (likelier * std::cos(t) + ortho * std::sin(t)).normalized();
+}
 
 Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, const std::vector<uint8_t>& feature,
                          double r_avg, double neighbors_radius, int threads) {
@@ -121,6 +152,7 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   t.spacing += since(start);
 
   const size_t n = cloud.size();
+  const double threshold = feature_threshold(params, models);
   start = Clock::now();
   pass.scores.resize(n);
   pass.feature.resize(n);
@@ -130,7 +162,7 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
                 const float* s = score.data_ptr<float>();
                 for (int64_t b = 0; b < score.size(0); ++b) {
                   pass.scores[first + b] = s[b];
-                  pass.feature[first + b] = s[b] > params.feature_threshold;
+                  pass.feature[first + b] = s[b] > threshold;
                 }
               });
   t.classify += since(start);
@@ -145,11 +177,15 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   pass.secondary.assign(n, Vec3::Zero());
   std::vector<size_t> feature_rows, other_rows;
   for (size_t i = 0; i < n; ++i) (pass.feature[i] ? feature_rows : other_rows).push_back(i);
+  pass.membership.assign(n, 1.0f);
   Normals dominant, second;
-  predict_normals(feature_maps, gather(pass.centers, feature_rows), models.feature, params.batch_size, dominant, &second);
+  std::vector<float> membership;
+  predict_normals(feature_maps, gather(pass.centers, feature_rows), models.feature, params.batch_size, dominant, &second,
+                  &membership);
   for (size_t k = 0; k < feature_rows.size(); ++k) {
     pass.normals[feature_rows[k]] = dominant[k];
     pass.secondary[feature_rows[k]] = second[k];
+    pass.membership[feature_rows[k]] = membership[k];
   }
   // The non-feature net, about p itself. For the voting fallback it runs at every point, the
   // feature points too: where voting finds no second face in the ball, its normal is the better one.
@@ -174,6 +210,9 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
     if (params.hedge) pass.normals = std::move(hedged);
   } else {
     pass.sharp = pass.normals;
+    if (params.hedge)
+      for (const size_t i : feature_rows)
+        pass.normals[i] = expected_angle_minimizer(pass.sharp[i], pass.secondary[i], pass.membership[i]);
   }
   t.normals += since(start);
   return pass;
@@ -248,6 +287,7 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
     full.normals.assign(cloud.size(), Vec3::UnitZ());
     full.sharp.assign(cloud.size(), Vec3::UnitZ());
     full.secondary.assign(cloud.size(), Vec3::Zero());
+    full.membership.assign(cloud.size(), 1.0f);
     full.scores.assign(cloud.size(), 0.0f);
     full.feature.assign(cloud.size(), 0);
     full.centers = original;
@@ -256,6 +296,7 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
       full.normals[rows[k]] = part.normals[k];
       full.sharp[rows[k]] = part.sharp[k];
       full.secondary[rows[k]] = part.secondary[k];
+      full.membership[rows[k]] = part.membership[k];
       full.scores[rows[k]] = part.scores[k];
       full.feature[rows[k]] = part.feature[k];
       full.centers[rows[k]] = part.centers[k];

@@ -3,11 +3,12 @@
 /// dfnf inference (paper §6-7; DESIGN.md "Inference and filtering"). One pass:
 ///   1. r_avg and a kd-tree of the current cloud;
 ///   2. height maps of every point, 32×32 for the classifier → score ϖ;
-///   3. feature set: ϖ > feature_threshold (0.85);
+///   3. feature set: ϖ > ϖ_t (the classifier's stored threshold unless one is given);
 ///   4. each feature point's map is remade about p̃ = p + ε·ν/‖ν‖, ε = ϖ·r_avg, where ν points
 ///      to the patch neighbour (within the map radius) with the lowest ϖ; p itself stays;
-///   5. normals: the feature net's dominant normal (its first 3 outputs) at p̃, the non-feature
-///      net's at p, mapped back to the world frame (n = E·n_local) and normalized; then, beyond
+///   5. normals: the feature net's sharp normal at p̃ (an ordered net's dominant normal; a pair
+///      net's likelier face, whose expected-angle minimiser is reported when voting is off),
+///      the non-feature net's at p, mapped back to the world frame (n = E·n_local) and normalized; then, beyond
 ///      the paper, the two-plane refinement of feature normals (geometry/two_plane_fit.h) and
 ///      plane voting over every point (geometry/normal_voting.h), whose sharp normals drive the
 ///      update and whose hedged normals are reported;
@@ -28,8 +29,13 @@
 
 namespace dfnf {
 
+/// ϖ_t of the paper, used when neither the user nor the classifier's file gives one.
+constexpr double kPaperFeatureThreshold = 0.85;
+
 struct InferenceParams {
-  double feature_threshold = 0.85;  ///< ϖ_t
+  /// ϖ_t in (0, 1); 0: the threshold stored with the classifier (chosen on its validation
+  /// meshes), else kPaperFeatureThreshold.
+  double feature_threshold = 0;
   int iterations = 6;               ///< κ
   bool move_points = true;          ///< false: normals only, one pass, positions untouched
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
@@ -51,6 +57,9 @@ struct PassResult {
   Normals normals;             ///< N×3 unit: the reported normals (hedged near edges when params.hedge)
   Normals sharp;               ///< N×3 unit: the normals that drive the position update
   Normals secondary;           ///< N×3: the feature net's second normal at feature points, else 0
+  /// N: the probability that a feature point lies on the face of its sharp normal, from a pair
+  /// feature net (≥ ½); 1 for other points and for an ordered feature net.
+  std::vector<float> membership;
   std::vector<float> scores;   ///< N, ϖ
   std::vector<uint8_t> feature;  ///< N, ϖ > threshold
   Points centers;              ///< N, the map centre used (p̃ for feature points, else p)
@@ -61,6 +70,14 @@ struct PassResult {
 struct StageTimes {
   double spacing = 0, classify = 0, perturb = 0, normals = 0, update = 0;
 };
+
+/// The ϖ_t that `params` and `models` give (see InferenceParams::feature_threshold).
+double feature_threshold(const InferenceParams& params, const ModelSet& models);
+
+/// The unit normal n minimising the expected squared angle p·∠(n, a)² + (1 − p)·∠(n, b)², for
+/// unit `likelier` = a, `other` = b (unoriented: b's sign is taken nearer to a) and p in [0, 1]:
+/// a turned towards b by (1 − p) of the angle between them. b = 0 returns a.
+Vec3 expected_angle_minimizer(const Vec3& likelier, const Vec3& other, double p);
 
 /// Steps 1-5 on `cloud`. Throws dfnf::Error for a cloud too small for r_avg or a patch.
 PassResult estimate_normals(const Points& cloud, ModelSet& models, const InferenceParams& params = {},

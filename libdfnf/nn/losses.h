@@ -14,4 +14,19 @@ torch::Tensor weighted_l2_loss(const torch::Tensor& output, const torch::Tensor&
 /// 3-vector flipped to z ≥ 0 (patch/patch_frame_labels.h).
 torch::Tensor normal_l2_loss(const torch::Tensor& output, const torch::Tensor& target);
 
+/// The permutation-invariant pair loss of the feature net (beyond the paper: the ordered
+/// target is ill-posed near an edge, where which face dominates is a coin toss).
+/// output: B×7 = (a, b, logit), two unoriented normals and the logit of P(p lies on a's face).
+/// target: B×7 = (t1, t2, m), the pair of face normals and m = 1 when p's surface-GT normal is
+/// t1 (0 when it is t2). With d(x, y) = min(‖x − y‖², ‖x + y‖²) (sign-invariant; with
+/// `sign_invariant` false, d(x, y) = ‖x − y‖² against the labels' z ≥ 0 sign convention):
+///   L = min(d(a,t1) + d(b,t2), d(a,t2) + d(b,t1)) + membership_weight · BCE(logit, m'),
+/// where m' is m under the matching that attains the minimum, and 1 − m under the other.
+torch::Tensor pair_normal_loss(const torch::Tensor& output, const torch::Tensor& target, double membership_weight,
+                               bool sign_invariant = true);
+
+/// Per sample: true where the matching (a→t1, b→t2) is the better one, as pair_normal_loss
+/// picks it. output, target: B×7 (or B×6).
+torch::Tensor pair_matches_in_order(const torch::Tensor& output, const torch::Tensor& target);
+
 }  // namespace dfnf

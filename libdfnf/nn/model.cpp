@@ -24,7 +24,8 @@ Model::Model(ModelKind kind, ResNetOptions resnet) : kind_(kind), resnet_options
   if (kind == ModelKind::Classifier) {
     lenet_ = LeNet();
   } else {
-    resnet_options_.outputs = kind == ModelKind::FeatureNormals ? 6 : 3;
+    if (kind == ModelKind::NonFeatureNormals) resnet_options_.outputs = 3;
+    else if (resnet_options_.outputs != 7) resnet_options_.outputs = 6;
     resnet_ = ResNetRegressor(resnet_options_);
   }
 }

@@ -19,7 +19,8 @@ std::string model_kind_name(ModelKind kind);
 
 class Model {
  public:
-  /// For the normal nets, `resnet.outputs` is set from the kind (6 or 3).
+  /// For the normal nets, `resnet.outputs` follows the kind: 3 for the non-feature net; 7 for
+  /// a feature net asked for 7 (pair + membership), else 6.
   Model(ModelKind kind, ResNetOptions resnet = {});
 
   torch::Tensor forward(const torch::Tensor& maps);

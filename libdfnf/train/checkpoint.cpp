@@ -14,7 +14,7 @@ namespace dfnf {
 
 namespace {
 
-constexpr int kMetricColumns = 10;
+constexpr int kMetricColumns = 14;
 constexpr int64_t kFormatVersion = 1;
 
 torch::Tensor history_tensor(const std::vector<EpochMetrics>& h) {
@@ -22,7 +22,9 @@ torch::Tensor history_tensor(const std::vector<EpochMetrics>& h) {
   auto a = t.accessor<double, 2>();
   for (size_t i = 0; i < h.size(); ++i) {
     const double row[kMetricColumns] = {double(h[i].epoch), h[i].lr, h[i].train_loss, h[i].val_loss, h[i].precision,
-                                        h[i].recall, h[i].rms_angle_deg, h[i].samples_per_s, h[i].loader_share, h[i].seconds};
+                                        h[i].recall, h[i].rms_angle_deg, h[i].samples_per_s, h[i].loader_share, h[i].seconds,
+                                        h[i].pair_rms_angle_deg, h[i].surface_rms_angle_deg, h[i].membership_accuracy,
+                                        h[i].threshold};
     for (int c = 0; c < kMetricColumns; ++c) a[i][c] = row[c];
   }
   return t;
@@ -31,8 +33,11 @@ torch::Tensor history_tensor(const std::vector<EpochMetrics>& h) {
 std::vector<EpochMetrics> history_from(const torch::Tensor& t) {
   std::vector<EpochMetrics> h(static_cast<size_t>(t.size(0)));
   auto a = t.accessor<double, 2>();
+  const int64_t columns = t.size(1);  // older checkpoints have fewer columns: the rest stay 0
+  auto at = [&](size_t i, int64_t c) { return c < columns ? a[i][c] : 0.0; };
   for (size_t i = 0; i < h.size(); ++i)
-    h[i] = {static_cast<int>(a[i][0]), a[i][1], a[i][2], a[i][3], a[i][4], a[i][5], a[i][6], a[i][7], a[i][8], a[i][9]};
+    h[i] = {static_cast<int>(at(i, 0)), at(i, 1), at(i, 2), at(i, 3), at(i, 4), at(i, 5), at(i, 6), at(i, 7), at(i, 8),
+            at(i, 9), at(i, 10), at(i, 11), at(i, 12), at(i, 13)};
   return h;
 }
 
@@ -140,10 +145,18 @@ void load_checkpoint(const std::string& path, Model& model, torch::optim::Optimi
   }
 }
 
-void save_weights(const std::string& path, Model& model, const std::string& config_yaml) {
+void save_weights(const std::string& path, Model& model, const std::string& config_yaml, double threshold) {
   torch::serialize::OutputArchive archive;
   write_model(archive, model, config_yaml);
+  if (threshold > 0) archive.write("threshold", c10::IValue(threshold));
   save_atomically(archive, path);
+}
+
+double load_threshold(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  load_archive(archive, path);
+  c10::IValue v;
+  return archive.try_read("threshold", v) ? v.toDouble() : 0.0;
 }
 
 std::string load_weights(const std::string& path, Model& model) {
@@ -153,10 +166,14 @@ std::string load_weights(const std::string& path, Model& model) {
 }
 
 std::string metrics_csv(const std::vector<EpochMetrics>& history) {
-  std::string csv = "epoch,lr,train_loss,val_loss,precision,recall,rms_angle_deg,samples_per_s,loader_share,seconds\n";
+  std::string csv =
+      "epoch,lr,train_loss,val_loss,precision,recall,rms_angle_deg,samples_per_s,loader_share,seconds,pair_rms_angle_deg,"
+      "surface_rms_angle_deg,membership_accuracy,threshold\n";
   for (const auto& m : history)
-    csv += fmt::format("{},{:.6g},{:.6g},{:.6g},{:.4f},{:.4f},{:.3f},{:.1f},{:.3f},{:.1f}\n", m.epoch, m.lr, m.train_loss,
-                       m.val_loss, m.precision, m.recall, m.rms_angle_deg, m.samples_per_s, m.loader_share, m.seconds);
+    csv += fmt::format("{},{:.6g},{:.6g},{:.6g},{:.4f},{:.4f},{:.3f},{:.1f},{:.3f},{:.1f},{:.3f},{:.3f},{:.4f},{:.2f}\n", m.epoch,
+                       m.lr, m.train_loss, m.val_loss, m.precision, m.recall, m.rms_angle_deg, m.samples_per_s,
+                       m.loader_share, m.seconds, m.pair_rms_angle_deg, m.surface_rms_angle_deg, m.membership_accuracy,
+                       m.threshold);
   return csv;
 }
 

@@ -17,11 +17,15 @@ struct EpochMetrics {
   double lr = 0;
   double train_loss = 0;
   double val_loss = 0;
-  double precision = 0, recall = 0;  ///< classifier: feature class at ϖ > 0.85
-  double rms_angle_deg = 0;           ///< normal nets: dominant normal, unoriented
+  double precision = 0, recall = 0;  ///< classifier: feature class at ϖ > threshold
+  double rms_angle_deg = 0;           ///< normal nets: the first normal, unoriented
   double samples_per_s = 0;
   double loader_share = 0;            ///< fraction of step time spent making height maps
   double seconds = 0;                 ///< wall-clock since the run began (cumulative over resumes)
+  double pair_rms_angle_deg = 0;      ///< feature net: both normals after the best matching
+  double surface_rms_angle_deg = 0;   ///< pair feature net: the likelier face against the surface GT
+  double membership_accuracy = 0;     ///< pair feature net
+  double threshold = 0;               ///< classifier: chosen on validation
 };
 
 struct TrainState {
@@ -40,8 +44,11 @@ void save_checkpoint(const std::string& path, Model& model, torch::optim::Optimi
 void load_checkpoint(const std::string& path, Model& model, torch::optim::Optimizer& optimizer, TrainState& state,
                      std::string& config_yaml);
 
-/// Model weights plus the config that made them (the shipped form, without optimizer state).
-void save_weights(const std::string& path, Model& model, const std::string& config_yaml);
+/// Model weights plus the config that made them (the shipped form, without optimizer state),
+/// and for a classifier the feature threshold chosen on validation (0: none).
+void save_weights(const std::string& path, Model& model, const std::string& config_yaml, double threshold = 0);
+/// The threshold save_weights() stored, or 0 when the file has none.
+double load_threshold(const std::string& path);
 /// Loads weights saved by save_weights() or save_checkpoint(). Returns the stored config YAML.
 std::string load_weights(const std::string& path, Model& model);
 

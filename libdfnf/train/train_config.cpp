@@ -12,8 +12,12 @@ namespace dfnf {
 
 int TrainConfig::input_size() const { return kind == ModelKind::Classifier ? 32 : resnet.input_size; }
 int TrainConfig::outputs() const {
-  return kind == ModelKind::Classifier ? 2 : kind == ModelKind::FeatureNormals ? 6 : 3;
+  if (kind == ModelKind::Classifier) return 2;
+  if (kind == ModelKind::NonFeatureNormals) return 3;
+  return loss.feature_target == FeatureTarget::Pair ? 7 : 6;
 }
+
+std::string feature_target_name(FeatureTarget target) { return target == FeatureTarget::Pair ? "pair" : "ordered"; }
 
 namespace {
 
@@ -34,6 +38,7 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   const ConfigNode data = root.section("data");
   data.read("manifest", c.data.manifest);
   data.read("patches_per_mesh", c.data.patches_per_mesh);
+  data.read("patches_per_epoch", c.data.patches_per_epoch);
   data.read("validation_meshes", c.data.validation_meshes);
   data.read("validation_fraction", c.data.validation_fraction);
   data.read("validation_patches_per_mesh", c.data.validation_patches_per_mesh);
@@ -41,6 +46,16 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   const ConfigNode aug = root.section("augment");
   aug.read("swap_axes", c.augment.swap_axes);
   aug.read("flip_axes", c.augment.flip_axes);
+
+  const ConfigNode loss = root.section("loss");
+  std::string target = feature_target_name(c.loss.feature_target);
+  loss.read("feature_target", target);
+  if (target == "pair") c.loss.feature_target = FeatureTarget::Pair;
+  else if (target == "ordered") c.loss.feature_target = FeatureTarget::Ordered;
+  else throw Error(loss.where("feature_target") + " must be 'pair' or 'ordered', not '" + target + "'");
+  loss.read("membership_weight", c.loss.membership_weight);
+  loss.read("sign_invariant", c.loss.sign_invariant);
+  if (!(c.loss.membership_weight >= 0)) throw Error(loss.where("membership_weight") + " must be 0 or positive");
 
   const ConfigNode opt = root.section("optimizer");
   opt.read("lr", c.optimizer.lr);
@@ -124,16 +139,18 @@ std::string train_config_to_yaml(const TrainConfig& c) {
   return fmt::format(
       "models: [{}]\noutput_is_final: true\nmodel:\n  stem: {}\n  width: {}\n  input_size: {}\n"
       "height_map:\n  radius_scale: {}\n  frame_center: {}\n"
-      "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
+      "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  patches_per_epoch: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
       "  validation_patches_per_mesh: {}\n"
       "augment:\n  swap_axes: {}\n  flip_axes: {}\n"
+      "loss:\n  feature_target: {}\n  membership_weight: {}\n  sign_invariant: {}\n"
       "optimizer:\n  lr: {}\n  beta1: {}\n  beta2: {}\n  weight_decay: {}\n  lr_decay: {}\n  lr_decay_every: {}\n"
       "run:\n  output: \"{}\"\n  epochs: {}\n  batch_size: {}\n  seed: {}\n  threads: {}\n  loader_threads: {}\n  max_steps: {}\n"
       "  max_minutes: {}\n",
       model_kind_name(c.kind), c.resnet.stem, c.resnet.width, c.resnet.input_size, c.height_map.radius_scale,
       frame_center_name(c.height_map.frame_center),
-      c.data.manifest, c.data.patches_per_mesh, val, c.data.validation_fraction, c.data.validation_patches_per_mesh,
-      c.augment.swap_axes, c.augment.flip_axes, c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,
+      c.data.manifest, c.data.patches_per_mesh, c.data.patches_per_epoch, val, c.data.validation_fraction, c.data.validation_patches_per_mesh,
+      c.augment.swap_axes, c.augment.flip_axes, feature_target_name(c.loss.feature_target), c.loss.membership_weight, c.loss.sign_invariant,
+      c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,
       c.optimizer.weight_decay, c.optimizer.lr_decay, c.optimizer.lr_decay_every, c.run.output, c.run.epochs,
       c.run.batch_size, c.run.seed, c.run.threads, c.run.loader_threads, c.run.max_steps, c.run.max_minutes);
 }

@@ -21,11 +21,30 @@ namespace dfnf {
 struct TrainDataParams {
   std::string manifest = "build/datasets/train/manifest.tsv";
   size_t patches_per_mesh = 2000;  ///< per mesh per epoch (paper: 2K)
+  /// > 0: an epoch is this many patches, each from a uniformly drawn training mesh, whatever
+  /// the number of meshes (for datasets of hundreds of procedural shapes). 0: patches_per_mesh
+  /// per training mesh.
+  size_t patches_per_epoch = 0;
   /// Whole training meshes held out for validation (all their noise levels). When empty, a
   /// fixed `validation_fraction` of each cloud's points is held out instead.
   std::vector<std::string> validation_meshes{"dragknob", "cow"};
   double validation_fraction = 0.1;
   size_t validation_patches_per_mesh = 500;
+};
+
+/// How the feature net's targets are posed.
+enum class FeatureTarget {
+  Ordered,  ///< the paper: (dominant, secondary) in that order, l2 (6 outputs)
+  Pair,     ///< the unordered pair and p's face membership (nn/losses.h, pair_normal_loss; 7 outputs)
+};
+
+/// "ordered" or "pair", the names the YAML uses.
+std::string feature_target_name(FeatureTarget target);
+
+struct LossParams {
+  FeatureTarget feature_target = FeatureTarget::Ordered;
+  double membership_weight = 0.25;  ///< weight of the membership BCE in the pair loss
+  bool sign_invariant = true;       ///< pair loss: each normal's distance ignores its sign
 };
 
 struct AugmentParams {
@@ -62,6 +81,7 @@ struct TrainConfig {
   HeightMapParams height_map;
   TrainDataParams data;
   AugmentParams augment;
+  LossParams loss;
   OptimizerParams optimizer;
   RunParams run;
 

@@ -22,7 +22,8 @@ namespace dfnf {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double kFeatureThreshold = 0.85;  // ϖ_t, paper §5
+constexpr double kFeatureThreshold = 0.85;  // ϖ_t, paper §5: the fallback threshold
+constexpr double kTargetPrecision = 0.85;   // the classifier's threshold keeps at least this precision
 
 PatchTask task_of(ModelKind kind) {
   switch (kind) {
@@ -42,6 +43,8 @@ PatchDatasetParams dataset_params(const TrainConfig& c) {
   p.height_map.threads = loader_threads;
   p.input_size = c.input_size();
   p.patches_per_mesh = c.data.patches_per_mesh;
+  p.patches_per_epoch = c.data.patches_per_epoch;
+  p.pair_targets = c.kind == ModelKind::FeatureNormals && c.loss.feature_target == FeatureTarget::Pair;
   p.validation_meshes = c.data.validation_meshes;
   p.validation_fraction = c.data.validation_fraction;
   p.validation_patches_per_mesh = c.data.validation_patches_per_mesh;
@@ -64,46 +67,128 @@ Tensors as_tensors(PatchBatch& batch) {
           torch::from_blob(batch.weights.data(), {b})};
 }
 
-torch::Tensor loss_of(ModelKind kind, const torch::Tensor& output, const Tensors& t) {
-  return kind == ModelKind::Classifier ? weighted_l2_loss(output, t.targets, t.weights) : normal_l2_loss(output, t.targets);
+torch::Tensor loss_of(const TrainConfig& config, const torch::Tensor& output, const Tensors& t) {
+  if (config.kind == ModelKind::Classifier) return weighted_l2_loss(output, t.targets, t.weights);
+  if (output.size(1) == 7) return pair_normal_loss(output, t.targets, config.loss.membership_weight, config.loss.sign_invariant);
+  return normal_l2_loss(output, t.targets);
 }
 
-ValidationResult validate_model(Model& model, const PatchDataset& data, int batch_size) {
+// Squared unoriented angles, per row, between B×3 unit vectors.
+torch::Tensor squared_angles(const torch::Tensor& x, const torch::Tensor& y) {
+  return torch::acos((x * y).sum(1).abs().clamp(0, 1)).pow(2);
+}
+
+torch::Tensor unit_rows(const torch::Tensor& x) {
+  return torch::nn::functional::normalize(x, torch::nn::functional::NormalizeFuncOptions().dim(1));
+}
+
+// The classifier's threshold on validation: the highest recall at precision ≥ kTargetPrecision;
+// when no threshold reaches that precision, the highest F1.
+struct ThresholdChoice {
+  double threshold = kFeatureThreshold, precision = 0, recall = 0;
+};
+
+ThresholdChoice choose_threshold(const std::vector<float>& scores, const std::vector<uint8_t>& actual) {
+  ThresholdChoice best, best_f1;
+  bool reached = false;
+  double f1_max = -1;
+  for (int step = 5; step <= 99; ++step) {
+    const double threshold = step / 100.0;
+    size_t tp = 0, fp = 0, fn = 0;
+    for (size_t i = 0; i < scores.size(); ++i) {
+      const bool predicted = scores[i] > threshold;
+      tp += predicted && actual[i];
+      fp += predicted && !actual[i];
+      fn += !predicted && actual[i];
+    }
+    const double precision = tp + fp ? static_cast<double>(tp) / (tp + fp) : 0.0;
+    const double recall = tp + fn ? static_cast<double>(tp) / (tp + fn) : 0.0;
+    if (precision >= kTargetPrecision && (!reached || recall > best.recall)) {
+      best = {threshold, precision, recall};
+      reached = true;
+    }
+    const double f1 = precision + recall > 0 ? 2 * precision * recall / (precision + recall) : 0.0;
+    if (f1 > f1_max) {
+      f1_max = f1;
+      best_f1 = {threshold, precision, recall};
+    }
+  }
+  return reached ? best : best_f1;
+}
+
+ValidationResult validate_model(Model& model, const TrainConfig& config, const PatchDataset& data, int batch_size) {
   ValidationResult r;
   const auto& refs = data.validation_patches();
   if (refs.empty()) return r;
   torch::NoGradGuard no_grad;
   model.module().eval();
   PatchBatch batch;
-  double loss_sum = 0, angle2_sum = 0, pca_angle2_sum = 0;
-  size_t tp = 0, fp = 0, fn = 0;
+  double loss_sum = 0, angle2_sum = 0, pca_angle2_sum = 0, pair2_sum = 0, surface2_sum = 0;
+  size_t members_right = 0;
+  std::vector<float> scores;
+  std::vector<uint8_t> actual;
   for (size_t begin = 0; begin < refs.size(); begin += batch_size) {
     const size_t count = std::min<size_t>(batch_size, refs.size() - begin);
     data.make_batch(refs.data() + begin, count, /*augment_keys=*/nullptr, batch);
     const Tensors t = as_tensors(batch);
     const torch::Tensor out = model.forward(t.maps);
-    loss_sum += loss_of(model.kind(), out, t).item<double>() * count;
+    loss_sum += loss_of(config, out, t).item<double>() * count;
     if (model.kind() == ModelKind::Classifier) {
-      const torch::Tensor predicted = LeNetImpl::score(out) > kFeatureThreshold;
-      const torch::Tensor actual = t.targets.select(1, 0) > 0.5;
-      tp += (predicted & actual).sum().item<int64_t>();
-      fp += (predicted & ~actual).sum().item<int64_t>();
-      fn += (~predicted & actual).sum().item<int64_t>();
+      const torch::Tensor score = LeNetImpl::score(out).contiguous();
+      const torch::Tensor truth = (t.targets.select(1, 0) > 0.5).to(torch::kUInt8).contiguous();
+      scores.insert(scores.end(), score.data_ptr<float>(), score.data_ptr<float>() + count);
+      actual.insert(actual.end(), truth.data_ptr<uint8_t>(), truth.data_ptr<uint8_t>() + count);
+      continue;
+    }
+    const torch::Tensor a = unit_rows(out.slice(1, 0, 3));
+    const torch::Tensor t1 = t.targets.slice(1, 0, 3);
+    angle2_sum += squared_angles(a, t1).sum().item<double>();
+    // Labels live in the patch's PCA frame, so (0, 0, 1) is the PCA normal of the patch.
+    const torch::Tensor pca_cos = t.targets.select(1, 2);
+    if (model.kind() == ModelKind::NonFeatureNormals) {
+      pca_angle2_sum += torch::acos(pca_cos.abs().clamp(0, 1)).pow(2).sum().item<double>();
+      continue;
+    }
+    const torch::Tensor b = unit_rows(out.slice(1, 3, 6));
+    const torch::Tensor t2 = t.targets.slice(1, 3, 6);
+    const torch::Tensor in_order = squared_angles(a, t1) + squared_angles(b, t2) <= squared_angles(a, t2) + squared_angles(b, t1);
+    pair2_sum += torch::where(in_order, squared_angles(a, t1) + squared_angles(b, t2), squared_angles(a, t2) + squared_angles(b, t1))
+                     .sum()
+                     .item<double>();
+    if (out.size(1) == 7) {
+      // The sharp normal is the likelier face; the surface GT is the member face of the target.
+      const torch::Tensor m = t.targets.select(1, 6) > 0.5;
+      const torch::Tensor surface = torch::where(m.unsqueeze(1), t1, t2);
+      const torch::Tensor a_likelier = (out.select(1, 6) > 0).unsqueeze(1);
+      const torch::Tensor sharp = torch::where(a_likelier, a, b);
+      surface2_sum += squared_angles(sharp, surface).sum().item<double>();
+      const torch::Tensor a_is_member = torch::where(in_order, m, ~m);
+      members_right += (a_likelier.squeeze(1) == a_is_member).sum().item<int64_t>();
+      pca_angle2_sum += torch::acos(surface.select(1, 2).abs().clamp(0, 1)).pow(2).sum().item<double>();
     } else {
-      const torch::Tensor n = torch::nn::functional::normalize(out.slice(1, 0, 3), torch::nn::functional::NormalizeFuncOptions().dim(1));
-      auto squared_angles = [](const torch::Tensor& cos) { return torch::acos(cos.abs().clamp(0, 1)).pow(2).sum().item<double>(); };
-      angle2_sum += squared_angles((n * t.targets.slice(1, 0, 3)).sum(1));
-      // Labels live in the patch's PCA frame, so (0, 0, 1) is the PCA normal of the patch.
-      pca_angle2_sum += squared_angles(t.targets.select(1, 2));
+      pca_angle2_sum += torch::acos(pca_cos.abs().clamp(0, 1)).pow(2).sum().item<double>();
     }
   }
   model.module().train();
   r.count = refs.size();
   r.loss = loss_sum / r.count;
-  r.precision = tp + fp ? static_cast<double>(tp) / (tp + fp) : 0.0;
-  r.recall = tp + fn ? static_cast<double>(tp) / (tp + fn) : 0.0;
-  r.rms_angle_deg = std::sqrt(angle2_sum / r.count) * 180.0 / M_PI;
-  r.pca_rms_angle_deg = std::sqrt(pca_angle2_sum / r.count) * 180.0 / M_PI;
+  auto rms_deg = [&](double sum, double n) { return std::sqrt(sum / n) * 180.0 / M_PI; };
+  if (model.kind() == ModelKind::Classifier) {
+    const ThresholdChoice choice = choose_threshold(scores, actual);
+    r.threshold = choice.threshold;
+    r.precision = choice.precision;
+    r.recall = choice.recall;
+    return r;
+  }
+  r.rms_angle_deg = rms_deg(angle2_sum, r.count);
+  r.pca_rms_angle_deg = rms_deg(pca_angle2_sum, r.count);
+  if (model.kind() == ModelKind::FeatureNormals) {
+    r.pair_rms_angle_deg = rms_deg(pair2_sum, 2.0 * r.count);
+    if (model.outputs() == 7) {
+      r.surface_rms_angle_deg = rms_deg(surface2_sum, r.count);
+      r.membership_accuracy = static_cast<double>(members_right) / r.count;
+    }
+  }
   return r;
 }
 
@@ -130,7 +215,9 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
   const std::string config_yaml = train_config_to_yaml(config);
   const std::string kind = model_kind_name(config.kind);
   const PatchDataset data(dataset_params(config));
-  Model model(config.kind, config.resnet);
+  ResNetOptions resnet = config.resnet;
+  resnet.outputs = config.outputs() == 2 ? 3 : config.outputs();
+  Model model(config.kind, resnet);
   torch::optim::Adam adam(model.module().parameters(), torch::optim::AdamOptions(config.optimizer.lr)
                                                             .betas({config.optimizer.beta1, config.optimizer.beta2})
                                                             .weight_decay(config.optimizer.weight_decay));
@@ -150,7 +237,7 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
     write_file_atomically(dir + "/config.yaml", [&](std::ostream& out) { out << config_yaml; });
     spdlog::info("{}: {} training meshes, {} clouds, {} validation patches; {} patches per epoch; batch {} ({} per rank, {} ranks)",
                  kind, data.training_meshes(), data.clouds(), data.validation_patches().size(),
-                 data.training_meshes() * config.data.patches_per_mesh, config.run.batch_size, local_batch, world);
+                 data.patches_per_epoch(), config.run.batch_size, local_batch, world);
   }
 
   const auto run_start = Clock::now();
@@ -204,7 +291,7 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
       if (prefetch && step + 1 < steps) next = std::async(std::launch::async, load, step + 1);
       const Tensors t = as_tensors(batch);
       adam.zero_grad();
-      const torch::Tensor loss = loss_of(config.kind, model.forward(t.maps), t);
+      const torch::Tensor loss = loss_of(config, model.forward(t.maps), t);
       loss.backward();
       dist.average_gradients(model.module());
       adam.step();
@@ -238,11 +325,15 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
     const double epoch_seconds = std::chrono::duration<double>(Clock::now() - epoch_start).count();
     m.samples_per_s = steps_done * config.run.batch_size / epoch_seconds;
     m.loader_share = loader_seconds / epoch_seconds;
-    const ValidationResult v = dist.is_main() ? validate_model(model, data, 256) : ValidationResult{};
+    const ValidationResult v = dist.is_main() ? validate_model(model, config, data, 256) : ValidationResult{};
     m.val_loss = v.loss;
     m.precision = v.precision;
     m.recall = v.recall;
     m.rms_angle_deg = v.rms_angle_deg;
+    m.pair_rms_angle_deg = v.pair_rms_angle_deg;
+    m.surface_rms_angle_deg = v.surface_rms_angle_deg;
+    m.membership_accuracy = v.membership_accuracy;
+    m.threshold = v.threshold;
     state.epoch = epoch + 1;
     state.step_in_epoch = 0;
     m.seconds = elapsed();
@@ -254,12 +345,19 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
     }
     save();
     if (dist.is_main()) {
-      if (best) save_weights(dir + "/best.pt", model, config_yaml);
+      if (best) save_weights(dir + "/best.pt", model, config_yaml, config.kind == ModelKind::Classifier ? v.threshold : 0.0);
       write_file_atomically(dir + "/metrics.csv", [&](std::ostream& out) { out << metrics_csv(state.history); });
-      const std::string metric = config.kind == ModelKind::Classifier
-                                     ? fmt::format("precision {:.3f} recall {:.3f}", v.precision, v.recall)
-                                     : fmt::format("RMS angle {:.2f} deg (the patch's PCA normal: {:.2f})",
-                                                   v.rms_angle_deg, v.pca_rms_angle_deg);
+      std::string metric;
+      if (config.kind == ModelKind::Classifier)
+        metric = fmt::format("precision {:.3f} recall {:.3f} at threshold {:.2f}", v.precision, v.recall, v.threshold);
+      else if (config.kind == ModelKind::NonFeatureNormals)
+        metric = fmt::format("RMS angle {:.2f} deg (the patch's PCA normal: {:.2f})", v.rms_angle_deg, v.pca_rms_angle_deg);
+      else if (model.outputs() == 7)
+        metric = fmt::format("pair RMS {:.2f} deg, membership {:.3f}, sharp normal {:.2f} deg (PCA normal: {:.2f})",
+                             v.pair_rms_angle_deg, v.membership_accuracy, v.surface_rms_angle_deg, v.pca_rms_angle_deg);
+      else
+        metric = fmt::format("pair RMS {:.2f} deg, dominant {:.2f} deg (PCA normal: {:.2f})", v.pair_rms_angle_deg,
+                             v.rms_angle_deg, v.pca_rms_angle_deg);
       write_loss_plot(dir + "/loss.png", state.history, fmt::format("{}  {}", kind, metric));
       const std::string summary = fmt::format("loss {:.4g}  val {:.4g}  {}  {:.0f} samples/s  loader {:.0f} %{}", m.train_loss,
                                               m.val_loss, metric, m.samples_per_s, 100 * m.loader_share, best ? "  *best" : "");

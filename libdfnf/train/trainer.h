@@ -6,8 +6,7 @@
 /// their height maps on the fly, in batches, with frame augmentation, and takes Adam steps on
 /// the model's loss: the weighted l2 loss for the classifier, the l2 loss on eigen-space
 /// labels for the normal nets. The lr is multiplied by lr_decay every lr_decay_every epochs.
-/// After each epoch: validation (precision/recall at ϖ > 0.85, or RMS angle of the dominant
-/// normal), then in run.output: checkpoint.pt (resume point), best.pt (best validation loss),
+/// After each epoch: validation (ValidationResult), then in run.output: checkpoint.pt (resume point), best.pt (best validation loss),
 /// metrics.csv, loss.png and config.yaml.
 ///
 /// Resume is exact: an epoch's patches and augmentations are functions of (seed, epoch, step),
@@ -46,7 +45,14 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options =
 
 /// The evaluation the trainer runs after each epoch, over the validation patches.
 struct ValidationResult {
-  double loss = 0, precision = 0, recall = 0, rms_angle_deg = 0;
+  double loss = 0;
+  /// Classifier: the threshold chosen on validation (the highest recall at precision ≥ 0.85,
+  /// else the highest F1) and the precision and recall there.
+  double threshold = 0, precision = 0, recall = 0;
+  double rms_angle_deg = 0;          ///< normal nets: the first normal against the first label
+  double pair_rms_angle_deg = 0;     ///< feature net: both normals after the best matching
+  double surface_rms_angle_deg = 0;  ///< pair feature net: the likelier face against the surface GT
+  double membership_accuracy = 0;    ///< pair feature net: the likelier face is the point's own
   /// The same angle for the patch's own PCA normal, (0, 0, 1) in its frame: what the net must beat.
   double pca_rms_angle_deg = 0;
   size_t count = 0;

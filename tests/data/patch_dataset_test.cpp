@@ -67,6 +67,44 @@ TEST_CASE("patches are drawn per mesh, reproducibly, from the right points", "[d
   }
 }
 
+TEST_CASE("pair targets keep balance points and carry the point's face; epochs can have a fixed size", "[data]") {
+  test::TempDir dir;
+  const std::string manifest = test::build_tiny_dataset(dir.file("ds"));
+  Points noisy[2];
+  PointLabels labels[2];
+  read_labeled_cloud(dir.file("ds/tetrahedron/noise_0.01.ply"), noisy[0], labels[0]);
+  read_labeled_cloud(dir.file("ds/dragknob/noise_0.01.ply"), noisy[1], labels[1]);
+  PatchDatasetParams p = params_for(manifest, PatchTask::FeatureNormals);
+  p.pair_targets = true;
+  p.patches_per_epoch = 333;
+  const PatchDataset data(p);
+  CHECK(data.targets_per_sample() == 7);
+  const std::vector<PatchRef> epoch = data.epoch_patches(1);
+  REQUIRE(epoch.size() == 333);
+  CHECK(data.patches_per_epoch() == 333);
+  size_t balance = 0;
+  for (const PatchRef& r : epoch) {
+    REQUIRE(labels[r.cloud].feature[r.point]);
+    balance += labels[r.cloud].balance[r.point];
+  }
+  CHECK(balance > 0);  // the ordered target leaves these out; the pair target does not
+  PatchBatch batch;
+  data.make_batch(epoch.data(), 64, nullptr, batch);
+  size_t first = 0;
+  for (size_t b = 0; b < 64; ++b) {
+    const float m = batch.targets[b * 7 + 6];
+    REQUIRE((m == 0.0f || m == 1.0f));
+    const PointLabels& l = labels[epoch[b].cloud];
+    const size_t i = epoch[b].point;
+    // m says which of n1, n2 is the face of the point's surface GT.
+    const Vec3& own = m == 1.0f ? l.n1[i] : l.n2[i];
+    const Vec3& other = m == 1.0f ? l.n2[i] : l.n1[i];
+    CHECK(std::abs(own.dot(l.normal[i])) >= std::abs(other.dot(l.normal[i])));
+    first += m == 1.0f;
+  }
+  CHECK(first > 0);
+}
+
 TEST_CASE("patch datasets check their inputs", "[data][errors]") {
   test::TempDir dir;
   const std::string manifest = test::build_tiny_dataset(dir.file("ds"), 1000);

@@ -193,3 +193,19 @@ TEST_CASE("a missing or incomplete model folder is a clear error", "[infer][erro
   test::write_text(dir.file("models/classifier/best.pt"), "not a model");
   REQUIRE_THROWS_WITH(load_model_set(dir.file("models")), Contains("not a readable dfnf model"));
 }
+
+TEST_CASE("the reported normal of a face pair minimises the expected squared angle", "[infer]") {
+  const Vec3 a(1, 0, 0), b(0, 1, 0);
+  CHECK((expected_angle_minimizer(a, b, 1.0) - a).norm() < 1e-12);
+  CHECK((expected_angle_minimizer(a, b, 0.0) - b).norm() < 1e-12);
+  CHECK((expected_angle_minimizer(a, b, 0.5) - Vec3(1, 1, 0).normalized()).norm() < 1e-12);
+  // Unoriented: −b is the same face, so the result turns towards +b's line the short way.
+  CHECK((expected_angle_minimizer(a, -b, 0.5) - Vec3(1, -1, 0).normalized()).norm() < 1e-12);
+  // p = 0.75 turns a by a quarter of the 90°, and that point has the least expected loss.
+  const Vec3 n = expected_angle_minimizer(a, b, 0.75);
+  CHECK(std::acos(n.dot(a)) == Approx(M_PI / 8));
+  auto expected_loss = [&](double t) { return 0.75 * t * t + 0.25 * (M_PI / 2 - t) * (M_PI / 2 - t); };
+  CHECK(expected_loss(M_PI / 8) < expected_loss(M_PI / 8 + 0.01));
+  CHECK(expected_loss(M_PI / 8) < expected_loss(M_PI / 8 - 0.01));
+  CHECK((expected_angle_minimizer(a, Vec3::Zero(), 0.6) - a).norm() < 1e-12);
+}

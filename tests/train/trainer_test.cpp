@@ -15,8 +15,9 @@ using Catch::Matchers::Contains;
 TEST_CASE("a tiny config trains on a small real mesh and the loss falls", "[train][slow]") {
   test::TempDir dir;
   const std::string manifest = test::build_tiny_dataset(dir.file("ds"));
-  for (ModelKind kind : {ModelKind::Classifier, ModelKind::NonFeatureNormals}) {
+  for (ModelKind kind : {ModelKind::Classifier, ModelKind::NonFeatureNormals, ModelKind::FeatureNormals}) {
     TrainConfig c = test::tiny_config(kind, manifest, dir.file(model_kind_name(kind)));
+    c.loss.feature_target = FeatureTarget::Pair;  // the feature net learns the unordered pair
     c.run.epochs = 12;
     std::vector<double> losses;
     TrainOptions options;
@@ -34,6 +35,13 @@ TEST_CASE("a tiny config trains on a small real mesh and the loss falls", "[trai
     // The classifier's weighted l2 loss starts near its prior (outputs ≈ (½, ½)) and falls
     // slowly on this tiny set; the normal nets' losses fall fast.
     CHECK(last < (kind == ModelKind::Classifier ? 0.92 : 0.6) * first);
+    if (kind == ModelKind::FeatureNormals) {
+      const EpochMetrics& m = r.state.history.back();
+      CHECK(m.pair_rms_angle_deg > 0);
+      CHECK(m.membership_accuracy > 0);
+      CHECK(m.pair_rms_angle_deg < r.state.history.front().pair_rms_angle_deg);
+    }
+    if (kind == ModelKind::Classifier) CHECK(r.state.history.back().threshold > 0);
     for (const char* file : {"checkpoint.pt", "best.pt", "metrics.csv", "loss.png", "config.yaml"})
       CHECK(std::filesystem::exists(dir.file(model_kind_name(kind) + "/" + file)));
     CHECK(r.state.history.size() == 12);
