@@ -21,6 +21,7 @@ add_library(dfnf_geometry STATIC
   geometry/normal_voting.cpp
   geometry/weld_vertices.cpp
   ground_truth/point_labels.cpp
+  ground_truth/procedural_cad.cpp
   ground_truth/sample_mesh.cpp
   ground_truth/sharp_set.cpp
   noise/gaussian_noise.cpp

@@ -22,6 +22,7 @@ add_executable(dfnf_geometry_tests
   ground_truth/sample_mesh_test.cpp
   ground_truth/sharp_set_test.cpp
   ground_truth/point_labels_test.cpp
+  ground_truth/procedural_cad_test.cpp
   noise/gaussian_noise_test.cpp
   noise/outliers_test.cpp
   patch/height_map_test.cpp
