@@ -37,6 +37,11 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kTriesPerPrimitive = 4;
 // A difference that leaves less than this share of the volume has eaten the solid.
 constexpr double kMinVolumeKept = 0.2;
+// A primitive that changes the volume by less than this share (inside a union, outside a
+// difference) adds no feature and is drawn again.
+constexpr double kMinVolumeChange = 0.005;
+// Share of the differences that drill a long thin cylinder instead of cutting a primitive.
+constexpr double kHoleProbability = 0.35;
 // Interior angles of a random prism cross-section; smaller ones are the wedge's job.
 constexpr double kMinPolygonAngleDeg = 25.0;
 // The hole cutter is longer than any base (diagonal ≤ √3) so that it goes through.
@@ -419,7 +424,7 @@ bool draw_shape(uint64_t seed, const ProceduralCadParams& params, TriangleMesh* 
   int placed = 1;
   for (int tries = 0; placed < count && tries < (count - 1) * kTriesPerPrimitive; ++tries) {
     const bool subtract = rng.chance(params.difference_probability);
-    const bool hole = subtract && rng.chance(0.35);
+    const bool hole = subtract && rng.chance(kHoleProbability);
     const double size = rng.uniform(params.min_relative_size, params.max_relative_size);
     Primitive tool;
     if (hole) {
@@ -444,7 +449,7 @@ bool draw_shape(uint64_t seed, const ProceduralCadParams& params, TriangleMesh* 
     result.remove_property_map(component);
     TriangleMesh next = to_double(result);
     const double next_volume = signed_volume(next);
-    if (next_volume < kMinVolumeKept * volume) continue;
+    if (next_volume < kMinVolumeKept * volume || std::abs(next_volume - volume) < kMinVolumeChange * volume) continue;
     solid = std::move(result);
     approx = std::move(next);
     volume = next_volume;

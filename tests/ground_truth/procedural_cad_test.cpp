@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <string>
 #include <utility>
 
 #include "core/error.h"
@@ -17,13 +18,19 @@ namespace {
 constexpr int kSeeds = 20;
 constexpr double kPi = 3.14159265358979323846;
 
-// The meshes of seeds 1..kSeeds, generated once for all the test cases below.
-const std::vector<TriangleMesh>& sample_meshes() {
-  static const std::vector<TriangleMesh> meshes = [] {
-    std::vector<TriangleMesh> out;
-    for (uint64_t seed = 1; seed <= kSeeds; ++seed) out.push_back(make_procedural_cad_mesh(seed));
+// The shapes of seeds 1..kSeeds, generated once for all the test cases below.
+const std::vector<ProceduralCad>& sample_shapes() {
+  static const std::vector<ProceduralCad> shapes = [] {
+    std::vector<ProceduralCad> out;
+    for (uint64_t seed = 1; seed <= kSeeds; ++seed) out.push_back(make_procedural_cad(seed));
     return out;
   }();
+  return shapes;
+}
+
+std::vector<TriangleMesh> sample_meshes() {
+  std::vector<TriangleMesh> meshes;
+  for (const ProceduralCad& shape : sample_shapes()) meshes.push_back(shape.mesh);
   return meshes;
 }
 
@@ -73,6 +80,22 @@ TEST_CASE("procedural CAD meshes are closed, oriented, unit-diagonal solids", "[
     REQUIRE(m.faces.size() >= 12);
     const auto edges = directed_edges(m);
     for (const auto& [uv, f] : edges) CHECK(edges.count({uv.second, uv.first}) == 1);  // closed
+    // Vertex-manifold: walking from face to face around a vertex visits all its faces.
+    std::vector<int> degree(m.vertices.size(), 0), neighbour(m.vertices.size(), -1);
+    for (const auto& f : m.faces)
+      for (int c = 0; c < 3; ++c) ++degree[f[c]], neighbour[f[c]] = f[(c + 1) % 3];
+    for (int v = 0; v < static_cast<int>(m.vertices.size()); ++v) {
+      REQUIRE(degree[v] >= 3);
+      int steps = 0;
+      for (int a = neighbour[v]; steps <= degree[v];) {  // face (v, a, b) -> the face with v -> b
+        const auto& f = m.faces[edges.at({v, a})];
+        const int c = f[0] == v ? 0 : f[1] == v ? 1 : 2;
+        a = f[(c + 2) % 3];
+        ++steps;
+        if (a == neighbour[v]) break;
+      }
+      CHECK(steps == degree[v]);
+    }
     CHECK(volume(m) > 0);  // outward
     Vec3 lo = m.vertices[0], hi = m.vertices[0];
     for (const Vec3& v : m.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
@@ -111,16 +134,24 @@ TEST_CASE("procedural CAD meshes have sharp edges", "[ground_truth][procedural]"
 
 TEST_CASE("procedural CAD: a seed gives one mesh, seeds give different meshes", "[ground_truth][procedural]") {
   const TriangleMesh again = make_procedural_cad_mesh(3);
-  const TriangleMesh& first = sample_meshes()[2];
+  const TriangleMesh& first = sample_shapes()[2].mesh;
   CHECK(again.faces == first.faces);
   CHECK(again.vertices == first.vertices);  // bit for bit
   for (int i = 0; i + 1 < kSeeds; ++i) {
-    const TriangleMesh &a = sample_meshes()[i], &b = sample_meshes()[i + 1];
+    const TriangleMesh &a = sample_shapes()[i].mesh, &b = sample_shapes()[i + 1].mesh;
     CHECK((a.vertices != b.vertices || a.faces != b.faces));
   }
   const ProceduralCad described = make_procedural_cad(3);
   CHECK(described.mesh.vertices == first.vertices);
   CHECK(!described.description.empty());
+}
+
+TEST_CASE("procedural CAD draws every primitive and both operations", "[ground_truth][procedural]") {
+  std::string all;
+  for (const ProceduralCad& shape : sample_shapes()) all += shape.description + "\n";
+  INFO(all);
+  for (const char* word : {"box", "cylinder", "cone", "frustum", "tri-prism", "quad-prism", "wedge", "hole", " + ", " - "})
+    CHECK(all.find(word) != std::string::npos);
 }
 
 TEST_CASE("procedural CAD rejects parameters out of range", "[ground_truth][procedural]") {
