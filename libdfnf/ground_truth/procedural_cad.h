@@ -2,14 +2,15 @@
 /// \file
 /// Random CAD-like solids for training: boolean unions and differences of a few primitives.
 ///
-/// A shape starts from one base primitive and adds or subtracts 1 to 4 more, each rotated,
-/// scaled and placed so that it overlaps the current solid (centred on a random point of its
-/// surface, or, for a drilled hole, inside it). The primitives are boxes, cylinders, cones and
-/// frustums, prisms over a random convex triangle or quad, and wedges (prisms over a triangle
-/// with a drawn apex angle). Unions give concave edges, differences give notches, holes and
-/// thin walls; the cylinder and cone rims are curved sharp edges between smooth sides. The
-/// booleans are CGAL's corefinement (Polygon_mesh_processing) in exact arithmetic; the result is
-/// rounded to doubles once, at the end.
+/// A shape starts from one base primitive and adds or subtracts more (up to max_primitives in
+/// all), each rotated, scaled and centred near a random point of the current solid's surface,
+/// so that it overlaps it; about a third of the differences drill a long thin cylinder. The
+/// primitives are boxes, cylinders, cones and frustums, prisms over a random convex triangle or
+/// quad, and wedges (prisms over a triangle with a drawn apex angle). Unions give concave
+/// edges, differences give notches, holes and thin walls; the cylinder and cone rims are curved
+/// sharp edges between smooth sides. The booleans are CGAL's corefinement
+/// (Polygon_mesh_processing) in exact arithmetic; the result is rounded to doubles once, at the
+/// end.
 #include <cstdint>
 #include <string>
 
@@ -25,7 +26,8 @@ struct ProceduralCadParams {
   int max_segments = 96;                ///< ≥ min_segments
   double min_wedge_angle_deg = 20.0;    ///< apex angle of a wedge's cross-section, in (0, 180)
   double max_wedge_angle_deg = 160.0;   ///< ≥ min_wedge_angle_deg, < 180
-  double aligned_probability = 0.3;     ///< an added primitive keeps the base's axes (steps, slots), else a uniform random rotation
+  double aligned_probability = 0.3;     ///< an added primitive keeps the base's axes (steps, slots),
+                                        ///< else it gets a uniform random rotation
   double min_relative_size = 0.25;      ///< size of an added primitive relative to the base, > 0
   double max_relative_size = 0.8;       ///< ≥ min_relative_size
   double min_face_height = 1e-7;        ///< smallest triangle height accepted, relative to the diagonal; > 0
@@ -35,7 +37,7 @@ struct ProceduralCadParams {
 /// A generated shape and how it was built.
 struct ProceduralCad {
   TriangleMesh mesh;
-  std::string description;  ///< e.g. "box 1.00x0.72x0.55 - cylinder r0.21 h1.40 64seg (hole) + wedge 37deg"
+  std::string description;  ///< e.g. "box 0.94x0.48x0.47 - hole r0.08 81seg + wedge 59deg h0.39"
   int attempt = 0;          ///< the redraw that succeeded, 0-based
 };
 
@@ -51,8 +53,12 @@ struct ProceduralCad {
 ///         Vertices are sorted lexicographically, faces start at their smallest index and are
 ///         sorted. From a few dozen faces (boxes and prisms) to about 3K (several cylinders).
 ///
-/// A draw is rejected, and redrawn from a seed derived from (`seed`, attempt), when a boolean
-/// fails, the solid falls apart or nearly vanishes, or the rounded mesh breaks a guarantee above.
+/// Thread-safe: calls may run in parallel and give the same meshes as serial ones.
+///
+/// An added primitive is drawn again (up to 4 times each) when its boolean fails, splits the
+/// solid, removes more than 80 % of it, or changes its volume by under 0.5 %. The whole shape
+/// is redrawn, from a seed derived from (`seed`, attempt), when fewer than min_primitives could
+/// be placed or the rounded mesh breaks a guarantee above (about 1 seed in 20 with defaults).
 ///
 /// \throws dfnf::Error for a parameter out of range (the message names it), or when
 ///         `max_attempts` draws all fail (raise max_attempts, or widen the size ranges).
