@@ -2,8 +2,9 @@
 # the README ("Choosing the CPU default", scripts/network_study.sh): the ImageNet stem
 # (7x7/2 conv + max-pool) at width 16 on 48x48 maps trains 53x faster than the paper's
 # CIFAR-stem width-64 form here and reached a lower validation angle in the same 4 minutes.
-# Everything else follows the paper (configs/paper.yaml).
-# Train with:  build/train/dfnf-train --config configs/cpu.yaml
+# Beyond the paper (configs/paper.yaml keeps its formulation): the feature net's unordered pair
+# target, procedural CAD-like training shapes, a fixed epoch size and a halving lr schedule.
+# Train with:  scripts/train_default.sh   (the dataset, then build/train/dfnf-train --config configs/cpu.yaml)
 models: [classifier, feature, nonfeature]
 model:
   stem: imagenet
@@ -12,9 +13,11 @@ model:
 height_map:
   radius_scale: 5.0
 data:
-  manifest: build/datasets/train/manifest.tsv
-  patches_per_mesh: 2000
-  validation_meshes: [dragknob, cow]   # held-out training meshes, never test meshes
+  manifest: build/datasets/train/manifest.tsv   # scripts/train_default.sh: the train split + 300 procedural shapes
+  patches_per_epoch: 36000             # drawn from uniformly chosen training meshes
+  # Held out from training, never test meshes: two real meshes and ten procedural shapes.
+  validation_meshes: [dragknob, cow, cad1-0000, cad1-0001, cad1-0002, cad1-0003, cad1-0004,
+                      cad1-0005, cad1-0006, cad1-0007, cad1-0008, cad1-0009]
   validation_patches_per_mesh: 500
 augment:
   swap_axes: true
@@ -23,14 +26,19 @@ optimizer:
   lr: 0.001
   beta1: 0.9
   beta2: 0.999
-  lr_decay: 0.9
-  lr_decay_every: 100
+  lr_decay: 0.5        # halve the lr every 30 epochs
+  lr_decay_every: 30
 run:
   output: build/runs/cpu
   epochs: 100
   batch_size: 64
   seed: 1
   threads: 0
+# The feature net learns the unordered pair of face normals and which face the point lies on
+# (nn/losses.h, pair_normal_loss): the ordered target of the paper is ill-posed near an edge.
+feature:
+  loss: {feature_target: pair}
+  run: {epochs: 150}
 # LeNet alone is cheap: a background loader on 1 thread hides the height maps (measured:
 # 10,790 against 9,563 samples/s, loader share 1 % against 35 %, README "Measured training speed").
 classifier:

@@ -13,9 +13,11 @@ bash scripts/setup.sh
 bash datasets/get_meshes.sh >/dev/null
 bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=OFF
 levels=0.005,0.01,0.015,0.02
-[ -f build/datasets/train/manifest.tsv ] ||
+shapes=300   # procedural CAD-like shapes beside the train split (ground_truth/procedural_cad.h)
+# A dataset from another recipe (no or other procedural shapes) is rebuilt.
+grep -qx "  count: $shapes" build/datasets/train/dataset.yaml 2>/dev/null ||
   ./build/train/dfnf-dataset --config configs/dataset.yaml --split datasets/splits/train.txt \
-    --output build/datasets/train --levels "$levels"
+    --output build/datasets/train --levels "$levels" --procedural "$shapes"
 resume=()
 [ -d build/runs/cpu ] && resume=(--resume)
 ./build/train/dfnf-train --config configs/cpu.yaml "${resume[@]}"

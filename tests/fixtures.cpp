@@ -50,6 +50,23 @@ TriangleMesh make_cylinder(int segments, double radius, double half_height) {
   return mesh;
 }
 
+TriangleMesh make_wedge(double apex_deg, double length) {
+  const double h = apex_deg * M_PI / 360.0;
+  const double x = length * std::cos(h), y = length * std::sin(h), z = length / 2;
+  TriangleMesh mesh;
+  // Bottom (z = −z) then top: apex, leg at +h, leg at −h.
+  for (double zz : {-z, z}) {
+    mesh.vertices.emplace_back(0, 0, zz);
+    mesh.vertices.emplace_back(x, y, zz);
+    mesh.vertices.emplace_back(x, -y, zz);
+  }
+  mesh.faces = {{0, 1, 2}, {3, 5, 4},             // caps
+                {0, 3, 4}, {0, 4, 1},             // the +h side
+                {0, 2, 5}, {0, 5, 3},             // the −h side
+                {1, 4, 5}, {1, 5, 2}};            // the far side
+  return mesh;
+}
+
 TriangleMesh make_icosphere(int subdivisions, double radius) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   TriangleMesh mesh;

@@ -14,6 +14,10 @@ TriangleMesh make_cube(double s = 1.0);
 /// A closed cylinder of `radius` and height 2·half_height along z, its side a `segments`-gon
 /// (fan-triangulated caps), outward normals.
 TriangleMesh make_cylinder(int segments = 48, double radius = 1.0, double half_height = 1.0);
+/// A wedge: the prism over the triangle with apex (0, 0) and legs of `length` at ±apex_deg/2
+/// about the x axis, extruded over z ∈ [−length/2, length/2]; outward normals. Its apex edge
+/// lies on the z axis, between faces whose normals are 180° − apex_deg apart.
+TriangleMesh make_wedge(double apex_deg, double length = 1.0);
 /// A unit icosphere with `subdivisions` rounds of 4-to-1 splits (3: 1280 faces).
 TriangleMesh make_icosphere(int subdivisions = 3, double radius = 1.0);
 

@@ -1,7 +1,7 @@
 // dfnf-dataset: builds a labeled dataset from a split of meshes (see libdfnf/data/build_dataset.h).
 //
 //   dfnf-dataset --config configs/dataset.yaml [--split FILE] [--output DIR] [--meshes DIR]
-//                [--num-points N] [--levels 0.005,0.01] [--threads N]
+//                [--num-points N] [--levels 0.005,0.01] [--threads N] [--procedural N]
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   app.add_option("-n,--num-points", num_points, "samples per mesh (overrides sampling.num_points)");
   app.add_option("--levels", levels, "noise levels as fractions of the diagonal")->delimiter(',');
   app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)");
+  long procedural = -1;
+  app.add_option("--procedural", procedural, "procedural CAD-like shapes to add (overrides procedural.count)");
   bool no_rotate = false;
   app.add_flag("--no-rotate", no_rotate, "keep each mesh's own orientation (overrides dataset.rotate)");
   CLI11_PARSE(app, argc, argv);
@@ -40,6 +42,7 @@ int main(int argc, char** argv) {
     if (!levels.empty()) config.noise_levels = levels;
     if (threads >= 0) config.ground_truth.threads = threads;
     if (no_rotate) config.ground_truth.rotate = false;
+    if (procedural >= 0) config.procedural.count = static_cast<size_t>(procedural);
     spdlog::info("dfnf-dataset: split {} -> {}", config.split, config.output);
 
     const auto start = std::chrono::steady_clock::now();

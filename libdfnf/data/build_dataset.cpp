@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "data/labeled_cloud_io.h"
 #include "io/point_cloud_io.h"
+#include "ground_truth/procedural_cad.h"
 #include "io/read_mesh.h"
 
 namespace dfnf {
@@ -78,7 +79,7 @@ std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const Data
     const fs::path folder = fs::path(config.output) / name;
     TriangleMesh source;
     if (m.procedural_index >= 0) {
-      throw Error("procedural shapes: not built in yet");
+      source = make_procedural_cad_mesh(derive_seed(config.procedural.seed, "procedural-cad", m.procedural_index));
       fs::create_directories(folder);
       write_mesh((folder / "mesh.off").string(), source);
     } else {

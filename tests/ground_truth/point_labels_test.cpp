@@ -91,3 +91,37 @@ TEST_CASE("non-feature labels take the nearest clean sample's normal", "[ground_
     CHECK(cloud.labels.normal[i].dot(cloud.noisy[i].normalized()) > 0.95);  // roughly radial
   }
 }
+
+TEST_CASE("labels on a wedge of known angle: the apex edge's two faces and their angle", "[ground_truth]") {
+  for (double apex : {40.0, 110.0}) {
+    INFO("apex angle " << apex);
+    const TriangleMesh wedge = test::make_wedge(apex);
+    const MeshGroundTruth truth = prepare_mesh_ground_truth("wedge", wedge, 1, unrotated());
+    const LabeledCloud cloud = make_labeled_cloud(truth, 0.005, 2, unrotated());
+    const double h = apex * M_PI / 360.0;
+    const Vec3 upper(-std::sin(h), std::cos(h), 0), lower(-std::sin(h), -std::cos(h), 0);  // the apex faces' normals
+    const double expected = std::acos(std::abs(upper.dot(lower)));
+    size_t near_apex = 0, labeled = 0;
+    for (size_t i = 0; i < cloud.noisy.size(); ++i) {
+      const Vec3& p = cloud.noisy[i];
+      // Near the apex edge, away from the caps and the far side's edges.
+      if (p.head<2>().norm() > cloud.r_avg || std::abs(p.z()) > 0.3) continue;
+      ++near_apex;
+      if (!cloud.labels.feature[i]) continue;
+      ++labeled;
+      CHECK(cloud.labels.theta[i] == Approx(expected).margin(1e-6));
+      const Vec3& a = cloud.labels.n1[i];
+      const Vec3& b = cloud.labels.n2[i];
+      const bool pair = (std::abs(a.dot(upper)) > 1 - 1e-9 && std::abs(b.dot(lower)) > 1 - 1e-9) ||
+                        (std::abs(a.dot(lower)) > 1 - 1e-9 && std::abs(b.dot(upper)) > 1 - 1e-9);
+      CHECK(pair);
+    }
+    REQUIRE(near_apex > 20);
+    CHECK(labeled == near_apex);  // every point within r_avg of the crease is a feature point
+  }
+  // A 160° wedge's apex faces differ by 20°, under the 36° of a sharp edge: no feature there.
+  const MeshGroundTruth flat = prepare_mesh_ground_truth("wedge", test::make_wedge(160.0), 1, unrotated());
+  const LabeledCloud cloud = make_labeled_cloud(flat, 0.005, 2, unrotated());
+  for (size_t i = 0; i < cloud.noisy.size(); ++i)
+    if (cloud.noisy[i].head<2>().norm() < 0.05 && std::abs(cloud.noisy[i].z()) < 0.3) CHECK_FALSE(cloud.labels.feature[i]);
+}
