@@ -1,10 +1,13 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,16 +18,72 @@ namespace dfnf {
 
 namespace fs = std::filesystem;
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+namespace {
+
+// The temporary files being written, for remove_temporary_files() in a signal handler: fixed
+// slots, no allocation. A write that finds no free slot is simply not listed.
+struct InFlight {
+  std::atomic<bool> used{false};
+  std::atomic<bool> ready{false};
+  char path[PATH_MAX] = {};
+};
+std::array<InFlight, 32> g_in_flight;
+
+InFlight* register_temporary(const std::string& path) {
+  if (path.size() >= PATH_MAX) return nullptr;
+  for (InFlight& slot : g_in_flight)
+    if (!slot.used.exchange(true)) {
+      std::memcpy(slot.path, path.c_str(), path.size() + 1);
+      slot.ready = true;
+      return &slot;
+    }
+  return nullptr;
+}
+
+void unregister_temporary(InFlight* slot) {
+  if (!slot) return;
+  slot->ready = false;
+  slot->used = false;
+}
+
+// Creates a new, empty file named PREFIX-PID-N in `folder` with O_EXCL, so that it is ours
+// alone; returns its path. The name does not depend on the target's, so it always fits.
+std::string create_own_file(const fs::path& folder, const char* prefix, const std::string& target) {
   static std::atomic<unsigned> counter{0};
-  const fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) {
-    fs::create_directories(target.parent_path(), ec);
-    if (ec) throw Error(path + ": cannot create folder " + target.parent_path().string() + ": " + ec.message());
+  for (int attempt = 0; attempt < 1000; ++attempt) {
+    const std::string name =
+        std::string(prefix) + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter.fetch_add(1));
+    const std::string path = (folder / name).string();
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      return path;
+    }
+    if (errno != EEXIST) throw Error(target + ": cannot create a file in " + folder.string() + ": " + std::strerror(errno));
   }
-  const std::string tmp =
-      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
+  throw Error(target + ": cannot find a free temporary name in " + folder.string());
+}
+
+fs::path folder_of(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+void create_folder_of(const std::string& path) {
+  const fs::path target(path);
+  if (!target.has_parent_path()) return;
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) throw Error(path + ": cannot create folder " + target.parent_path().string() + ": " + ec.message());
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  create_folder_of(path);
+  const std::string tmp = create_own_file(folder_of(path), ".dfnf-tmp", path);
+  InFlight* slot = register_temporary(tmp);
+  std::error_code ec;
   try {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(path + ": cannot open temporary file " + tmp + ": " + std::strerror(errno));
@@ -33,27 +92,47 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     if (!out) throw Error(path + ": write failed (disk full?)");
     out.close();
     if (out.fail()) throw Error(path + ": closing the temporary file failed");
-    fs::rename(tmp, target, ec);
+    fs::rename(tmp, fs::path(path), ec);
     if (ec) throw Error(path + ": cannot rename " + tmp + " into place: " + ec.message());
   } catch (...) {
     fs::remove(tmp, ec);
+    unregister_temporary(slot);
     throw;
   }
+  unregister_temporary(slot);
 }
 
 void check_writable(const std::string& path, size_t reserve_bytes) {
-  const std::string probe_target = (fs::path(path).has_parent_path() ? fs::path(path).parent_path() / ".dfnf-write-probe"
-                                                                       : fs::path(".dfnf-write-probe")).string();
   try {
+    create_folder_of(path);
+    const std::string probe = create_own_file(folder_of(path), ".dfnf-probe", path);
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CLOEXEC);
+    bool ok = fd >= 0;
+    int error = ok ? 0 : errno;
     const std::string block(std::min<size_t>(reserve_bytes, 1 << 16), '\0');
-    write_file_atomically(probe_target, [&](std::ostream& out) {
-      for (size_t written = 0; written < reserve_bytes; written += block.size()) out.write(block.data(), block.size());
-    });
+    for (size_t written = 0; ok && written < reserve_bytes;) {
+      const ssize_t n = ::write(fd, block.data(), std::min(block.size(), reserve_bytes - written));
+      if (n <= 0) {
+        ok = false;
+        error = n < 0 ? errno : ENOSPC;
+      } else {
+        written += static_cast<size_t>(n);
+      }
+    }
+    if (fd >= 0 && ::close(fd) != 0 && ok) {
+      ok = false;
+      error = errno;
+    }
+    ::unlink(probe.c_str());  // the probe is ours (O_EXCL): nothing else is removed
+    if (!ok) throw Error(path + ": writing " + std::to_string(reserve_bytes) + " bytes failed: " + std::strerror(error));
   } catch (const Error& e) {
     throw Error(path + ": cannot write the output there (" + e.what() + ")");
   }
-  std::error_code ec;
-  fs::remove(probe_target, ec);
+}
+
+void remove_temporary_files() noexcept {
+  for (InFlight& slot : g_in_flight)
+    if (slot.ready.load()) ::unlink(slot.path);
 }
 
 }  // namespace dfnf
