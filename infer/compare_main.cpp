@@ -15,8 +15,12 @@
 #include <set>
 
 #include "core/atomic_file.h"
+#include "core/command_line.h"
 #include "core/error.h"
+#include "core/output_path.h"
+#include "core/run_main.h"
 #include "core/runtime.h"
+#include "core/threads.h"
 #include "data/dataset_config.h"
 #include "data/labeled_cloud.h"
 #include "evaluation/comparison_tables.h"
@@ -112,7 +116,9 @@ int main(int argc, char** argv) {
   app.add_option("--save-clouds", save_clouds, "write every method's output cloud here as MESH_LEVEL_METHOD_PROTOCOL.ply");
   app.add_option("--meshes", meshes_dir, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
   app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
+  dfnf::exit_on_interrupt();
+  params.threads = dfnf::cap_threads(params.threads);
   params.dfnf = !no_dfnf;
   params.inference.perturb = !no_perturb;
   params.inference.refine_features = !no_refine;
@@ -123,8 +129,15 @@ int main(int argc, char** argv) {
     names->erase(std::remove(names->begin(), names->end(), std::string()), names->end());
   params.oracle = !no_oracle;
 
-  try {
+  return dfnf::run_main("the comparison", [&] {
     const dfnf::RowLabel label = make_label(label_kind);
+    std::vector<dfnf::OutputPath> outputs{{output, "--output", {"md"}}};
+    if (!jsonl.empty()) outputs.push_back({jsonl, "--jsonl", {"jsonl", "json"}});
+    if (!save_clouds.empty()) outputs.push_back({save_clouds, "--save-clouds", {}, /*folder=*/true});
+    std::vector<dfnf::InputPath> inputs{{model_dir, "--model"},
+                                        {meshes_dir.empty() ? dfnf::default_meshes_dir() : meshes_dir, "--meshes"}};
+    for (const std::string& dataset : datasets) inputs.push_back({dataset, "--dataset"});
+    dfnf::check_outputs(outputs, inputs);
     dfnf::configure_torch_runtime(params.threads);
     struct Selected {
       std::string dataset;
@@ -195,9 +208,6 @@ int main(int argc, char** argv) {
     dfnf::write_file_atomically(output, [&](std::ostream& out) { out << md; });
     std::printf("%s", md.c_str());
     spdlog::info("wrote {}", output);
-    return 0;
-  } catch (const dfnf::Error& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+    return dfnf::kExitOk;
+  });
 }

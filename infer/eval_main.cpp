@@ -11,8 +11,12 @@
 #include <filesystem>
 
 #include "core/atomic_file.h"
+#include "core/command_line.h"
 #include "core/error.h"
+#include "core/output_path.h"
+#include "core/run_main.h"
 #include "core/runtime.h"
+#include "core/threads.h"
 #include "data/dataset_config.h"
 #include "io/point_cloud_io.h"
 #include "metrics/evaluate_result.h"
@@ -34,9 +38,13 @@ int main(int argc, char** argv) {
   app.add_flag("--header", header, "print the Markdown header first");
   app.add_flag("--positions-only", positions_only, "ignore the result's normals and labels (to score a noisy input)");
   app.add_option("-j,--threads", threads, "threads, 0 = all cores");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
+  dfnf::exit_on_interrupt();
+  threads = dfnf::cap_threads(threads);
+  return dfnf::run_main("scoring " + result, [&] {
     const std::string manifest_path = (std::filesystem::path(dataset) / "manifest.tsv").string();
+    if (!json.empty())
+      dfnf::check_outputs({{json, "--json", {"json"}}}, {{result, "--result"}, {manifest_path, "--dataset"}});
     const auto entries = dfnf::read_manifest(manifest_path);
     const dfnf::ManifestEntry& entry = dfnf::find_manifest_entry(entries, mesh, level, manifest_path);
     dfnf::PointCloud cloud = dfnf::read_point_cloud(result);
@@ -51,9 +59,6 @@ int main(int argc, char** argv) {
     const std::string text = dfnf::report_json(report, method);
     if (!json.empty()) dfnf::write_file_atomically(json, [&](std::ostream& out) { out << text << "\n"; });
     else std::printf("%s\n", text.c_str());
-    return 0;
-  } catch (const dfnf::Error& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+    return dfnf::kExitOk;
+  });
 }

@@ -13,9 +13,12 @@
 #include <chrono>
 #include <filesystem>
 
-#include "core/atomic_file.h"
+#include "core/command_line.h"
 #include "core/error.h"
+#include "core/output_path.h"
+#include "core/run_main.h"
 #include "core/runtime.h"
+#include "core/threads.h"
 #include "filter/statistical_outliers.h"
 #include "geometry/orient_normals.h"
 #include "infer/point_cloud_filter.h"
@@ -33,6 +36,13 @@ dfnf::PointCloud to_output(const dfnf::Points& points, const dfnf::PassResult& p
   cloud.set_scalar("label", std::vector<float>(pass.feature.begin(), pass.feature.end()));
   if (outlier) cloud.set_scalar("outlier", std::vector<float>(outlier->begin(), outlier->end()));
   return cloud;
+}
+
+// OUTPUT_iterK.EXT, the cloud after pass K (--save-iterations).
+std::string iteration_path(const std::string& output, int iteration) {
+  const std::filesystem::path out(output);
+  return (out.parent_path() / (out.stem().string() + "_iter" + std::to_string(iteration) + out.extension().string()))
+      .string();
 }
 
 }  // namespace
@@ -64,16 +74,22 @@ int main(int argc, char** argv) {
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
   app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
   app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
+  dfnf::exit_on_interrupt();
+  params.threads = dfnf::cap_threads(params.threads);
   params.move_points = !normals_only;
   params.refine_features = !no_refine;
   params.vote = !no_vote;
   params.no_rival_fallback = !no_fallback;
   params.hedge = !sharp_normals;
 
-  try {
+  return dfnf::run_main("filtering " + input, [&] {
     dfnf::check_orient_method(orient.method);
-    dfnf::check_writable(output);
+    const int passes = params.move_points ? params.iterations : 1;
+    std::vector<dfnf::OutputPath> outputs{{output, "--output", {"ply", "xyz"}}};
+    if (save_iterations)
+      for (int k = 1; k <= passes; ++k) outputs.push_back({iteration_path(output, k), "--save-iterations", {"ply", "xyz"}});
+    dfnf::check_outputs(outputs, {{input, "--input"}});
     dfnf::configure_torch_runtime(params.threads);
     const auto start = std::chrono::steady_clock::now();
     dfnf::ModelSet models = dfnf::load_model_set(model_dir);
@@ -89,10 +105,8 @@ int main(int argc, char** argv) {
                    std::count(outlier.begin(), outlier.end(), 1));
     }
     const std::vector<uint8_t>* flags = flag_outliers ? &outlier : nullptr;
-    const int passes = params.move_points ? params.iterations : 1;
     dfnf::ProgressBar bar("dfnf-infer", passes);
     dfnf::StageTimes times;
-    const std::filesystem::path out_path(output);
     const dfnf::PassResult last = dfnf::filter_point_cloud_excluding(
         cloud, outlier, models, params,
         [&](int iteration, const dfnf::Points& points, const dfnf::PassResult& pass) {
@@ -102,11 +116,7 @@ int main(int argc, char** argv) {
           bar.update(iteration, points.size() * iteration / seconds, 0, seconds / iteration * (passes - iteration));
           spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points", iteration, passes, pass.r_avg,
                        100.0 * features / points.size());
-          if (save_iterations) {
-            const std::string path = (out_path.parent_path() / (out_path.stem().string() + "_iter" + std::to_string(iteration) +
-                                                                  out_path.extension().string())).string();
-            dfnf::write_point_cloud(path, to_output(points, pass, flags));
-          }
+          if (save_iterations) dfnf::write_point_cloud(iteration_path(output, iteration), to_output(points, pass, flags));
         },
         &times);
     bar.finish("done");
@@ -120,9 +130,6 @@ int main(int argc, char** argv) {
                 "position update  %7.2f\ntotal            %7.2f\n",
                 times.spacing, times.classify, times.perturb, times.normals, times.update, total);
     std::printf("wrote %s (%zu points)\n", output.c_str(), result.size());
-    return 0;
-  } catch (const dfnf::Error& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+    return dfnf::kExitOk;
+  });
 }

@@ -10,9 +10,11 @@
 
 #include <filesystem>
 
+#include "core/command_line.h"
+#include "core/error.h"
+#include "core/run_main.h"
 #include "core/runtime.h"
 #include "core/threads.h"
-#include "core/error.h"
 #include "data/dataset_config.h"
 #include "infer/model_manifest.h"
 #include "infer/model_set.h"
@@ -32,8 +34,10 @@ int main(int argc, char** argv) {
   app.add_option("--split", split, "the training split list (for --write-manifest)");
   app.add_option("--levels", levels, "the training noise levels (for --write-manifest)")->delimiter(',');
   app.add_option("--commit", commit, "the commit that trained the models (for --write-manifest)");
-  CLI11_PARSE(app, argc, argv);
-  try {
+  if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
+  dfnf::exit_on_interrupt();
+  threads = dfnf::cap_threads(threads);
+  return dfnf::run_main("dfnf-info", [&] {
     if (!write_dir.empty()) {
       if (config.empty() || split.empty() || levels.empty())
         throw dfnf::Error("--write-manifest needs --config, --split and --levels");
@@ -45,13 +49,13 @@ int main(int argc, char** argv) {
       m.validation_meshes = dfnf::load_train_configs(config).front().data.validation_meshes;
       dfnf::write_model_manifest(write_dir, m);
       std::printf("wrote %s/manifest.json (%zu files)\n", write_dir.c_str(), m.files.size());
-      return 0;
+      return dfnf::kExitOk;
     }
     if (!check_dir.empty()) {
       if (!dfnf::verify_model_folder(check_dir)) throw dfnf::Error(check_dir + "/manifest.json: missing");
       dfnf::load_model_set(check_dir);
       std::printf("%s: every checksum matches and the three models load\n", check_dir.c_str());
-      return 0;
+      return dfnf::kExitOk;
     }
     const dfnf::TorchRuntimeInfo info = dfnf::configure_torch_runtime(threads);
     const std::string meshes = dfnf::default_meshes_dir();
@@ -61,9 +65,7 @@ int main(int argc, char** argv) {
     std::printf("cores: %d\ntorch threads: %d\nBLAS: %s\nmeshes: %s (%zu .off files%s)\n", dfnf::resolve_threads(0),
                 info.threads, info.blas.c_str(), meshes.c_str(), count,
                 count ? "" : "; run datasets/get_meshes.sh");
-    return info.reference_blas ? 2 : 0;
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+    if (info.reference_blas) spdlog::error("the live BLAS is the slow reference implementation (see the README)");
+    return info.reference_blas ? dfnf::kExitError : dfnf::kExitOk;
+  });
 }

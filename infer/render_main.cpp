@@ -15,7 +15,10 @@
 #include <filesystem>
 
 #include "baselines/normal_baselines.h"
+#include "core/command_line.h"
 #include "core/error.h"
+#include "core/output_path.h"
+#include "core/run_main.h"
 #include "data/dataset_config.h"
 #include "io/point_cloud_io.h"
 #include "metrics/evaluate_result.h"
@@ -72,8 +75,12 @@ int main(int argc, char** argv) {
   app.add_option("--max-error", max_error, "degrees at the top of the colour bar")->capture_default_str();
   app.add_option("--size", size, "pixels per panel side")->capture_default_str();
   app.add_option("--from", from, "view direction x,y,z (toward the viewer)")->expected(3)->delimiter(',');
-  CLI11_PARSE(app, argc, argv);
-  try {
+  if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
+  dfnf::exit_on_interrupt();
+  return dfnf::run_main("rendering " + output, [&] {
+    std::vector<dfnf::InputPath> input_paths;
+    for (const std::string& path : inputs) input_paths.push_back({path, "--input"});
+    dfnf::check_outputs({{output, "--output", {"png"}}}, input_paths);
     if (!titles.empty() && titles.size() != inputs.size())
       throw dfnf::Error(fmt::format("{} titles for {} inputs: give one --title per --input", titles.size(), inputs.size()));
     std::unique_ptr<dfnf::ResultScorer> scorer;
@@ -110,9 +117,6 @@ int main(int argc, char** argv) {
     }
     figure.save_png(output);
     std::printf("wrote %s (%d x %d)\n", output.c_str(), figure.width(), figure.height());
-    return 0;
-  } catch (const dfnf::Error& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+    return dfnf::kExitOk;
+  });
 }

@@ -3,7 +3,9 @@ add_library(dfnf_geometry STATIC
   core/atomic_file.cpp
   core/canvas.cpp
   core/config_node.cpp
+  core/output_path.cpp
   core/point_cloud.cpp
+  core/run_main.cpp
   core/runtime.cpp
   core/sha256.cpp
   core/threads.cpp
@@ -48,6 +50,7 @@ add_library(dfnf_geometry STATIC
   metrics/normal_error.cpp
   metrics/surface_distance.cpp
 )
+set_source_files_properties(core/run_main.cpp PROPERTIES COMPILE_DEFINITIONS DFNF_VERSION="${PROJECT_VERSION}")
 target_include_directories(dfnf_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry
   PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX

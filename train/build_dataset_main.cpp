@@ -9,8 +9,12 @@
 #include <chrono>
 #include <cstdio>
 
+#include "core/command_line.h"
 #include "core/error.h"
+#include "core/output_path.h"
+#include "core/run_main.h"
 #include "core/runtime.h"
+#include "core/threads.h"
 #include "data/build_dataset.h"
 
 int main(int argc, char** argv) {
@@ -29,9 +33,10 @@ int main(int argc, char** argv) {
   app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)");
   bool no_rotate = false;
   app.add_flag("--no-rotate", no_rotate, "keep each mesh's own orientation (overrides dataset.rotate)");
-  CLI11_PARSE(app, argc, argv);
-
-  try {
+  if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
+  dfnf::exit_on_interrupt();
+  threads = dfnf::cap_threads(threads);
+  return dfnf::run_main("building the dataset", [&] {
     dfnf::DatasetConfig config = dfnf::load_dataset_config(config_path);
     if (!split.empty()) config.split = split;
     if (!output.empty()) config.output = output;
@@ -40,6 +45,11 @@ int main(int argc, char** argv) {
     if (!levels.empty()) config.noise_levels = levels;
     if (threads >= 0) config.ground_truth.threads = threads;
     if (no_rotate) config.ground_truth.rotate = false;
+    config.ground_truth.threads = dfnf::cap_threads(config.ground_truth.threads);
+    dfnf::check_outputs({{config.output, "--output", {}, /*folder=*/true}},
+                        {{config_path, "--config"},
+                         {config.split, "--split"},
+                         {config.meshes_dir.empty() ? dfnf::default_meshes_dir() : config.meshes_dir, "--meshes"}});
     spdlog::info("dfnf-dataset: split {} -> {}", config.split, config.output);
 
     const auto start = std::chrono::steady_clock::now();
@@ -55,9 +65,6 @@ int main(int argc, char** argv) {
                   e.feature, e.balance, e.sharp, config.output.c_str(), e.noisy.c_str());
     std::printf("\nwrote %zu noisy clouds, their clean samples and %s/manifest.tsv\n", entries.size(),
                 config.output.c_str());
-    return 0;
-  } catch (const dfnf::Error& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+    return dfnf::kExitOk;
+  });
 }

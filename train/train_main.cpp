@@ -12,8 +12,12 @@
 #include <atomic>
 #include <csignal>
 
+#include "core/command_line.h"
 #include "core/error.h"
+#include "core/output_path.h"
+#include "core/run_main.h"
 #include "core/runtime.h"
+#include "core/threads.h"
 #include "nn/torch_runtime.h"
 #include "train/distributed.h"
 #include "train/trainer.h"
@@ -41,21 +45,36 @@ int main(int argc, char** argv) {
   app.add_option("--epochs", epochs, "epochs (overrides run.epochs)");
   app.add_option("--max-steps", max_steps, "stop after this many steps per model (overrides run.max_steps)");
   app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides run.threads)");
-  CLI11_PARSE(app, argc, argv);
+  if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
-  try {
-    std::vector<dfnf::TrainConfig> configs = dfnf::load_train_configs(config_path);
-    const auto distributed = dfnf::Distributed::from_environment();
-    if (!distributed->is_main()) spdlog::set_level(spdlog::level::warn);
-    for (dfnf::TrainConfig& config : configs) {
+  return dfnf::run_main("training", [&] {
+    std::vector<dfnf::TrainConfig> configs;
+    for (dfnf::TrainConfig& config : dfnf::load_train_configs(config_path)) {
       const std::string kind = dfnf::model_kind_name(config.kind);
       if (!models.empty() && std::find(models.begin(), models.end(), kind) == models.end()) continue;
       if (!output.empty()) config.run.output = output + "/" + kind;
       if (epochs > 0) config.run.epochs = epochs;
       if (max_steps >= 0) config.run.max_steps = max_steps;
       if (threads >= 0) config.run.threads = threads;
+      config.run.threads = dfnf::cap_threads(config.run.threads);
+      configs.push_back(config);
+    }
+    // The run folder may hold the checkpoint that --resume reads, so it lists what it writes.
+    std::vector<dfnf::OutputPath> outputs;
+    std::vector<dfnf::InputPath> inputs{{config_path, "--config"}};
+    for (const dfnf::TrainConfig& config : configs) {
+      outputs.push_back({config.run.output, "run.output", {}, /*folder=*/true, /*holds_no_inputs=*/false});
+      for (const char* name : {"config.yaml", "checkpoint.pt", "best.pt", "metrics.csv", "loss.png"})
+        outputs.push_back({config.run.output + "/" + name, "run.output", {}});
+      inputs.push_back({config.data.manifest, "data.manifest"});
+    }
+    dfnf::check_outputs(outputs, inputs);
+    const auto distributed = dfnf::Distributed::from_environment();
+    if (!distributed->is_main()) spdlog::set_level(spdlog::level::warn);
+    for (dfnf::TrainConfig& config : configs) {
+      const std::string kind = dfnf::model_kind_name(config.kind);
       dfnf::configure_torch_runtime(config.run.threads);
       dfnf::TrainOptions options;
       options.resume = resume;
@@ -64,7 +83,7 @@ int main(int argc, char** argv) {
       const dfnf::TrainResult result = dfnf::train_model(config, options);
       if (result.interrupted && g_stop) {
         spdlog::info("interrupted; rerun with --resume to continue");
-        return 130;
+        return dfnf::kExitInterrupted;
       }
       if (!distributed->is_main()) continue;
       if (result.finished)
@@ -73,9 +92,6 @@ int main(int argc, char** argv) {
         spdlog::info("{}: stopped at epoch {}, step {}; rerun with --resume to continue", kind, result.state.epoch + 1,
                      result.state.step_in_epoch);
     }
-    return 0;
-  } catch (const dfnf::Error& e) {
-    spdlog::error("{}", e.what());
-    return 1;
-  }
+    return dfnf::kExitOk;
+  });
 }
