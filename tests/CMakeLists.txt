@@ -7,6 +7,7 @@ add_executable(dfnf_geometry_tests
   fixtures.cpp
   core/config_node_test.cpp
   core/atomic_file_test.cpp
+  core/output_path_test.cpp
   core/sha256_test.cpp
   io/point_cloud_io_test.cpp
   io/read_mesh_test.cpp
@@ -57,14 +58,16 @@ if(DFNF_BUILD_LEARNING)
     train/trainer_test.cpp
     train/distributed_test.cpp
     train/kill_resume_test.cpp
+    infer/infer_main_test.cpp
     infer/point_cloud_filter_test.cpp
     evaluation/compare_methods_test.cpp
   )
   target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2)
   target_compile_definitions(dfnf_learning_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DFNF_DISTRIBUTED_HELPER="$<TARGET_FILE:dfnf_distributed_helper>" DFNF_TRAIN_BINARY="$<TARGET_FILE:dfnf-train>")
+    DFNF_DISTRIBUTED_HELPER="$<TARGET_FILE:dfnf_distributed_helper>" DFNF_TRAIN_BINARY="$<TARGET_FILE:dfnf-train>"
+    DFNF_INFER_BINARY="$<TARGET_FILE:dfnf-infer>")
   target_precompile_headers(dfnf_learning_tests REUSE_FROM dfnf_learning)
-  add_dependencies(dfnf_learning_tests dfnf_distributed_helper dfnf-train)
+  add_dependencies(dfnf_learning_tests dfnf_distributed_helper dfnf-train dfnf-infer)
   catch_discover_tests(dfnf_learning_tests)
 endif()

@@ -1,0 +1,104 @@
+// dfnf-infer as a process (infer/infer_main.cpp): an output that is the input is refused before
+// any model is loaded, and the exit codes follow core/run_main.h.
+#include <torch/torch.h>  // before Catch: glog's CHECK must not replace Catch's
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "fixtures.h"
+
+extern char** environ;
+
+namespace {
+
+struct Finished {
+  int code = -1;
+  double seconds = 0;
+  std::string log;  ///< stdout and stderr
+};
+
+Finished run(const std::vector<std::string>& args, const std::string& folder) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const std::string log = (std::filesystem::path(folder) / "log.txt").string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  REQUIRE(posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ) == 0);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  Finished done;
+  done.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  done.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(log);
+  done.log.assign(std::istreambuf_iterator<char>(in), {});
+  std::filesystem::remove(log);
+  return done;
+}
+
+std::string read_all(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+}  // namespace
+
+TEST_CASE("dfnf-infer -i w.ply -o ./w.ply leaves the input alone and exits 1 before loading models", "[infer][errors]") {
+  dfnf::test::TempDir dir;
+  const std::string cloud = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                            "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  dfnf::test::write_text(dir.file("w.ply"), cloud);
+  // The models folder does not exist: a run that got as far as loading models would say so.
+  for (const std::string& output : {dir.file("w.ply"), dir.file("./w.ply"), (dir.path / "." / "w.ply").string()}) {
+    const Finished done = run({DFNF_INFER_BINARY, "-m", dir.file("no-models"), "-i", dir.file("w.ply"), "-o", output,
+                               "-k", "1"}, dir.path.string());
+    CHECK(done.code == 1);
+    CHECK(done.seconds < 10);
+    CHECK(done.log.find("destroy the input") != std::string::npos);
+    CHECK(done.log.find("no-models") == std::string::npos);
+    CHECK(read_all(dir.file("w.ply")) == cloud);
+  }
+  // --save-iterations writes OUTPUT_iterK: chain_iter1.ply is the input here.
+  dfnf::test::write_text(dir.file("chain_iter1.ply"), cloud);
+  const Finished chain = run({DFNF_INFER_BINARY, "-m", dir.file("no-models"), "-i", dir.file("chain_iter1.ply"), "-o",
+                              dir.file("chain.ply"), "--save-iterations", "-k", "2"}, dir.path.string());
+  CHECK(chain.code == 1);
+  CHECK(chain.log.find("--save-iterations") != std::string::npos);
+  CHECK(read_all(dir.file("chain_iter1.ply")) == cloud);
+  CHECK_FALSE(std::filesystem::exists(dir.file("chain.ply")));
+}
+
+TEST_CASE("dfnf-infer: a usage error exits 2, --version and --help exit 0", "[infer][errors]") {
+  dfnf::test::TempDir dir;
+  CHECK(run({DFNF_INFER_BINARY, "--no-such-option"}, dir.path.string()).code == 2);
+  CHECK(run({DFNF_INFER_BINARY, "-i", "x.ply"}, dir.path.string()).code == 2);  // --output is required
+  CHECK(run({DFNF_INFER_BINARY, "-i", "x.ply", "-o", "y.ply", "-k", "many"}, dir.path.string()).code == 2);
+  const Finished version = run({DFNF_INFER_BINARY, "--version"}, dir.path.string());
+  CHECK(version.code == 0);
+  CHECK(version.log.find("dfnf-infer 0.") != std::string::npos);
+  const Finished help = run({DFNF_INFER_BINARY, "--help"}, dir.path.string());
+  CHECK(help.code == 0);
+  CHECK(help.log.find("Exit codes") != std::string::npos);
+}
+
+TEST_CASE("dfnf-infer: a wrong output extension fails before any work", "[infer][errors]") {
+  dfnf::test::TempDir dir;
+  dfnf::test::write_text(dir.file("w.xyz"), "0 0 0\n1 0 0\n0 1 0\n");
+  for (const char* name : {"x.off", "x.obj", "x.txt", "x"}) {
+    const Finished done = run({DFNF_INFER_BINARY, "-m", dir.file("no-models"), "-i", dir.file("w.xyz"), "-o",
+                               dir.file(name)}, dir.path.string());
+    CHECK(done.code == 1);
+    CHECK(done.log.find(".ply or .xyz") != std::string::npos);
+  }
+}
