@@ -12,6 +12,7 @@
 
 #include "core/command_line.h"
 #include "core/error.h"
+#include "core/output_path.h"
 #include "core/run_main.h"
 #include "core/runtime.h"
 #include "core/threads.h"
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
     if (!write_dir.empty()) {
       if (config.empty() || split.empty() || levels.empty())
         throw dfnf::Error("--write-manifest needs --config, --split and --levels");
+      dfnf::check_outputs({{(std::filesystem::path(write_dir) / "manifest.json").string(), "--write-manifest", {"json"}}},
+                          {{config, "--config"}, {split, "--split"}});
       dfnf::ModelManifest m = dfnf::describe_model_folder(write_dir);
       m.config = config;
       m.commit = commit;

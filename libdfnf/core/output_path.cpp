@@ -126,8 +126,9 @@ void check_outputs(const std::vector<OutputPath>& outputs, const std::vector<Inp
     for (const InputPath& in : inputs) {
       if (in.path.empty()) continue;
       if (same_file(out.path, in.path))
-        fail(out, "this is the input " + in.option + " " + in.path + "; writing it would destroy the input. "
-                  "Give another output name");
+        fail(out, "this is the input " + in.option + " " + in.path +
+                      (out.folder ? "; writing into it could overwrite inputs. Give another output folder"
+                                  : "; writing it would destroy the input. Give another output name"));
       if (out.folder && out.holds_no_inputs && is_inside(in.path, out.path))
         fail(out, "the input " + in.option + " " + in.path + " lies in this folder; give another output folder");
     }
