@@ -97,7 +97,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-dfnf", no_dfnf, "baselines only");
   app.add_flag("--no-oracle", no_oracle, "skip the oracle and floor updates and the exact-surface reference");
   app.add_option("-k,--iterations", params.inference.iterations, "kappa for every update-driven filter")->capture_default_str();
-  app.add_option("--threshold", params.inference.feature_threshold, "dfnf feature score threshold")->capture_default_str();
+  app.add_option("--threshold", params.inference.feature_threshold,
+                 "feature score threshold in (0, 1); 0 = the one stored with the classifier (chosen on its validation meshes)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
   app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");

@@ -72,7 +72,10 @@ int main(int argc, char** argv) {
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
-  app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
+  app.add_option("--threshold", params.feature_threshold,
+                 "feature score threshold in (0, 1); 0 = the one stored with the classifier (chosen on its validation meshes)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str();
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();

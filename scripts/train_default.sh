@@ -18,6 +18,11 @@ shapes=300   # procedural CAD-like shapes beside the train split (ground_truth/p
 grep -qx "  count: $shapes" build/datasets/train/dataset.yaml 2>/dev/null ||
   ./build/train/dfnf-dataset --config configs/dataset.yaml --split datasets/splits/train.txt \
     --output build/datasets/train --levels "$levels" --procedural "$shapes"
+# A run interrupted on another machine continues from the checkpoints committed under
+# models/training/cpu (scripts/save_training.sh), when build/runs/cpu has none of its own.
+if [ ! -d build/runs/cpu ] && [ -d models/training/cpu ]; then
+  mkdir -p build/runs && cp -r models/training/cpu build/runs/cpu
+fi
 resume=()
 [ -d build/runs/cpu ] && resume=(--resume)
 ./build/train/dfnf-train --config configs/cpu.yaml "${resume[@]}"

@@ -89,6 +89,9 @@ Points gather(const Points& points, const std::vector<size_t>& rows) {
 }  // namespace
 
 double feature_threshold(const InferenceParams& params, const ModelSet& models) {
+  if (!(params.feature_threshold >= 0 && params.feature_threshold < 1))
+    throw Error("inference: the feature threshold must be in [0, 1) (0: the classifier's own), not " +
+                std::to_string(params.feature_threshold));
   if (params.feature_threshold > 0) return params.feature_threshold;
   return models.classifier.threshold > 0 ? models.classifier.threshold : kPaperFeatureThreshold;
 }

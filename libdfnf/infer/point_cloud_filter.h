@@ -71,7 +71,8 @@ struct StageTimes {
   double spacing = 0, classify = 0, perturb = 0, normals = 0, update = 0;
 };
 
-/// The ϖ_t that `params` and `models` give (see InferenceParams::feature_threshold).
+/// The ϖ_t that `params` and `models` give (see InferenceParams::feature_threshold). Throws
+/// dfnf::Error for a threshold outside [0, 1) or NaN.
 double feature_threshold(const InferenceParams& params, const ModelSet& models);
 
 /// The unit normal n minimising the expected squared angle p·∠(n, a)² + (1 − p)·∠(n, b)², for
