@@ -86,10 +86,12 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
     cloud->maps = std::make_unique<HeightMapGenerator>(cloud->noisy, *cloud->tree, e.r_avg, params.height_map);
     const bool validation_mesh = hold_out_meshes && std::count(params.validation_meshes.begin(),
                                                                params.validation_meshes.end(), e.mesh);
+    const bool excluded = !params.exclude_prefix.empty() && e.mesh.rfind(params.exclude_prefix, 0) == 0;
     for (size_t i = 0; i < cloud->noisy.size(); ++i) {
       if (!eligible(params.task, params.pair_targets, cloud->labels, i)) continue;
       const bool held_out = validation_mesh || (!hold_out_meshes && unit_hash(params.seed, e.mesh, i) < params.validation_fraction);
-      (held_out ? cloud->validation_points : cloud->train_points).push_back(static_cast<uint32_t>(i));
+      if (held_out) cloud->validation_points.push_back(static_cast<uint32_t>(i));
+      else if (!excluded) cloud->train_points.push_back(static_cast<uint32_t>(i));
     }
     const uint32_t index = static_cast<uint32_t>(clouds_.size());
     auto [it, inserted] = mesh_index.emplace(e.mesh, static_cast<uint32_t>(mesh_index.size()));

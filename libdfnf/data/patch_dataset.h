@@ -36,6 +36,7 @@ struct PatchDatasetParams {
   size_t patches_per_epoch = 0;    ///< > 0: this many per epoch, from uniformly drawn meshes
   bool pair_targets = false;       ///< feature net: (n1, n2, m) targets and balance points kept
   std::vector<std::string> validation_meshes;
+  std::string exclude_prefix;      ///< meshes whose name starts with this are not trained on ("": none)
   double validation_fraction = 0.1;  ///< used when validation_meshes is empty
   size_t validation_patches_per_mesh = 500;
   bool swap_axes = true, flip_axes = true;

@@ -37,6 +37,13 @@ ModelRecord read_metrics(const std::string& path, const std::string& kind) {
   };
   const size_t epoch = column("epoch"), val = column("val_loss"), precision = column("precision"), recall = column("recall"),
                angle = column("rms_angle_deg");
+  auto optional_column = [&](const std::string& name) {  // absent from older runs' files
+    for (size_t c = 0; c < header.size(); ++c)
+      if (header[c] == name) return c;
+    return std::string::npos;
+  };
+  const size_t pair = optional_column("pair_rms_angle_deg"), membership = optional_column("membership_accuracy"),
+               threshold = optional_column("threshold");
   ModelRecord record;
   record.kind = kind;
   bool any = false;
@@ -55,6 +62,9 @@ ModelRecord read_metrics(const std::string& path, const std::string& kind) {
         record.precision = std::stod(cells[precision]);
         record.recall = std::stod(cells[recall]);
         record.rms_angle_deg = std::stod(cells[angle]);
+        if (pair != std::string::npos) record.pair_rms_angle_deg = std::stod(cells[pair]);
+        if (membership != std::string::npos) record.membership_accuracy = std::stod(cells[membership]);
+        if (threshold != std::string::npos) record.threshold = std::stod(cells[threshold]);
       }
       any = true;
     } catch (const std::logic_error&) {
@@ -92,8 +102,10 @@ void write_model_manifest(const std::string& folder, const ModelManifest& m) {
   for (size_t i = 0; i < m.models.size(); ++i) {
     const ModelRecord& r = m.models[i];
     models += fmt::format("{}\n    {{\"kind\": \"{}\", \"epochs\": {}, \"best_epoch\": {}, \"val_loss\": {:.6g}, \"precision\": {:.4f}, "
-                          "\"recall\": {:.4f}, \"rms_angle_deg\": {:.3f}}}",
-                          i ? "," : "", r.kind, r.epochs, r.best_epoch, r.val_loss, r.precision, r.recall, r.rms_angle_deg);
+                          "\"recall\": {:.4f}, \"rms_angle_deg\": {:.3f}, \"pair_rms_angle_deg\": {:.3f}, "
+                          "\"membership_accuracy\": {:.4f}, \"threshold\": {:.2f}}}",
+                          i ? "," : "", r.kind, r.epochs, r.best_epoch, r.val_loss, r.precision, r.recall, r.rms_angle_deg,
+                          r.pair_rms_angle_deg, r.membership_accuracy, r.threshold);
   }
   std::string files;
   for (const auto& [path, sum] : m.files) files += fmt::format("{}\n    \"{}\": \"{}\"", files.empty() ? "" : ",", path, sum);

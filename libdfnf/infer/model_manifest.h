@@ -7,7 +7,8 @@
 ///   {"format": "dfnf-models", "version": 1, "commit": "...", "config": "configs/cpu.yaml",
 ///    "training_meshes": [...], "noise_levels": [...], "validation_meshes": [...],
 ///    "models": [{"kind": "classifier", "epochs": 100, "best_epoch": 97, "val_loss": ...,
-///                "precision": ..., "recall": ..., "rms_angle_deg": ...}, ...],
+///                "precision": ..., "recall": ..., "rms_angle_deg": ..., "pair_rms_angle_deg": ...,
+///                "membership_accuracy": ..., "threshold": ...}, ...],
 ///    "files": {"classifier/best.pt": "<sha256>", ...}}
 ///
 /// Epochs and validation figures come from each model's metrics.csv (the best row by
@@ -22,6 +23,8 @@ struct ModelRecord {
   std::string kind;
   int epochs = 0, best_epoch = 0;
   double val_loss = 0, precision = 0, recall = 0, rms_angle_deg = 0;
+  double pair_rms_angle_deg = 0, membership_accuracy = 0;  ///< a pair feature net's (0 otherwise)
+  double threshold = 0;                                     ///< the classifier's, chosen on validation
 };
 
 struct ModelManifest {

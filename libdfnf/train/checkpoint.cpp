@@ -14,7 +14,7 @@ namespace dfnf {
 
 namespace {
 
-constexpr int kMetricColumns = 14;
+constexpr int kMetricColumns = 15;
 constexpr int64_t kFormatVersion = 1;
 
 torch::Tensor history_tensor(const std::vector<EpochMetrics>& h) {
@@ -24,7 +24,7 @@ torch::Tensor history_tensor(const std::vector<EpochMetrics>& h) {
     const double row[kMetricColumns] = {double(h[i].epoch), h[i].lr, h[i].train_loss, h[i].val_loss, h[i].precision,
                                         h[i].recall, h[i].rms_angle_deg, h[i].samples_per_s, h[i].loader_share, h[i].seconds,
                                         h[i].pair_rms_angle_deg, h[i].surface_rms_angle_deg, h[i].membership_accuracy,
-                                        h[i].threshold};
+                                        h[i].threshold, h[i].pca_rms_angle_deg};
     for (int c = 0; c < kMetricColumns; ++c) a[i][c] = row[c];
   }
   return t;
@@ -37,7 +37,7 @@ std::vector<EpochMetrics> history_from(const torch::Tensor& t) {
   auto at = [&](size_t i, int64_t c) { return c < columns ? a[i][c] : 0.0; };
   for (size_t i = 0; i < h.size(); ++i)
     h[i] = {static_cast<int>(at(i, 0)), at(i, 1), at(i, 2), at(i, 3), at(i, 4), at(i, 5), at(i, 6), at(i, 7), at(i, 8),
-            at(i, 9), at(i, 10), at(i, 11), at(i, 12), at(i, 13)};
+            at(i, 9), at(i, 10), at(i, 11), at(i, 12), at(i, 13), at(i, 14)};
   return h;
 }
 
@@ -168,12 +168,12 @@ std::string load_weights(const std::string& path, Model& model) {
 std::string metrics_csv(const std::vector<EpochMetrics>& history) {
   std::string csv =
       "epoch,lr,train_loss,val_loss,precision,recall,rms_angle_deg,samples_per_s,loader_share,seconds,pair_rms_angle_deg,"
-      "surface_rms_angle_deg,membership_accuracy,threshold\n";
+      "surface_rms_angle_deg,membership_accuracy,threshold,pca_rms_angle_deg\n";
   for (const auto& m : history)
-    csv += fmt::format("{},{:.6g},{:.6g},{:.6g},{:.4f},{:.4f},{:.3f},{:.1f},{:.3f},{:.1f},{:.3f},{:.3f},{:.4f},{:.2f}\n", m.epoch,
+    csv += fmt::format("{},{:.6g},{:.6g},{:.6g},{:.4f},{:.4f},{:.3f},{:.1f},{:.3f},{:.1f},{:.3f},{:.3f},{:.4f},{:.2f},{:.3f}\n", m.epoch,
                        m.lr, m.train_loss, m.val_loss, m.precision, m.recall, m.rms_angle_deg, m.samples_per_s,
                        m.loader_share, m.seconds, m.pair_rms_angle_deg, m.surface_rms_angle_deg, m.membership_accuracy,
-                       m.threshold);
+                       m.threshold, m.pca_rms_angle_deg);
   return csv;
 }
 

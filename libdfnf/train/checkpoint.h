@@ -26,6 +26,7 @@ struct EpochMetrics {
   double surface_rms_angle_deg = 0;   ///< pair feature net: the likelier face against the surface GT
   double membership_accuracy = 0;     ///< pair feature net
   double threshold = 0;               ///< classifier: chosen on validation
+  double pca_rms_angle_deg = 0;       ///< normal nets: the patch's own PCA normal, for comparison
 };
 
 struct TrainState {

@@ -42,6 +42,7 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   data.read("validation_meshes", c.data.validation_meshes);
   data.read("validation_fraction", c.data.validation_fraction);
   data.read("validation_patches_per_mesh", c.data.validation_patches_per_mesh);
+  data.read("exclude_prefix", c.data.exclude_prefix);
 
   const ConfigNode aug = root.section("augment");
   aug.read("swap_axes", c.augment.swap_axes);
@@ -140,7 +141,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       "models: [{}]\noutput_is_final: true\nmodel:\n  stem: {}\n  width: {}\n  input_size: {}\n"
       "height_map:\n  radius_scale: {}\n  frame_center: {}\n"
       "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  patches_per_epoch: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
-      "  validation_patches_per_mesh: {}\n"
+      "  validation_patches_per_mesh: {}\n  exclude_prefix: \"{}\"\n"
       "augment:\n  swap_axes: {}\n  flip_axes: {}\n"
       "loss:\n  feature_target: {}\n  membership_weight: {}\n  sign_invariant: {}\n"
       "optimizer:\n  lr: {}\n  beta1: {}\n  beta2: {}\n  weight_decay: {}\n  lr_decay: {}\n  lr_decay_every: {}\n"
@@ -148,7 +149,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       "  max_minutes: {}\n",
       model_kind_name(c.kind), c.resnet.stem, c.resnet.width, c.resnet.input_size, c.height_map.radius_scale,
       frame_center_name(c.height_map.frame_center),
-      c.data.manifest, c.data.patches_per_mesh, c.data.patches_per_epoch, val, c.data.validation_fraction, c.data.validation_patches_per_mesh,
+      c.data.manifest, c.data.patches_per_mesh, c.data.patches_per_epoch, val, c.data.validation_fraction, c.data.validation_patches_per_mesh, c.data.exclude_prefix,
       c.augment.swap_axes, c.augment.flip_axes, feature_target_name(c.loss.feature_target), c.loss.membership_weight, c.loss.sign_invariant,
       c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,
       c.optimizer.weight_decay, c.optimizer.lr_decay, c.optimizer.lr_decay_every, c.run.output, c.run.epochs,

@@ -30,6 +30,9 @@ struct TrainDataParams {
   std::vector<std::string> validation_meshes{"dragknob", "cow"};
   double validation_fraction = 0.1;
   size_t validation_patches_per_mesh = 500;
+  /// Meshes whose name starts with this are not trained on, though validation may use them
+  /// ("cad" leaves out the procedural shapes; "": none).
+  std::string exclude_prefix;
 };
 
 /// How the feature net's targets are posed.

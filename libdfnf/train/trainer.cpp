@@ -46,6 +46,7 @@ PatchDatasetParams dataset_params(const TrainConfig& c) {
   p.patches_per_epoch = c.data.patches_per_epoch;
   p.pair_targets = c.kind == ModelKind::FeatureNormals && c.loss.feature_target == FeatureTarget::Pair;
   p.validation_meshes = c.data.validation_meshes;
+  p.exclude_prefix = c.data.exclude_prefix;
   p.validation_fraction = c.data.validation_fraction;
   p.validation_patches_per_mesh = c.data.validation_patches_per_mesh;
   p.swap_axes = c.augment.swap_axes;
@@ -334,6 +335,7 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
     m.surface_rms_angle_deg = v.surface_rms_angle_deg;
     m.membership_accuracy = v.membership_accuracy;
     m.threshold = v.threshold;
+    m.pca_rms_angle_deg = v.pca_rms_angle_deg;
     state.epoch = epoch + 1;
     state.step_in_epoch = 0;
     m.seconds = elapsed();

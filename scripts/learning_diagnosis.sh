@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The feature net's diagnosis: one change at a time against the CPU default, each trained for
+# EPOCHS epochs (10) on the dataset of scripts/train_default.sh and validated on the same
+# held-out meshes (dragknob, cow, cad1-0000..0009). Writes build/diagnosis/VARIANT/feature/
+# (metrics.csv, loss.png) and prints a Markdown table of the validation curves.
+#   scripts/learning_diagnosis.sh [EPOCHS] > docs/tuning/learning_diagnosis.md
+# Variants:
+#   pair          the default: unordered pair + membership (loss.feature_target: pair)
+#   ordered       the paper's ordered (dominant, secondary) target
+#   signed        pair, but each normal compared with its z >= 0 label sign, not up to sign
+#   real-only     pair, trained on the train split's real meshes only (no procedural shapes)
+#   width32       pair, twice the network width
+#   lr3e-4        pair, a third of the learning rate
+set -euo pipefail
+cd "$(dirname "$0")/.."
+epochs=${1:-10}
+[ -f build/datasets/train/manifest.tsv ] || { echo "learning_diagnosis.sh: build the dataset first (scripts/train_default.sh)" >&2; exit 1; }
+out=build/diagnosis
+mkdir -p "$out"
+variant_override() {
+  case "$1" in
+    pair) echo "" ;;
+    ordered) echo "feature: {loss: {feature_target: ordered}}" ;;
+    signed) echo "feature: {loss: {feature_target: pair, sign_invariant: false}}" ;;
+    real-only) echo "feature: {loss: {feature_target: pair}, data: {exclude_prefix: cad}}" ;;
+    width32) echo "feature: {loss: {feature_target: pair}, model: {width: 32}}" ;;
+    lr3e-4) echo "feature: {loss: {feature_target: pair}, optimizer: {lr: 0.0003}}" ;;
+  esac
+}
+variants="pair ordered signed real-only width32 lr3e-4"
+for v in $variants; do
+  [ -f "$out/$v/feature/metrics.csv" ] && [ "$(($(wc -l < "$out/$v/feature/metrics.csv") - 1))" -ge "$epochs" ] && continue
+  override=$(variant_override "$v")
+  config=$out/$v.yaml
+  if [ -n "$override" ]; then
+    # The default's own feature section is replaced by the variant's.
+    awk '/^feature:/ {skip = 1; next} skip && /^[^ #]/ {skip = 0} !skip' configs/cpu.yaml > "$config"
+    echo "$override" >> "$config"
+  else
+    cp configs/cpu.yaml "$config"
+  fi
+  resume=()
+  [ -d "$out/$v/feature" ] && resume=(--resume)
+  ./build/train/dfnf-train --config "$config" --models feature --epochs "$epochs" -o "$out/$v" "${resume[@]}" >&2
+done
+echo "# The feature net's diagnosis"
+echo
+echo "Made by \`scripts/learning_diagnosis.sh $epochs\`: each variant changes one thing of configs/cpu.yaml's"
+echo "feature net and trains it for $epochs epochs of 36,000 patches; validation on dragknob, cow and"
+echo "the procedural shapes cad1-0000 to cad1-0009."
+echo
+echo "| variant | train loss, epoch 1 → $epochs | pair RMS angle, epoch 1 → best (deg) | membership | sharp normal (deg) | PCA normal (deg) |"
+echo "|---|---|---|---|---|---|"
+for v in $variants; do
+  awk -F, -v v="$v" 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+    NR == 2 { first_loss = $col["train_loss"]; first_pair = $col["pair_rms_angle_deg"] }
+    { last_loss = $col["train_loss"]; if (best == "" || $col["pair_rms_angle_deg"] < best) { best = $col["pair_rms_angle_deg"];
+      member = $col["membership_accuracy"]; sharp = $col["surface_rms_angle_deg"]; pca = $col["pca_rms_angle_deg"] } }
+    END { printf "| %s | %.3f → %.3f | %.1f → %.1f | %s | %s | %.1f |\n", v, first_loss, last_loss, first_pair, best,
+          member > 0 ? sprintf("%.3f", member) : "—", sharp > 0 ? sprintf("%.1f", sharp) : "—", pca }' "$out/$v/feature/metrics.csv"
+done
+echo
+echo "Validation pair RMS angle (deg) per epoch:"
+echo
+printf "| epoch |"; for v in $variants; do printf " %s |" "$v"; done; echo
+printf "|---|"; for v in $variants; do printf "%s" "---|"; done; echo
+for e in $(seq 1 "$epochs"); do
+  printf "| %d |" "$e"
+  for v in $variants; do
+    awk -F, -v e="$e" 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next } $1 == e { printf " %.2f |", $col["pair_rms_angle_deg"] }' \
+      "$out/$v/feature/metrics.csv"
+  done
+  echo
+done
