@@ -5,7 +5,7 @@
 /// neighbours exceeds the cloud's median of that distance by more than `threshold` times the
 /// median absolute deviation (robust: the outliers themselves do not widen the cut-off).
 /// Flagged points are not dropped: filter_point_cloud_excluding() (infer/point_cloud_filter.h)
-/// filters the rest and hands the outliers back unmoved, in place.
+/// filters the rest, then moves each outlier onto the filtered surface, in place.
 #include <cstdint>
 #include <vector>
 
