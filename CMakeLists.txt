@@ -22,7 +22,7 @@ find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
-# CGAL point-set functions run in parallel only with TBB (TOOLCHAIN.md).
+# CGAL point-set functions run in parallel only with TBB (docs/platform.md).
 find_package(TBB QUIET)
 if(TBB_FOUND)
   include(CGAL_TBB_support)

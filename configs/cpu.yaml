@@ -1,5 +1,5 @@
 # The CPU default: what scripts/demo.sh and the shipped models use. Chosen by the study in
-# the README ("Choosing the CPU default", scripts/network_study.sh): the ImageNet stem
+# docs/training.md ("Choosing the CPU default", scripts/network_study.sh): the ImageNet stem
 # (7x7/2 conv + max-pool) at width 16 on 48x48 maps trains 53x faster than the paper's
 # CIFAR-stem width-64 form here and reached a lower validation angle in the same 4 minutes.
 # Beyond the paper (configs/paper.yaml keeps its formulation): the feature net's unordered pair
@@ -40,12 +40,12 @@ feature:
   loss: {feature_target: pair}
   run: {epochs: 150}
 # LeNet alone is cheap: a background loader on 1 thread hides the height maps (measured:
-# 10,790 against 9,563 samples/s, loader share 1 % against 35 %, README "Measured training speed").
+# 10,790 against 9,563 samples/s, loader share 1 % against 35 %, docs/training.md, "Training speed").
 classifier:
   run: {loader_threads: 1}
 # The non-feature net's maps use the PCA frame about the patch's centroid, not about p (paper
 # Eq. 1): on the smooth training meshes at 1 % noise the point-centred frame alone scores
-# surface-GT MSAE 0.366 and the centroid frame 0.135 (README, "The non-feature net's frame"),
+# surface-GT MSAE 0.366 and the centroid frame 0.135 (docs/training.md, "The non-feature net's frame"),
 # and a net can only refine the frame it is given. The feature net keeps the paper's frame: on
 # its validation patches the centroid frame's normal is 38.0 deg off the dominant normal, the
 # point-centred one 31.3 deg. 50 epochs: the point-frame net had its best validation loss at 41.

@@ -37,6 +37,6 @@ feature:
 nonfeature:
   run: {epochs: 300}
 # LeNet alone is cheap: a background loader on 1 thread hides the height maps (measured:
-# 10,790 against 9,563 samples/s, loader share 1 % against 35 %, README "Measured training speed").
+# 10,790 against 9,563 samples/s, loader share 1 % against 35 %, docs/training.md, "Training speed").
 classifier:
   run: {loader_threads: 1}

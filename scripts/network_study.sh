@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The study behind the CPU default (README, "Choosing the CPU default"): trains the feature
+# The study behind the CPU default (docs/training.md, "Choosing the CPU default"): trains the feature
 # net in several network forms for the same wall-clock budget on the training split and
 # reports training samples/s (the trainer's, loader included), inference maps/s (synthetic,
 # build/bench/network_throughput) and the validation RMS angle reached.

@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libtorch-dev libgloo-dev            # learning layer, c10d/Gloo headers
-  libopenblas0-openmp                 # optimized BLAS behind libblas.so.3 (see TOOLCHAIN)
+  libopenblas0-openmp                 # optimized BLAS behind libblas.so.3 (docs/platform.md)
   libeigen3-dev libcgal-dev libtbb-dev libgmp-dev libmpfr-dev
   libopenmesh-dev libnanoflann-dev
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev libstb-dev

@@ -7,7 +7,7 @@
 # Across machines, start one dfnf-train per rank yourself, on each machine, with the same
 # MASTER_ADDR (rank 0's address) and MASTER_PORT, its own RANK and the common WORLD_SIZE:
 #   MASTER_ADDR=10.0.0.1 MASTER_PORT=29500 RANK=1 WORLD_SIZE=2 build/train/dfnf-train -c configs/cpu.yaml
-# (see README, "Training across machines"). Threads per rank: --threads, default all cores.
+# (docs/training.md, "Training across processes and machines"). Threads per rank: --threads, default all cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 n=${1:?usage: scripts/train_distributed.sh N [dfnf-train arguments...]}

@@ -42,7 +42,7 @@ Normals vcm_normals(const Points& points, double r_avg, const VcmNormalParams& p
   std::vector<Pair> cloud(points.size());
   for (size_t i = 0; i < points.size(); ++i) cloud[i].first = Epick::Point_3(points[i].x(), points[i].y(), points[i].z());
   // The radius overload with a double: the integer-k overload sums into memory it never
-  // zeroes in CGAL 5.5 (TOOLCHAIN.md).
+  // zeroes in CGAL 5.5 (docs/platform.md).
   const double convolution_radius = params.convolution_radius * r_avg;
   CGAL::vcm_estimate_normals(cloud, params.offset_radius * r_avg, convolution_radius,
                              CGAL::parameters::point_map(CGAL::First_of_pair_property_map<Pair>())

@@ -5,8 +5,8 @@
 /// the cloud being processed) or as a neighbour count, never in absolute units, so that the
 /// parameters carry over between clouds of any scale. Normals are unit and unoriented.
 ///
-/// Defaults (TOOLCHAIN.md: at 1 % noise σ ≈ r_avg, so every estimator needs a wide
-/// neighbourhood; PCA, jet and VCM at this size are within a few percent of each other):
+/// Defaults (at 1 % noise on 20K points σ ≈ r_avg, so every estimator needs a wide
+/// neighbourhood; docs/evaluation.md, "Baselines"):
 ///   - PCA (Hoppe 1992): plane fit to the k = 100 nearest neighbours;
 ///   - jet (CGAL jet_estimate_normals): degree-2 jet fit to k = 100 neighbours;
 ///   - VCM (CGAL vcm_estimate_normals): offset radius R = 5·r_avg, convolution radius 3·r_avg;

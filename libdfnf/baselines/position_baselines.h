@@ -9,9 +9,8 @@
 ///     (one call is one iteration) with k = 60 and a sharpness angle of 25°;
 ///   - WLOP (CGAL wlop_simplify_and_regularize_point_set, Huang 2009): all points kept
 ///     (select 100 %), neighbour radius 4·r_avg, 35 iterations. Its output order does not
-///     follow the input, so only position metrics apply to it. CGAL's default radius, 8·r_avg,
-///     more than doubles the error (fandisk, 20K points, 1 % noise, RMSE ×1e-3 / Chamfer ×1e-5:
-///     radius 2: 8.00 / 11.75, 3: 4.02 / 5.69, 4: 4.02 / 6.01, 5: 5.32 / 8.56, 8: 11.04 / 27.18);
+///     follow the input, so only position metrics apply to it. Not CGAL's default radius,
+///     8·r_avg, which more than doubles the error (docs/tuning/position_baselines.md);
 ///   - "pca+update" and "bf+update": κ times, estimate PCA or BF normals on the current
 ///     cloud, then the position update (filter/position_update.h); the final normals are
 ///     estimated once more on the filtered cloud.

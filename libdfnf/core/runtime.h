@@ -6,8 +6,8 @@
 namespace dfnf {
 
 /// Keeps glibc from returning large buffers to the kernel on every free. Without this,
-/// LibTorch runs 6-10x slower here (every activation buffer is re-faulted page by page; see
-/// shared/TOOLCHAIN.md). Call before any tensor or large buffer exists.
+/// LibTorch runs several times slower (every activation buffer is re-faulted page by page;
+/// docs/platform.md). Call before any tensor or large buffer exists.
 void tune_allocator();
 
 /// Which BLAS serves sgemm_ in this process: "OpenBLAS 0.3.21 ... (path)",

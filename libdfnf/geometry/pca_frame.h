@@ -26,7 +26,7 @@ struct PcaFrame {
 /// Where the covariance is taken. About p is the paper's Eq. 1. About the patch's centroid, a
 /// noisy p's own offset from the surface, δ, does not add δ² to the normal's variance: at
 /// σ ≈ r_avg and r = 5 r_avg that term brings λ3 close to λ2, and μ3 then often lies in the
-/// surface (README, "Shipped models", measures both frames).
+/// surface (docs/training.md, "The shipped models", measures both frames).
 enum class FrameCenter { Point, Centroid };
 
 /// `neighbors` index into `points`; the centre `p` need not be one of the points. The sign

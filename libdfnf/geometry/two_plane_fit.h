@@ -11,14 +11,7 @@
 /// intersection line: the face whose clean samples are nearest, the surface-GT rule that the
 /// labels and the position update use.
 ///
-/// Measured with `dfnf-compare` (models/default, 20K points, 1 % noise, normals only, surface-GT
-/// MSAE; with → without): fandisk 0.185 → 0.190, cube-meshed 0.072 → 0.070; after κ = 6
-/// filtering RMSE ×1e-3 fandisk 3.30 → 3.42. Splitting first by residuals from two planes
-/// through p picks the face at chance level (the planes stay anchored at p), and plain plane
-/// distances instead of half-planes pick the wrong face outside convex edges (cube: 74 % →
-/// 82 % right). Even with the pair fitted well (cube: best-of-pair MSAE 0.03) about a fifth of
-/// the picks are wrong: within a few tenths of r_avg of the bisector the nearest clean sample
-/// lies on either face, an ambiguity no estimator removes at σ ≈ r_avg.
+/// The measurements behind the design and the defaults: docs/tuning/two_plane_fit.md.
 #include <vector>
 
 #include "core/types.h"
@@ -40,13 +33,19 @@ struct TwoPlaneResult {
   bool refined = false;  ///< false: the pair was degenerate, `normal` is the input n1
 };
 
-/// `neighbors` are indices into `points` (p's patch); `normals` are the points' current normals,
-/// used for the first split. n1, n2 unit (unoriented).
+/// Refines the pair (n1, n2) of the point p.
+///   - points, normals: the cloud, N×3, and its current unit normals, used for the first split;
+///   - neighbors: indices into `points`, p's patch (within params.radius × r_avg);
+///   - n1, n2: unit, unoriented; r_avg > 0.
+/// Returns refined = false, with `normal` = n1, when n2 is zero or the pair starts or ends
+/// closer than min_angle_deg; a plane left with fewer than min_support neighbours stops the
+/// rounds and keeps its last fit. Throws nothing.
 TwoPlaneResult fit_two_planes(const Points& points, const Normals& normals, const std::vector<Neighbor>& neighbors,
                               const Vec3& p, const Vec3& n1, const Vec3& n2, double r_avg, const TwoPlaneParams& params = {});
 
-/// fit_two_planes for every i with mask[i]: normals[i] ← the refined normal, secondary[i] ← the
-/// other plane's normal. Results do not depend on the thread count.
+/// fit_two_planes for every i with mask[i] (N flags), with normals[i] and secondary[i] (both
+/// N×3) as the input pair: normals[i] ← the refined normal, secondary[i] ← the other plane's
+/// normal. `tree` indexes `points`. threads: 0 = all cores; results do not depend on it.
 void refine_feature_normals(const Points& points, const KdTree& tree, double r_avg, const std::vector<uint8_t>& mask,
                             Normals& normals, Normals& secondary, const TwoPlaneParams& params = {}, int threads = 0);
 

@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Training labels of every noisy point (paper §4, "Training labels"; DESIGN.md).
+/// Training labels of every noisy point (paper §4, "Training labels"; docs/pipeline.md,
+/// "Ground truth").
 ///
 /// For noisy point p with patch χ = the noisy points within r = patch_radius·r_avg:
 ///   - feature:   ‖p − g‖ < r_f = feature_band·r_avg for some g ∈ Ψ (the paper's ∀ means ∃);
@@ -29,12 +30,8 @@ struct LabelParams {
   double patch_radius = 5.0;       ///< × r_avg: the patch χ, as for the height map
   double feature_band = 2.0;       ///< r_f, × r_avg
   double sigma_f = 2.0;            ///< σ_f, × r_avg
-  /// |ω1−ω2|/(ω1+ω2) below this marks a balance point. With σ_f = 2·r_avg the ratio is
-  /// noisy: about 0.06 on average anywhere within 1 r_avg of a crease, rising to about 0.18 at
-  /// the band's edge, so the dominant normal is a coin toss close to the crease. 0.06 keeps
-  /// half the feature points, and on a cube at 0.5 % noise 89 % of those kept have the face they
-  /// lie on as the dominant normal (0.03: 75 % kept, 81 % right; 0.1: 30 % kept, 94 % right).
-  /// Measured by `build/bench/balance_study` (bench/balance_study.cpp).
+  /// |ω1−ω2|/(ω1+ω2) below this marks a balance point: its dominant normal is a coin toss
+  /// (the measurements: docs/tuning/point_labels.md).
   double balance_threshold = 0.06;
   int threads = 0;
 };
@@ -55,8 +52,9 @@ struct PointLabels {
 /// g(θ) = exp(1 − (cos θ / cos σ_θ)²) with σ_θ = 30°: 0.717 at θ = 0, 1 at 30°, e at 90°.
 double classifier_weight(double theta);
 
-/// Inputs: the noisy cloud N×3 and its kd-tree, its r_avg, the clean samples and their
-/// kd-tree, and Ψ (may be empty: then no point is a feature point).
+/// Inputs: the noisy cloud N×3 and its kd-tree, its r_avg (> 0), the clean samples and their
+/// kd-tree, and Ψ (may be empty: then no point is a feature point). Returns N labels per
+/// field. Throws dfnf::Error when r_avg is not positive.
 PointLabels compute_point_labels(const Points& noisy, const KdTree& noisy_tree, double r_avg,
                                  const SurfaceSamples& clean, const KdTree& clean_tree, const Points& sharp_set,
                                  const LabelParams& params = {});

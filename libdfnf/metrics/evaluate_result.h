@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Scores a result cloud against the ground truth the dataset builder wrote (DESIGN.md
+/// Scores a result cloud against the ground truth the dataset builder wrote (docs/evaluation.md,
 /// "Metrics"). The result must keep the noisy cloud's point order: row i came from clean
 /// sample i.
 ///   - normals: against the surface GT (the normal of the clean sample nearest to the point's
