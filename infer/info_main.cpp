@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     std::printf("cores: %d\ntorch threads: %d\nBLAS: %s\nmeshes: %s (%zu .off files%s)\n", dfnf::resolve_threads(0),
                 info.threads, info.blas.c_str(), meshes.c_str(), count,
                 count ? "" : "; run datasets/get_meshes.sh");
-    if (info.reference_blas) spdlog::error("the live BLAS is the slow reference implementation (see the README)");
+    if (info.reference_blas) spdlog::error("the live BLAS is the slow reference implementation (install libopenblas0-openmp: see docs/platform.md)");
     return info.reference_blas ? dfnf::kExitError : dfnf::kExitOk;
   });
 }

@@ -187,7 +187,7 @@ void ConfigNode::finish() const {
   };
   for (size_t l = 0; l < impl_->nodes.size(); ++l) walk(impl_->nodes[l], impl_->paths[l]);
   if (!unknown.empty())
-    throw Error(state_->origin + ": unknown key " + unknown + "; check the spelling against configs/ and the README");
+    throw Error(state_->origin + ": unknown key " + unknown + "; check the spelling against configs/ and docs/configuration.md");
 }
 
 }  // namespace dfnf

@@ -21,7 +21,7 @@
 /// On a cube or a CAD part each side is flat near an edge, so the jump is the dihedral angle
 /// and the turns are 0. On a smooth surface, coarsely triangulated or not, the normal turns at
 /// about the same rate beside the edge as across it. Measured on Debian's CGAL demo meshes at
-/// 20,000 samples and 1 % noise (docs/labels.md): the feature share of armadillo drops from
+/// 20,000 samples and 1 % noise (docs/learning.md, docs/tuning/feature_shares.md): the feature share of armadillo drops from
 /// 88 % to 1 %, while fandisk, joint, octahedron, cube-meshed, part and star keep theirs.
 #include "core/triangle_mesh.h"
 #include "ground_truth/sample_mesh.h"

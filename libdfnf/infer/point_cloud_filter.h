@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// dfnf inference (paper §6-7; DESIGN.md "Inference and filtering"). One pass:
+/// dfnf inference (paper §6-7; docs/pipeline.md). One pass:
 ///   1. r_avg and a kd-tree of the current cloud;
 ///   2. height maps of every point, 32×32 for the classifier → score ϖ;
 ///   3. feature set: ϖ > ϖ_t (the classifier's stored threshold unless one is given);
@@ -93,27 +93,8 @@ Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, 
 /// the normals the pass estimated before it moved the points. When points move, the result is
 /// one more estimate_normals on the final positions, so that its normals belong to them.
 ///
-/// Every point moves in every pass. Holding back near-edge points in the first pass (so that the
-/// faces settle before the edges, and noisy points near an edge do not settle as an off-surface
-/// group) was measured and dropped, because it trades the polyhedra against the curved CAD
-/// meshes. Training meshes, seed 7, 1 %, `scripts/score_training_meshes.sh` with a temporary
-/// override; means after κ = 6, surface-GT MSAE / RMSE ×1e-3:
-///
-///   pass-1 step of point i          cad            poly           smooth
-///   × 1 (the default)               0.3253 / 4.588 0.0645 / 2.173 0.1326 / 2.565
-///   × 0 where ϖ > 0.5               0.3144 / 4.470 0.0698 / 2.536 0.1262 / 2.519
-///   × (1 − ϖ)                       0.3111 / 4.324 0.0709 / 2.329
-///   × min(1, 2(1 − ϖ))              0.3175 / 4.485 0.0691 / 2.293
-///   × 0 where ϖ > 0.5, and in
-///     pass 2 where ϖ > 0.85         0.3291 / 4.927 0.0803 / 3.105
-///   × 0 for all (that is, κ = 5)    0.3234 / 4.542
-///
-/// ϖ exceeds 0.5 at 38-97 % of the points of a noisy cloud, most of them far from any edge. Freezing
-/// by geometry instead (a neighbour within 2 r_avg whose normal is 30° off) froze 29 % of
-/// tetrahedron and raised its RMSE from 1.687 to 3.278. On tetrahedron, after ϖ > 0.5 froze pass 1,
-/// pass 2 left 9.2 % of the points more than 0.4 r_avg off the mesh against 2.5 % without freezing,
-/// also far from edges; measuring the update's noise scale σ̂ at the 90th percentile instead of
-/// the median did not help (2.093 against 2.117 after κ = 6).
+/// Every point moves in every pass: holding near-edge points back in the first pass was measured
+/// and dropped (docs/tuning/filtering_near_edges.md).
 using PassCallback = std::function<void(int iteration, const Points& cloud, const PassResult& pass)>;
 PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params = {},
                               const PassCallback& on_pass = {}, StageTimes* times = nullptr);

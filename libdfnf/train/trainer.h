@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The training loop for one model (paper §5-6; DESIGN.md "Networks and training").
+/// The training loop for one model (paper §5-6; docs/training.md, docs/learning.md).
 ///
 /// Each epoch draws patches_per_mesh patches per training mesh (data/patch_dataset.h), makes
 /// their height maps on the fly, in batches, with frame augmentation, and takes Adam steps on
