@@ -16,6 +16,13 @@ for rule in paper crease; do
   ./build/train/dfnf-dataset --config "$config" --split "$work/meshes.txt" --output "$work/$rule" --levels 0.01 \
     --no-rotate >/dev/null
 done
+echo "# Feature share per mesh: the mesh-level rule and the crease test"
+echo
+echo "Made by \`scripts/feature_shares.sh > docs/tuning/feature_shares.md\` (the train and test"
+echo "meshes at 1 % noise, 20,000 samples, unrotated): the share of noisy points that are feature"
+echo "points under the paper's mesh-level sharp set (\`ground_truth.crease_scale: 0\`) and under the"
+echo "crease test of \`configs/dataset.yaml\` (docs/learning.md), and the size of the sharp set Ψ."
+echo
 echo "| mesh | split | feature points, mesh-level rule | feature points, crease test | sharp-set points |"
 echo "|---|---|---|---|---|"
 awk -F'\t' '

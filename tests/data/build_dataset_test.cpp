@@ -7,6 +7,7 @@
 #include "data/labeled_cloud_io.h"
 #include "fixtures.h"
 #include "io/point_cloud_io.h"
+#include "io/read_mesh.h"
 
 using namespace dfnf;
 using Catch::Matchers::Contains;
@@ -100,4 +101,42 @@ TEST_CASE("the manifest round-trips exactly", "[data]") {
   CHECK(back[1].noisy == e.noisy);
   test::write_text(dir.file("bad.tsv"), "# dfnf dataset manifest v1\nfandisk\t0.01\n");
   REQUIRE_THROWS_WITH(read_manifest(dir.file("bad.tsv")), Contains("bad.tsv:2") && Contains("13"));
+}
+
+TEST_CASE("procedural shapes join the dataset as ordinary meshes, at their drawn levels", "[data]") {
+  test::TempDir dir;
+  DatasetConfig config = small_config(dir);
+  config.split = "";  // procedural shapes only
+  config.noise_levels = {0.005, 0.01, 0.02};
+  config.procedural.count = 3;
+  config.procedural.seed = 4;
+  config.procedural.levels_per_shape = 2;
+  const std::vector<ManifestEntry> entries = build_dataset(config);
+  REQUIRE(entries.size() == 6);  // 3 shapes × 2 of the 3 levels
+  for (size_t k = 0; k < 3; ++k) {
+    const std::string name = procedural_name(4, k);
+    CHECK(name == "cad4-000" + std::to_string(k));
+    CHECK(entries[2 * k].mesh == name);
+    CHECK(entries[2 * k + 1].mesh == name);
+    CHECK(entries[2 * k].level < entries[2 * k + 1].level);
+    // The mesh is written beside its clouds and reads back closed: every edge has two faces.
+    const TriangleMesh mesh = read_mesh(dir.file("out/" + name + "/mesh.off"));
+    CHECK(mesh.faces.size() > 20);
+    CHECK(entries[2 * k].feature > 0);  // CAD-like: it has creases
+  }
+  // The same seed draws the same shapes and levels; another seed other shapes.
+  DatasetConfig again = config;
+  again.output = dir.file("again");
+  const std::vector<ManifestEntry> second = build_dataset(again);
+  REQUIRE(second.size() == entries.size());
+  for (size_t i = 0; i < entries.size(); ++i) {
+    CHECK(second[i].level == entries[i].level);
+    CHECK(second[i].feature == entries[i].feature);
+  }
+  DatasetConfig other = config;
+  other.output = dir.file("other");
+  other.procedural.seed = 5;
+  const std::vector<ManifestEntry> third = build_dataset(other);
+  CHECK(third[0].mesh == "cad5-0000");
+  CHECK(third[0].feature != entries[0].feature);
 }

@@ -45,8 +45,9 @@ TEST_CASE("the pair loss ignores the order and the signs of the two normals", "[
   CHECK(pair_normal_loss(in_order, target, 1.0).item<double>() == Approx(0).margin(1e-6));
   CHECK(pair_normal_loss(swapped, target, 1.0).item<double>() == Approx(0).margin(1e-6));
   CHECK(pair_normal_loss(flipped, target, 1.0).item<double>() == Approx(0).margin(1e-6));
-  // Without sign invariance the flipped normals cost ‖2n‖² each.
-  CHECK(pair_normal_loss(flipped, target, 0.0, /*sign_invariant=*/false).item<double>() == Approx(8.0).margin(1e-5));
+  // Without sign invariance the flipped normals cost: in order ‖(−1,−s,−s)‖² + ‖(−1,−s,−s)‖² = 4,
+  // swapped ‖2n‖² each = 8; the loss takes the smaller.
+  CHECK(pair_normal_loss(flipped, target, 0.0, /*sign_invariant=*/false).item<double>() == Approx(4.0).margin(1e-5));
   // The ordered l2 loss charges the swap: 2·‖(1,-s,-s)‖² = 4.
   CHECK(normal_l2_loss(swapped.slice(1, 0, 6), target.slice(1, 0, 6)).item<double>() == Approx(4.0).margin(1e-5));
   CHECK(pair_matches_in_order(in_order, target).item<bool>());
