@@ -20,15 +20,22 @@ PatchDatasetParams params_for(const std::string& manifest, PatchTask task) {
   p.validation_patches_per_mesh = 50;
   return p;
 }
+// The labels of the tiny dataset's two clouds (test::build_tiny_dataset into DIR/ds).
+struct TinyClouds {
+  explicit TinyClouds(const test::TempDir& dir) {
+    read_labeled_cloud(dir.file("ds/tetrahedron/noise_0.01.ply"), noisy[0], labels[0]);
+    read_labeled_cloud(dir.file("ds/dragknob/noise_0.01.ply"), noisy[1], labels[1]);
+  }
+  Points noisy[2];
+  PointLabels labels[2];
+};
 }  // namespace
 
 TEST_CASE("patches are drawn per mesh, reproducibly, from the right points", "[data]") {
   test::TempDir dir;
   const std::string manifest = test::build_tiny_dataset(dir.file("ds"));
-  Points noisy[2];
-  PointLabels labels[2];
-  read_labeled_cloud(dir.file("ds/tetrahedron/noise_0.01.ply"), noisy[0], labels[0]);
-  read_labeled_cloud(dir.file("ds/dragknob/noise_0.01.ply"), noisy[1], labels[1]);
+  const TinyClouds clouds(dir);
+  const PointLabels* labels = clouds.labels;
   for (PatchTask task : {PatchTask::Classify, PatchTask::FeatureNormals, PatchTask::NonFeatureNormals}) {
     const PatchDataset data(params_for(manifest, task));
     const std::vector<PatchRef> epoch = data.epoch_patches(3);
@@ -70,10 +77,8 @@ TEST_CASE("patches are drawn per mesh, reproducibly, from the right points", "[d
 TEST_CASE("pair targets keep balance points and carry the point's face; epochs can have a fixed size", "[data]") {
   test::TempDir dir;
   const std::string manifest = test::build_tiny_dataset(dir.file("ds"));
-  Points noisy[2];
-  PointLabels labels[2];
-  read_labeled_cloud(dir.file("ds/tetrahedron/noise_0.01.ply"), noisy[0], labels[0]);
-  read_labeled_cloud(dir.file("ds/dragknob/noise_0.01.ply"), noisy[1], labels[1]);
+  const TinyClouds clouds(dir);
+  const PointLabels* labels = clouds.labels;
   PatchDatasetParams p = params_for(manifest, PatchTask::FeatureNormals);
   p.pair_targets = true;
   p.patches_per_epoch = 333;
