@@ -47,6 +47,7 @@ add_library(dfnf_geometry STATIC
   baselines/position_baselines.cpp
   filter/position_update.cpp
   filter/statistical_outliers.cpp
+  infer/inference_config.cpp
   infer/model_manifest.cpp
   metrics/evaluate_result.cpp
   metrics/normal_error.cpp

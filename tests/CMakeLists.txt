@@ -37,6 +37,7 @@ add_executable(dfnf_geometry_tests
   filter/statistical_outliers_test.cpp
   metrics/metrics_test.cpp
   infer/model_manifest_test.cpp
+  infer/inference_config_test.cpp
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)

@@ -1,0 +1,42 @@
+# dfnf-infer's parameters: `dfnf-infer --config configs/infer.yaml ...`. Every key mirrors a
+# field of dfnf::InferenceParams (libdfnf/infer/inference_params.h) and holds its default
+# (a test checks that the two agree); a missing key keeps the default, an unknown key is an
+# error. Command-line options override the file.
+inference:
+  feature_threshold: 0      # ϖ_t in [0, 1); 0 = the threshold stored with the classifier
+  iterations: 6             # κ, filtering passes
+  move_points: true         # false: normals only
+  perturb: true             # the paper's perturbation of feature points' map centres
+  batch_size: 1024          # maps per network call
+  refine_features: true     # two-plane refinement of feature normals
+  vote: true                # plane voting over every point
+  hedge: true               # report the hedged normals (false: the sharp ones)
+  no_rival_fallback: true   # with voting: the non-feature net's normal where no second face is near
+  threads: 0                # 0 = all cores
+spacing:
+  k: 6                      # r_avg: mean distance to the k nearest neighbours
+two_plane:
+  radius: 5.0               # × r_avg
+  iterations: 4
+  weight_radius: 2.5        # × r_avg; 0 = uniform weights
+  min_angle_deg: 10
+  min_support: 6
+voting:
+  radius: 2.5               # R_v, × r_avg
+  fit_radius: 5.0           # R_f, × r_avg
+  fit_normal_sigma: 0.7
+  fit_iterations: 3
+  normal_sigma: 0.35
+  tolerance_scale: 3.5      # τ = this × σ̂
+  min_tolerance: 0.2        # × r_avg
+  edge_scale: 0.4
+  stray_scale: 2.0
+  credible_rival: 0.5
+  second_face: 0.7
+  exact_noise: 0.01         # × r_avg
+update:
+  k: 20                     # neighbours of the Lu 2018 position update
+  iterations: 10            # updates per pass
+  normal_sigma: 0.35        # σ_n of the normal weight; 0 = unweighted
+  sheet_scale: 2.0          # σ_d = max(this × σ̂, min_sheet × ρ); 0 = no sheet weight
+  min_sheet: 0.1

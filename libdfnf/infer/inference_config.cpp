@@ -1,0 +1,98 @@
+#include "infer/inference_config.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/config_node.h"
+#include "core/error.h"
+
+namespace dfnf {
+
+namespace {
+
+void require(bool ok, const ConfigNode& node, const char* key, const char* what) {
+  if (!ok) throw Error(node.where(key) + " must be " + what);
+}
+
+}  // namespace
+
+InferenceParams parse_inference_config(const std::string& yaml, const std::string& origin) {
+  InferenceParams p;
+  const ConfigNode root = ConfigNode::parse(yaml, origin);
+  const ConfigNode in = root.section("inference");
+  in.read("feature_threshold", p.feature_threshold);
+  in.read("iterations", p.iterations);
+  in.read("move_points", p.move_points);
+  in.read("perturb", p.perturb);
+  unsigned long batch = p.batch_size;
+  in.read("batch_size", batch);
+  p.batch_size = batch;
+  in.read("refine_features", p.refine_features);
+  in.read("vote", p.vote);
+  in.read("hedge", p.hedge);
+  in.read("no_rival_fallback", p.no_rival_fallback);
+  in.read("threads", p.threads);
+  require(p.feature_threshold >= 0 && p.feature_threshold < 1, in, "feature_threshold", "in [0, 1) (0: the classifier's own)");
+  require(p.iterations >= 1, in, "iterations", "at least 1");
+  require(p.batch_size >= 1, in, "batch_size", "at least 1");
+  require(p.threads >= 0, in, "threads", "0 (all cores) or positive");
+
+  const ConfigNode sp = root.section("spacing");
+  sp.read("k", p.spacing.k);
+  require(p.spacing.k >= 1, sp, "k", "at least 1");
+
+  const ConfigNode tp = root.section("two_plane");
+  tp.read("radius", p.two_plane.radius);
+  tp.read("iterations", p.two_plane.iterations);
+  tp.read("weight_radius", p.two_plane.weight_radius);
+  tp.read("min_angle_deg", p.two_plane.min_angle_deg);
+  tp.read("min_support", p.two_plane.min_support);
+  require(p.two_plane.radius > 0, tp, "radius", "positive");
+  require(p.two_plane.iterations >= 1, tp, "iterations", "at least 1");
+  require(p.two_plane.weight_radius >= 0, tp, "weight_radius", "0 (uniform) or positive");
+  require(p.two_plane.min_angle_deg >= 0 && p.two_plane.min_angle_deg < 90, tp, "min_angle_deg", "in [0, 90)");
+  require(p.two_plane.min_support >= 3, tp, "min_support", "at least 3");
+
+  NormalVotingParams& v = p.voting;
+  const ConfigNode vo = root.section("voting");
+  const std::pair<const char*, double*> positive[] = {
+      {"radius", &v.radius},           {"fit_radius", &v.fit_radius},       {"fit_normal_sigma", &v.fit_normal_sigma},
+      {"normal_sigma", &v.normal_sigma}, {"tolerance_scale", &v.tolerance_scale}, {"min_tolerance", &v.min_tolerance},
+      {"edge_scale", &v.edge_scale},   {"stray_scale", &v.stray_scale}};
+  for (const auto& [key, value] : positive) {
+    vo.read(key, *value);
+    require(*value > 0, vo, key, "positive");
+  }
+  vo.read("fit_iterations", v.fit_iterations);
+  require(v.fit_iterations >= 0, vo, "fit_iterations", "0 or positive");
+  const std::pair<const char*, double*> shares[] = {
+      {"credible_rival", &v.credible_rival}, {"second_face", &v.second_face}, {"exact_noise", &v.exact_noise}};
+  for (const auto& [key, value] : shares) {
+    vo.read(key, *value);
+    require(*value >= 0 && *value <= 1, vo, key, "in [0, 1]");
+  }
+
+  const ConfigNode up = root.section("update");
+  up.read("k", p.update.k);
+  up.read("iterations", p.update.iterations);
+  up.read("normal_sigma", p.update.normal_sigma);
+  up.read("sheet_scale", p.update.sheet_scale);
+  up.read("min_sheet", p.update.min_sheet);
+  require(p.update.k >= 1, up, "k", "at least 1");
+  require(p.update.iterations >= 1, up, "iterations", "at least 1");
+  require(p.update.normal_sigma >= 0, up, "normal_sigma", "0 (unweighted) or positive");
+  require(p.update.sheet_scale >= 0, up, "sheet_scale", "0 (no sheet weight) or positive");
+  require(p.update.min_sheet >= 0, up, "min_sheet", "0 or positive");
+  root.finish();
+  return p;
+}
+
+InferenceParams load_inference_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open inference config");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_inference_config(text.str(), path);
+}
+
+}  // namespace dfnf

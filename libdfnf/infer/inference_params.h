@@ -1,0 +1,39 @@
+#pragma once
+/// \file
+/// The parameters of dfnf inference (infer/point_cloud_filter.h), without Torch, so that
+/// configs and front ends can hold them. configs/infer.yaml mirrors them
+/// (infer/inference_config.h).
+#include <cstddef>
+
+#include "filter/position_update.h"
+#include "geometry/average_spacing.h"
+#include "geometry/normal_voting.h"
+#include "geometry/two_plane_fit.h"
+
+namespace dfnf {
+
+/// ϖ_t of the paper, used when neither the user nor the classifier's file gives one.
+constexpr double kPaperFeatureThreshold = 0.85;
+
+struct InferenceParams {
+  /// ϖ_t in (0, 1); 0: the threshold stored with the classifier (chosen on its validation
+  /// meshes), else kPaperFeatureThreshold.
+  double feature_threshold = 0;
+  int iterations = 6;               ///< κ
+  bool move_points = true;          ///< false: normals only, one pass, positions untouched
+  bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
+  size_t batch_size = 1024;         ///< maps per network call
+  bool refine_features = true;      ///< two-plane refinement of feature normals (geometry/two_plane_fit.h)
+  TwoPlaneParams two_plane;
+  bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)
+  bool hedge = true;                ///< report the hedged normals; false: the sharp ones that drive the update
+  /// With voting: where a point's ball holds no second face, the non-feature net's normal at p,
+  /// feature points included, instead of the plane refit (geometry/normal_voting.h).
+  bool no_rival_fallback = true;
+  NormalVotingParams voting;
+  PositionUpdateParams update;
+  AverageSpacingParams spacing;
+  int threads = 0;
+};
+
+}  // namespace dfnf
