@@ -1,7 +1,7 @@
 // dfnf-infer: feature-preserving normals and filtering of a point cloud with trained models.
 //
 //   dfnf-infer --model models/default --input noisy.xyz --output filtered.ply
-//              [--normals-only] [--iterations 6] [--save-iterations] [--threads N]
+//              [--config configs/infer.yaml] [--normals-only] [--iterations 6] [--save-iterations] [--threads N]
 //
 // The output PLY holds, per input point and in input order: position, normal, `score` (ϖ)
 // and `label` (1 = feature point).
@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 
 #include "core/command_line.h"
@@ -21,6 +22,7 @@
 #include "core/threads.h"
 #include "filter/statistical_outliers.h"
 #include "geometry/orient_normals.h"
+#include "infer/inference_config.h"
 #include "infer/point_cloud_filter.h"
 #include "io/point_cloud_io.h"
 #include "nn/torch_runtime.h"
@@ -51,8 +53,25 @@ int main(int argc, char** argv) {
   dfnf::tune_allocator();
   CLI::App app{"dfnf-infer: feature-preserving normal estimation and point cloud filtering"};
   std::string model_dir = "models/default", input, output;
+  // --config is read before the other options are declared, so that those given on the
+  // command line override the file: CLI11 writes into `params` only what was given.
+  std::string config_path;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--config" && a + 1 < argc) config_path = argv[a + 1];
+    else if (arg.rfind("--config=", 0) == 0) config_path = arg.substr(9);
+  }
   dfnf::InferenceParams params;
+  if (!config_path.empty()) {
+    try {
+      params = dfnf::load_inference_config(config_path);
+    } catch (const dfnf::Error& e) {
+      std::fprintf(stderr, "dfnf-infer: %s\n", e.what());
+      return 2;
+    }
+  }
   bool normals_only = false, save_iterations = false;
+  app.add_option("--config", config_path, "inference parameters (YAML, like configs/infer.yaml); options given here override it");
   app.add_option("-m,--model", model_dir, "folder with classifier/, feature/, nonfeature/ best.pt")->capture_default_str();
   app.add_option("-i,--input", input, "noisy cloud (.xyz, .ply, .off, .obj)")->required();
   app.add_option("-o,--output", output, "result (.ply, or .xyz for positions and normals only)")->required();
