@@ -3,6 +3,7 @@
 //
 //   dfnf-compare --dataset build/datasets/test --model models/default --levels 0.01,0.015
 //                --output results/table1.md [--mesh fandisk,joint] [--outliers 0.03,0.06]
+//                [--baselines configs/baselines.yaml]
 //                [--tables normals,filtered-normals,rmse,chamfer,classification,iterations,timing]
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -14,6 +15,7 @@
 #include <map>
 #include <set>
 
+#include "baselines/baseline_config.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/runtime.h"
@@ -71,7 +73,7 @@ int main(int argc, char** argv) {
   dfnf::tune_allocator();
   CLI::App app{"dfnf-compare: dfnf against classical normal estimators and filters, as Markdown tables"};
   std::vector<std::string> datasets;
-  std::string model_dir = "models/default", output, jsonl, meshes_dir, title = "dfnf against classical baselines",
+  std::string model_dir = "models/default", baselines_path = "configs/baselines.yaml", output, jsonl, meshes_dir, title = "dfnf against classical baselines",
                        label_kind = "mesh", note;
   std::vector<std::string> mesh_names, tables{"normals", "filtered-normals", "rmse", "chamfer", "classification",
                                               "iterations", "timing"};
@@ -88,11 +90,12 @@ int main(int argc, char** argv) {
   app.add_option("--levels", levels, "noise levels (default: all in the manifest)")->delimiter(',');
   app.add_option("--outliers", outliers, "shares of points displaced as outliers, one run each")->delimiter(',');
   app.add_option("--outlier-radius", outlier_radius, "outlier displacement radius, × D")->capture_default_str();
+  app.add_option("--baselines", baselines_path, "the classical methods' parameters (YAML)")->capture_default_str();
   app.add_option("--normals", params.normal_methods, "single-shot normal baselines")->delimiter(',')->capture_default_str();
   app.add_option("--filters", params.filter_methods, "filter baselines")->delimiter(',')->capture_default_str();
   app.add_flag("--no-dfnf", no_dfnf, "baselines only");
   app.add_flag("--no-oracle", no_oracle, "skip the oracle and floor updates and the exact-surface reference");
-  app.add_option("-k,--iterations", params.inference.iterations, "kappa for every update-driven filter")->capture_default_str();
+  app.add_option("-k,--iterations", params.inference.iterations, "kappa for dfnf, the oracle and the floor (the baselines': --baselines)")->capture_default_str();
   app.add_option("--threshold", params.inference.feature_threshold, "dfnf feature score threshold")->capture_default_str();
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
@@ -125,6 +128,8 @@ int main(int argc, char** argv) {
 
   try {
     const dfnf::RowLabel label = make_label(label_kind);
+    params.baselines = dfnf::load_baseline_config(baselines_path);
+    spdlog::info("baselines from {}:\n{}", baselines_path, dfnf::format_baseline_config(params.baselines));
     dfnf::configure_torch_runtime(params.threads);
     struct Selected {
       std::string dataset;

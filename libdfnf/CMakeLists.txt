@@ -37,8 +37,10 @@ add_library(dfnf_geometry STATIC
   data/manifest.cpp
   data/patch_augment.cpp
   data/patch_dataset.cpp
+  baselines/baseline_config.cpp
   baselines/cgal_filters.cpp
   baselines/cgal_normals.cpp
+  baselines/describe_baseline.cpp
   baselines/normal_baselines.cpp
   baselines/position_baselines.cpp
   filter/position_update.cpp

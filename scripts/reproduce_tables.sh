@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces the paper's tables on the test split (meshes never trained on), every method in
 # the same process on the same clouds (build/infer/dfnf-compare), and writes results/*.md with
-# raw scores in results/raw/*.jsonl:
+# raw scores in results/raw/*.jsonl. The classical baselines run as configs/baselines.yaml sets
+# them (tuned on training meshes by scripts/tune_baselines.sh; docs/baselines.md):
 #   results/cad.md       CAD-like test meshes at 1 % and 1.5 % noise: Table 1 (normals, single
 #                        shot and after filtering), Table 2 (RMSE, Chamfer, oracle, floor),
 #                        classification accuracy, per-iteration MSAE/RMSE, seconds;
@@ -47,7 +48,7 @@ for n in 10000 50000 100000; do
   densities+=("$dir")
 done
 "$bin" -d "$(IFS=,; echo "${densities[*]}")" -m "$model" --mesh fandisk --levels 0.01 --label points \
-  --filters jet-smooth,bilateral,pca+update,bf+update --tables normals,filtered-normals,rmse,chamfer,timing \
+  --filters jet-smooth,bilateral,pca+update,bf+update,pca+lu2018 --tables normals,filtered-normals,rmse,chamfer,timing \
   --title "Density: fandisk at 1 % noise" --note "$(note "dfnf-compare on 10K, 50K and 100K points; WLOP left out for time")" \
   -o results/density.md --jsonl results/raw/density.jsonl
 

@@ -19,6 +19,7 @@ add_executable(dfnf_geometry_tests
   geometry/orient_normals_test.cpp
   render/point_renderer_test.cpp
   baselines/baselines_test.cpp
+  baselines/baseline_config_test.cpp
   ground_truth/sample_mesh_test.cpp
   ground_truth/sharp_set_test.cpp
   ground_truth/point_labels_test.cpp

@@ -4,6 +4,8 @@
 /// Every neighbourhood is given in multiples of r_avg (geometry/average_spacing.h, measured on
 /// the cloud being processed) or as a neighbour count, never in absolute units, so that the
 /// parameters carry over between clouds of any scale. Normals are unit and unoriented.
+/// configs/baselines.yaml sets every field (baselines/baseline_config.h); docs/baselines.md says
+/// how its values were tuned on training meshes.
 ///
 /// Defaults (TOOLCHAIN.md: at 1 % noise σ ≈ r_avg, so every estimator needs a wide
 /// neighbourhood; PCA, jet and VCM at this size are within a few percent of each other):

@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "baselines/describe_baseline.h"
 #include "core/error.h"
 #include "filter/statistical_outliers.h"
 #include "metrics/surface_distance.h"
@@ -63,17 +64,15 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
   inference.threads = params.threads;
   PositionUpdateParams update = inference.update;
   update.threads = params.threads;
-  PositionBaselineParams baselines = params.baselines;
-  baselines.update = update;
-  baselines.iterations = inference.iterations;
-  baselines.threads = params.threads;
-  NormalBaselineParams normal_params = baselines.normals;
+  PositionBaselineParams filter_params = params.baselines.filters;
+  filter_params.threads = params.threads;
+  NormalBaselineParams normal_params = params.baselines.normals;
   normal_params.threads = params.threads;
 
   auto add = [&](const std::string& method, const std::string& protocol, EvaluationReport report, double seconds,
                  std::vector<IterationScore> iterations, const Points& points, const Normals* normals,
-                 const std::vector<uint8_t>* labels = nullptr) {
-    out.methods.push_back({method, protocol, std::move(report), seconds, std::move(iterations)});
+                 const std::vector<uint8_t>* labels = nullptr, const std::string& configuration = {}) {
+    out.methods.push_back({method, protocol, configuration, std::move(report), seconds, std::move(iterations)});
     if (on_result) on_result(out.methods.back(), points, normals ? *normals : Normals{}, labels);
   };
   auto announce = [&](const std::string& name) {
@@ -85,7 +84,8 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
     const auto start = Clock::now();
     const Normals normals = estimate_baseline_normals(method, input, normal_params);
     const double seconds = since(start);
-    add(method, "normals", scorer.score(input, &normals), seconds, {}, input, &normals);
+    add(method, "normals", scorer.score(input, &normals), seconds, {}, input, &normals, nullptr,
+        describe_normal_baseline(method, normal_params));
   }
   std::vector<uint8_t> excluded(input.size(), 0);
   if (params.dfnf && params.outlier_step) {
@@ -116,26 +116,17 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
 
   for (const std::string& method : params.filter_methods) {
     announce(method);
+    const std::string configuration = describe_position_baseline(method, filter_params);  // throws for unknown names
     const auto start = Clock::now();
-    FilteredCloud result;
-    if (method == "pca+update" || method == "bf+update") {
-      // Inline (not run_position_baseline) to score each round.
-      const std::string estimator = method == "pca+update" ? "pca" : "bf";
-      result.points = input;
-      IterationLog log(scorer, input);
-      result.normals = filter_with_normals(
-          result.points, [&](const Points& current) { return estimate_baseline_normals(estimator, current, normal_params); },
-          inference.iterations, update,
-          [&](int iteration, const Points& updated, const Normals& normals) { log.record(iteration, &normals, updated); });
-      const double seconds = since(start) - log.seconds;
-      add(method, "filter", scorer.score(result.points, &result.normals), seconds, std::move(log.scores), result.points,
-          &result.normals);
-      continue;
-    }
-    result = run_position_baseline(method, input, baselines);
-    const double seconds = since(start);
+    IterationLog log(scorer, input);
+    const FilteredCloud result = run_position_baseline(method, input, filter_params,
+                                                       [&](int iteration, const Points& updated, const Normals& normals) {
+                                                         log.record(iteration, &normals, updated);
+                                                       });
+    const double seconds = since(start) - log.seconds;
     const Normals* normals = result.normals.empty() ? nullptr : &result.normals;
-    add(method, "filter", scorer.score(result.points, normals, nullptr, result.keeps_order), seconds, {}, result.points, normals);
+    add(method, "filter", scorer.score(result.points, normals, nullptr, result.keeps_order), seconds, std::move(log.scores),
+        result.points, normals, nullptr, configuration);
   }
 
   if (params.dfnf) {
@@ -178,7 +169,8 @@ std::string comparison_json(const CloudComparison& c) {
     const MethodScore& s = c.methods[m];
     std::string report = report_json(s.report, s.method);
     report.pop_back();  // extend the report object
-    report += fmt::format(", \"protocol\": \"{}\", \"seconds\": {:.3f}, \"iterations\": [", s.protocol, s.seconds);
+    report += fmt::format(", \"protocol\": \"{}\", \"configuration\": \"{}\", \"seconds\": {:.3f}, \"iterations\": [",
+                          s.protocol, s.configuration, s.seconds);
     for (size_t i = 0; i < s.iterations.size(); ++i) {
       const IterationScore& it = s.iterations[i];
       report += fmt::format("{}{{\"iteration\": {}, \"msae\": {:.6g}, \"rmse_e3\": {:.6g}, \"chamfer_e5\": {:.6g}}}", i ? ", " : "",

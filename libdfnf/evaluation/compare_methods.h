@@ -4,9 +4,10 @@
 /// against the same ground truth (the paper's Tables 1 and 2; issue 4's protocols):
 ///   - "normals": every estimator on the noisy input, one pass (dfnf with normals only);
 ///     normals are scored at the noisy positions;
-///   - "filter": every filter on the noisy input. Update-driven filters (pca+update, bf+update,
-///     dfnf, oracle) share one position update and κ; their final normals are estimated once
-///     more on their own filtered cloud and scored there (Table 1's second protocol);
+///   - "filter": every filter on the noisy input. The update-driven baselines (pca+update,
+///     bf+update, pca+lu2018) take their update and κ from `baselines` (configs/baselines.yaml);
+///     dfnf, the oracle and the floor share the inference's. Their final normals are estimated
+///     once more on their own filtered cloud and scored there (Table 1's second protocol);
 ///   - "oracle": the same update driven by the surface-GT normals at the current positions;
 ///     "floor": the oracle started from the clean samples, the update's own drift;
 ///   - "exact-surface" (with the oracle): the normal of the mesh triangle nearest to each point,
@@ -18,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "baselines/position_baselines.h"
+#include "baselines/baseline_config.h"
 #include "infer/model_set.h"
 #include "infer/point_cloud_filter.h"
 #include "metrics/evaluate_result.h"
@@ -27,12 +28,12 @@ namespace dfnf {
 
 struct ComparisonParams {
   std::vector<std::string> normal_methods{"pca", "jet", "vcm", "bf"};
-  std::vector<std::string> filter_methods{"jet-smooth", "bilateral", "wlop", "pca+update", "bf+update"};
+  std::vector<std::string> filter_methods{"jet-smooth", "bilateral", "wlop", "pca+update", "bf+update", "pca+lu2018"};
   bool dfnf = true;    ///< needs models
   bool oracle = true;  ///< also runs "floor" and "exact-surface"
   bool outlier_step = false;  ///< dfnf flags statistical outliers first (dfnf-infer --outliers)
-  InferenceParams inference;  ///< its `update` and `iterations` drive every update-driven filter
-  PositionBaselineParams baselines;
+  InferenceParams inference;  ///< its `update` and `iterations` drive dfnf, the oracle and the floor
+  BaselineConfig baselines;   ///< every classical method's parameters
   int threads = 0;
 };
 
@@ -45,6 +46,7 @@ struct IterationScore {
 struct MethodScore {
   std::string method;
   std::string protocol;  ///< "normals" or "filter"
+  std::string configuration;  ///< a baseline's name with its parameters (describe_baseline.h); empty for the others
   EvaluationReport report;
   double seconds = 0;
   std::vector<IterationScore> iterations;

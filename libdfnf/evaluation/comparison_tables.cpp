@@ -69,20 +69,25 @@ std::optional<double> position(const CloudComparison& row, const std::string& me
 }
 
 const std::vector<std::pair<std::string, std::string>> kNormalTitles{
-    {"pca", "PCA"}, {"jet", "jet"}, {"vcm", "VCM"}, {"bf", "BF"}, {"pca+update", "PCA+update"}, {"bf+update", "BF+update"}};
+    {"pca", "PCA"}, {"jet", "jet"}, {"vcm", "VCM"}, {"bf", "BF"}, {"pca+update", "PCA+update"}, {"bf+update", "BF+update"},
+    {"pca+lu2018", "PCA+Lu 2018"}};
 const std::vector<std::pair<std::string, std::string>> kFilterTitles{
     {"jet-smooth", "jet smoothing"}, {"bilateral", "bilateral"}, {"wlop", "WLOP"},
-    {"pca+update", "PCA+update"},    {"bf+update", "BF+update"}, {"dfnf", "**dfnf**"},
-    {"oracle", "oracle"},            {"floor", "floor (clean input)"}};
+    {"pca+update", "PCA+update"},    {"bf+update", "BF+update"}, {"pca+lu2018", "PCA+Lu 2018"},
+    {"dfnf", "**dfnf**"},            {"oracle", "oracle"},       {"floor", "floor (clean input)"}};
 
-// The methods of `titles` that ran in at least one row under `protocol`.
+// The methods of `titles` that ran in at least one row under `protocol`, each titled by its
+// configuration (a baseline's parameters) where it has one, so that a table says what it ran.
 std::vector<std::pair<std::string, std::string>> present(const std::vector<CloudComparison>& rows,
                                                          const std::vector<std::pair<std::string, std::string>>& titles,
                                                          const std::string& protocol) {
   std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& t : titles)
-    if (std::any_of(rows.begin(), rows.end(), [&](const CloudComparison& r) { return r.find(t.first, protocol); }))
-      out.push_back(t);
+  for (const auto& [method, title] : titles)
+    for (const CloudComparison& r : rows)
+      if (const MethodScore* m = r.find(method, protocol)) {
+        out.emplace_back(method, m->configuration.empty() ? title : m->configuration);
+        break;
+      }
   return out;
 }
 
@@ -155,7 +160,7 @@ std::string classification_table(const std::vector<CloudComparison>& rows, const
 std::string iteration_table(const std::vector<CloudComparison>& rows) {
   std::vector<std::string> methods;
   size_t longest = 0;
-  for (const char* name : {"pca+update", "bf+update", "dfnf", "oracle", "floor"})
+  for (const char* name : {"pca+update", "bf+update", "pca+lu2018", "dfnf", "oracle", "floor"})
     for (const CloudComparison& r : rows)
       if (const MethodScore* m = r.find(name, "filter"); m && !m->iterations.empty()) {
         methods.push_back(name);

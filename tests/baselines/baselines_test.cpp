@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "baselines/normal_baselines.h"
@@ -75,6 +76,33 @@ TEST_CASE("every position baseline moves a noisy cube towards its surface", "[ba
     for (const Vec3& n : out.normals) REQUIRE(std::abs(n.norm() - 1.0) < 1e-9);
     CHECK(rms_distance(out.points) < 0.8 * before);
   }
+}
+
+TEST_CASE("pca+lu2018 is pca+update with the plain update, and each filter has its own rounds", "[baselines]") {
+  const NoisyCube cube;
+  PositionBaselineParams params;
+  params.lu2018.rounds = 2;
+  params.lu2018.update.iterations = 3;
+  params.pca_update.rounds = 2;
+  params.pca_update.update.iterations = 3;
+  params.pca_update.update.normal_sigma = 0;
+  params.pca_update.update.sheet_scale = 0;
+  int rounds = 0;
+  const FilteredCloud plain =
+      run_position_baseline("pca+lu2018", cube.noisy, params, [&](int, const Points&, const Normals&) { ++rounds; });
+  CHECK(rounds == 2);
+  const FilteredCloud same = run_position_baseline("pca+update", cube.noisy, params);
+  REQUIRE(plain.points.size() == same.points.size());
+  double largest = 0;
+  for (size_t i = 0; i < plain.points.size(); ++i) largest = std::max(largest, (plain.points[i] - same.points[i]).norm());
+  CHECK(largest < 1e-12);
+  rounds = 0;
+  run_position_baseline("jet-smooth", cube.noisy, params, [&](int, const Points&, const Normals&) { ++rounds; });
+  CHECK(rounds == 0);  // not update-driven
+  CHECK(is_update_filter("pca+lu2018"));
+  CHECK_FALSE(is_update_filter("wlop"));
+  params.lu2018.rounds = 0;
+  REQUIRE_THROWS_WITH(run_position_baseline("pca+lu2018", cube.noisy, params), Contains("at least 1"));
 }
 
 TEST_CASE("the baselines reject unknown names and too few points", "[baselines][errors]") {

@@ -23,7 +23,8 @@ TEST_CASE("the baselines, the oracle and the floor side by side on a small real 
   ComparisonParams params;
   params.dfnf = false;
   params.inference.iterations = 2;
-  params.baselines.wlop.iterations = 5;
+  params.baselines.filters.pca_update.rounds = 2;
+  params.baselines.filters.wlop.iterations = 5;
   const CloudComparison c = compare_methods(scorer, scorer.noisy(), nullptr, params);
 
   for (const std::string& m : params.normal_methods) {
@@ -40,7 +41,11 @@ TEST_CASE("the baselines, the oracle and the floor side by side on a small real 
     const MethodScore* s = c.find(m, "filter");
     REQUIRE(s);
     CHECK(s->report.rmse_e3 < c.input.rmse_e3);
+    CHECK_FALSE(s->configuration.empty());
   }
+  CHECK(c.find("pca+lu2018", "filter")->configuration == "PCA (k=100) + Lu 2018 (k=20, 10 it., 1 round)");
+  CHECK(c.find("pca+lu2018", "filter")->iterations.size() == 1);
+  CHECK(c.find("pca", "normals")->configuration == "PCA (k=100)");
   const MethodScore* oracle = c.find("oracle", "filter");
   const MethodScore* floor = c.find("floor", "filter");
   const MethodScore* pca = c.find("pca+update", "filter");
@@ -63,12 +68,15 @@ TEST_CASE("the baselines, the oracle and the floor side by side on a small real 
   const RowLabel label = [](const CloudComparison& r) { return r.mesh; };
   const std::string normals = normals_table(rows, label, "normals");
   CHECK_THAT(normals, Contains("| dragknob |"));
-  CHECK_THAT(normals, Contains("| PCA | jet | VCM | BF | **dfnf** |"));
+  CHECK_THAT(normals, Contains("| PCA (k=100) | jet (k=100, degree 2) | VCM (R=5 r_avg, r=3 r_avg) | BF ("));
   CHECK_THAT(normals, Contains("–"));  // dfnf did not run
   CHECK_THAT(normals, Contains("| exact surface | exact / best |"));
-  CHECK_THAT(filter_table(rows, label, PositionMetric::rmse), Contains("oracle headroom"));
+  const std::string rmse = filter_table(rows, label, PositionMetric::rmse);
+  CHECK_THAT(rmse, Contains("oracle headroom"));
+  CHECK_THAT(rmse, Contains("| PCA (k=100) + Lu 2018 (k=20, 10 it., 1 round) |"));
   CHECK_THAT(iteration_table(rows), Contains("| 2 |"));
   CHECK_THAT(comparison_json(c), Contains("\"mesh\": \"dragknob\""));
+  CHECK_THAT(comparison_json(c), Contains("\"configuration\": \"PCA (k=100)\""));
 
   Points wrong = scorer.noisy();
   wrong.pop_back();
