@@ -15,13 +15,13 @@ normals:   # single shot, on the noisy input
   bf: {radius: 5, sigma_deg: 20, iterations: 5, initial: {k: 100}}
 filters:
   # CGAL jet_smooth_point_set
-  jet-smooth: {k: 100, degree: 2}
+  jet-smooth: {k: 50, degree: 2}
   # CGAL bilateral_smooth_point_set, from PCA normals; one iteration is one CGAL call
-  bilateral: {k: 60, sharpness_deg: 25, iterations: 3, initial: {k: 100}}
+  bilateral: {k: 30, sharpness_deg: 25, iterations: 3, initial: {k: 100}}
   # CGAL wlop_simplify_and_regularize_point_set, every point kept
   wlop: {radius: 4, iterations: 35}
   # rounds (kappa) x: PCA normals, then dfnf's weighted position update
-  pca+update: {rounds: 6, normals: {k: 100}, update: {k: 20, iterations: 10, normal_sigma: 0.35, sheet_scale: 2, min_sheet: 0.1}}
+  pca+update: {rounds: 1, normals: {k: 100}, update: {k: 20, iterations: 10, normal_sigma: 0.35, sheet_scale: 2, min_sheet: 0.1}}
   # the same with bilateral normals
   bf+update: {rounds: 6, normals: {radius: 5, sigma_deg: 20, iterations: 5, initial: {k: 100}}, update: {k: 20, iterations: 10, normal_sigma: 0.35, sheet_scale: 2, min_sheet: 0.1}}
   # Lu et al. 2018: rounds x: PCA normals, then the plain update (no normal or sheet weights)

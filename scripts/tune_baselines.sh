@@ -1,0 +1,193 @@
+#!/usr/bin/env bash
+# Tunes the classical baselines on TRAINING meshes only, and writes the winners into
+# configs/baselines.yaml and the whole grid into docs/tuning/baselines.md.
+#
+# The clouds are the ones scripts/score_training_meshes.sh scores dfnf on: seed 7 (not the
+# training data's 1), 20,000 points, 1 % noise, the sets cad (anchor cheese oblong mpi) and
+# smooth (bunny00 armadillo bear cow dino homer knot1). No test mesh (datasets/splits/test.txt)
+# is ever read. Each method is scored at each point of its own grid with
+# `dfnf-compare --no-dfnf --no-oracle`; run g gives every method its g-th grid point at once,
+# so the clouds are loaded and scored once per run, not once per method.
+#
+# The score is the mean over the two sets of each set's mean: RMSE ×1e-3 to the mesh for the
+# filters, surface-GT MSAE (rad²) for the single-shot normal estimators. Each set counts half,
+# so the seven smooth meshes do not outvote the four CAD-like ones. Ties keep the earlier point.
+#
+#   scripts/tune_baselines.sh [--dry-run]
+#     DFNF_BUILD_DIR   the build folder with train/dfnf-dataset and infer/dfnf-compare (build)
+#     DFNF_THREADS     threads per run (0 = all cores; default 1)
+# --dry-run prints the runs without running them; --collect tabulates the runs that finished
+# (an interrupted grid) without starting others. Measured on 2 cores shared with a training run,
+# at nice 19: the first run (every method) 19 minutes, the second 31; the other three are
+# lighter (PCA, jet, jet smoothing, bilateral and the two PCA-driven updates only).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${DFNF_BUILD_DIR:-build}
+threads=${DFNF_THREADS:-1}
+dry_run=${1:-}
+for tool in train/dfnf-dataset infer/dfnf-compare; do
+  [ -x "$build/$tool" ] || { echo "$build/$tool missing: build it (scripts/build.sh, or set DFNF_BUILD_DIR)" >&2; exit 1; }
+done
+
+declare -A set_meshes=([cad]="anchor cheese oblong mpi" [smooth]="bunny00 armadillo bear cow dino homer knot1")
+datasets=()
+for set_name in cad smooth; do
+  data=$build/tuning/$set_name
+  if [ ! -f "$data/manifest.tsv" ] && [ -z "$dry_run" ]; then
+    mkdir -p "$data"
+    tr ' ' '\n' <<<"${set_meshes[$set_name]}" > "$data/split.txt"
+    # No test mesh may enter.
+    if grep -qxFf <(grep -v -e '^#' -e '^$' datasets/splits/test.txt) "$data/split.txt"; then
+      echo "$data/split.txt: a tuning mesh is in datasets/splits/test.txt" >&2; exit 1
+    fi
+    sed -e "s#^  split: .*#  split: $data/split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
+      configs/dataset.yaml > "$data/dataset.yaml"
+    "$build/train/dfnf-dataset" --config "$data/dataset.yaml" --levels 0.01 --threads "$threads" >/dev/null
+  fi
+  datasets+=("$data")
+done
+
+runs=$build/tuning/baselines
+mkdir -p "$runs"
+command_line="DFNF_BUILD_DIR=$build DFNF_THREADS=$threads scripts/tune_baselines.sh${dry_run:+ $dry_run}"
+python3 - "$build" "$runs" "$threads" "$dry_run" "$command_line" "${datasets[@]}" <<'PY'
+import hashlib, json, os, re, subprocess, sys, time
+
+build, runs, threads, dry_run, command_line, *datasets = sys.argv[1:]
+sets = {os.path.basename(d): d for d in datasets}
+
+# Each method's grid: YAML flow mappings for its section of configs/baselines.yaml. Their
+# product is kept small: neighbourhood sizes around the defaults, iterations and rounds.
+def product(**axes):
+    points = [{}]
+    for key, values in axes.items():
+        points = [dict(p, **{key: v}) for p in points for v in values]
+    return points
+
+def flow(d):
+    return "{" + ", ".join(f"{k}: {flow(v) if isinstance(v, dict) else v}" for k, v in d.items()) + "}"
+
+weighted = {"k": 20, "iterations": 10, "normal_sigma": 0.35, "sheet_scale": 2, "min_sheet": 0.1}
+bf_normals = {"radius": 5, "sigma_deg": 20, "iterations": 5, "initial": {"k": 100}}
+# Each grid starts with the struct defaults, so that the first run is the untuned reference.
+# VCM, BF, BF+update and WLOP cost the most (WLOP 30 to 60 s a cloud, more than the rest of a
+# run together) and are the furthest behind the best baselines: they keep their defaults.
+grids = {
+    ("normals", "pca"): product(k=[100, 50, 150]),
+    ("normals", "jet"): product(k=[100, 50, 150], degree=[2]),
+    ("normals", "vcm"): [{"offset_radius": 5, "convolution_radius": 3}],
+    ("normals", "bf"): [bf_normals],
+    ("filters", "jet-smooth"): product(k=[100, 50, 150], degree=[2]),
+    ("filters", "bilateral"): [dict(k=k, sharpness_deg=25, iterations=i, initial={"k": 100})
+                               for k, i in [(60, 3), (30, 3), (60, 1), (100, 3)]],
+    ("filters", "wlop"): [dict(radius=4, iterations=35)],
+    ("filters", "pca+update"): [dict(rounds=n, normals={"k": k}, update=weighted)
+                                for n, k in [(6, 100), (1, 100), (2, 100), (4, 100), (2, 150)]],
+    ("filters", "bf+update"): [dict(rounds=6, normals=bf_normals, update=weighted)],
+    ("filters", "pca+lu2018"): [dict(rounds=n, normals={"k": 100}, update={"k": k, "iterations": i})
+                                for n, k, i in [(1, 20, 10), (2, 20, 10), (1, 10, 10), (4, 20, 10), (2, 10, 10)]],
+}
+size = max(len(g) for g in grids.values())
+print(f"{sum(len(g) for g in grids.values())} grid points in {size} runs over {len(sets)} sets", file=sys.stderr)
+
+results = {}  # (section, method, g) -> {"configuration": str, "scores": {set: [score per cloud]}}
+started = time.time()
+run_seconds = 0.0  # wall time of the finished runs, also of those an earlier call made
+for g in range(size):
+    chosen = {key: grid[g] for key, grid in grids.items() if g < len(grid)}
+    yaml = ""
+    for section in ("normals", "filters"):
+        entries = "".join(f"  {m}: {flow(p)}\n" for (s, m), p in chosen.items() if s == section)
+        yaml += f"{section}:\n{entries}" if entries else ""
+    # Named by content, so that a finished run is reused (an interrupted grid resumes) and a
+    # changed grid is run afresh.
+    tag = hashlib.sha1(yaml.encode()).hexdigest()[:10]
+    config = f"{runs}/{tag}.yaml"
+    normals = ",".join(m for (s, m) in chosen if s == "normals")
+    filters = ",".join(m for (s, m) in chosen if s == "filters")
+    for set_name, data in sets.items():
+        jsonl = f"{runs}/{tag}_{set_name}.jsonl"
+        cmd = [f"{build}/infer/dfnf-compare", "-d", data, "--levels", "0.01", "--no-dfnf", "--no-oracle",
+               "--baselines", config, "--normals", normals, "--filters", filters, "--tables", "timing",
+               "-j", threads, "-o", f"{runs}/{tag}_{set_name}.md"]
+        if dry_run == "--dry-run":
+            print(" ".join(cmd), file=sys.stderr)
+            continue
+        with open(config, "w") as f:
+            f.write(yaml)
+        if not os.path.exists(jsonl) and dry_run == "--collect":
+            continue
+        if not os.path.exists(jsonl):
+            start = time.time()
+            subprocess.run(cmd + ["--jsonl", jsonl + ".part"], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            with open(jsonl + ".seconds", "w") as f:
+                f.write(f"{time.time() - start:.1f}\n")
+            os.rename(jsonl + ".part", jsonl)
+        run_seconds += float(open(jsonl + ".seconds").read())
+        for line in open(jsonl):
+            cloud = json.loads(line)
+            for m in cloud["methods"]:
+                section = "normals" if m["protocol"] == "normals" else "filters"
+                entry = results.setdefault((section, m["method"], g), {"configuration": m["configuration"], "scores": {}})
+                score = m["normals_surface_gt"]["msae"] if section == "normals" else m["rmse_e3"]
+                entry["scores"].setdefault(set_name, []).append((score, m["seconds"]))
+    print(f"run {g + 1}/{size} done, {(time.time() - started) / 60:.1f} min", file=sys.stderr)
+if dry_run == "--dry-run":
+    sys.exit(0)
+minutes = run_seconds / 60
+
+def mean(xs):
+    return sum(xs) / len(xs)
+
+md = ["## Baseline tuning on training meshes", "",
+      f"Made by `{command_line}` (the runs took {minutes:.0f} minutes on {os.cpu_count()} cores). Clouds: seed 7, 20,000 points, "
+      "1 % noise; cad = " + ", ".join(open(f"{sets['cad']}/split.txt").read().split()) + "; smooth = " +
+      ", ".join(open(f"{sets['smooth']}/split.txt").read().split()) + ". Score: the mean of the two sets' means, "
+      "surface-GT MSAE (rad²) for the normal estimators, RMSE ×1e-3 for the filters. **bold**: chosen, written to "
+      "configs/baselines.yaml.", ""]
+best = {}
+for (section, method), grid in grids.items():
+    rows = []
+    missing = []
+    for g in range(len(grid)):
+        entry = results.get((section, method, g))
+        if not entry or set(entry["scores"]) != set(sets):
+            missing.append(flow(grid[g]))  # --collect: not run yet
+            continue
+        per_set = {s: mean([v for v, _ in entry["scores"][s]]) for s in sets}
+        seconds = mean([t for s in sets for _, t in entry["scores"][s]])
+        rows.append((mean(list(per_set.values())), g, entry["configuration"], per_set, seconds))
+    if not rows:
+        continue
+    winner = min(rows, key=lambda r: (r[0], r[1]))
+    best[(section, method)] = (grid[winner[1]], winner)
+    unit = "MSAE" if section == "normals" else "RMSE ×1e-3"
+    digits = 4 if section == "normals" else 3
+    md += [f"### {method} ({unit})", "", "| configuration | cad | smooth | score | seconds per cloud |", "|---|---|---|---|---|"]
+    for score, g, configuration, per_set, seconds in rows:
+        b = "**" if g == winner[1] else ""
+        md.append(f"| {b}{configuration}{b} | {per_set['cad']:.{digits}f} | {per_set['smooth']:.{digits}f} | "
+                  f"{b}{score:.{digits}f}{b} | {seconds:.1f} |")
+    md += [f"| not run: `{m}` | – | – | – | – |" for m in missing]
+    md.append("")
+os.makedirs("docs/tuning", exist_ok=True)
+with open("docs/tuning/baselines.md", "w") as f:
+    f.write("\n".join(md))
+
+# The chosen points replace each method's line in configs/baselines.yaml; comments stay.
+path = "configs/baselines.yaml"
+lines = open(path).read().split("\n")
+pending = dict(best)
+section = None
+for i, line in enumerate(lines):
+    if re.match(r"^(normals|filters):", line):
+        section = line.split(":")[0]
+    m = re.match(r"^  ([a-z0-9+-]+): \{.*\}(\s*#.*)?$", line)
+    if m and (section, m.group(1)) in pending:
+        lines[i] = f"  {m.group(1)}: {flow(pending.pop((section, m.group(1)))[0])}{m.group(2) or ''}"
+if pending:
+    sys.exit(f"{path}: no one-line entry for {', '.join(m for _, m in pending)}")
+with open(path, "w") as f:
+    f.write("\n".join(lines))
+print(f"wrote docs/tuning/baselines.md and {path}; the runs took {minutes:.1f} minutes", file=sys.stderr)
+PY
