@@ -89,15 +89,25 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "Markdown file to write")->required();
   app.add_option("--jsonl", jsonl, "also write every score as JSON Lines here");
   app.add_option("--mesh", mesh_names, "meshes to compare (default: all in the manifest)")->delimiter(',');
-  app.add_option("--levels", levels, "noise levels (default: all in the manifest)")->delimiter(',');
-  app.add_option("--outliers", outliers, "shares of points displaced as outliers, one run each")->delimiter(',');
-  app.add_option("--outlier-radius", outlier_radius, "outlier displacement radius, × D")->capture_default_str();
+  app.add_option("--levels", levels, "noise levels (default: all in the manifest)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--outliers", outliers, "shares of points displaced as outliers, one run each")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--outlier-radius", outlier_radius, "outlier displacement radius, × D")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--normals", params.normal_methods, "single-shot normal baselines")->delimiter(',')->capture_default_str();
   app.add_option("--filters", params.filter_methods, "filter baselines")->delimiter(',')->capture_default_str();
   app.add_flag("--no-dfnf", no_dfnf, "baselines only");
   app.add_flag("--no-oracle", no_oracle, "skip the oracle and floor updates and the exact-surface reference");
-  app.add_option("-k,--iterations", params.inference.iterations, "kappa for every update-driven filter")->capture_default_str();
-  app.add_option("--threshold", params.inference.feature_threshold, "dfnf feature score threshold")->capture_default_str();
+  app.add_option("-k,--iterations", params.inference.iterations, "kappa for every update-driven filter")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  app.add_option("--threshold", params.inference.feature_threshold, "dfnf feature score threshold")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
   app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");
@@ -115,7 +125,7 @@ int main(int argc, char** argv) {
   std::string save_clouds;
   app.add_option("--save-clouds", save_clouds, "write every method's output cloud here as MESH_LEVEL_METHOD_PROTOCOL.ply");
   app.add_option("--meshes", meshes_dir, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
-  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str();
+  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(CLI::NonNegativeNumber);
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);

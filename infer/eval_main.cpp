@@ -30,14 +30,14 @@ int main(int argc, char** argv) {
   int threads = 0;
   app.add_option("-d,--dataset", dataset, "dataset folder (with manifest.tsv)")->required();
   app.add_option("--mesh", mesh, "mesh name in the manifest")->required();
-  app.add_option("--level", level, "noise level in the manifest")->capture_default_str();
+  app.add_option("--level", level, "noise level in the manifest")->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("-r,--result", result, "result cloud, same points in the same order as the noisy cloud")->required();
   app.add_option("--method", method, "name for the report")->capture_default_str();
   app.add_option("--json", json, "write the JSON report here");
   app.add_option("--meshes", meshes, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
   app.add_flag("--header", header, "print the Markdown header first");
   app.add_flag("--positions-only", positions_only, "ignore the result's normals and labels (to score a noisy input)");
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores");
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores")->check(CLI::NonNegativeNumber);
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
   threads = dfnf::cap_threads(threads);
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
       cloud.scalars.clear();
     }
     const dfnf::EvaluationReport report =
-        dfnf::evaluate_result(cloud, entry, dataset, meshes.empty() ? dfnf::default_meshes_dir() : meshes, threads);
+        dfnf::evaluate_result(cloud, entry, dataset, meshes.empty() ? dfnf::default_meshes_dir() : meshes, threads, result);
     if (header) std::printf("%s\n", dfnf::report_markdown_header().c_str());
     std::printf("%s\n", dfnf::report_markdown_row(report, method).c_str());
     const std::string text = dfnf::report_json(report, method);

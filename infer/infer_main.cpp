@@ -20,6 +20,7 @@
 #include "core/runtime.h"
 #include "core/threads.h"
 #include "filter/statistical_outliers.h"
+#include "geometry/cloud_degeneracy.h"
 #include "geometry/orient_normals.h"
 #include "infer/point_cloud_filter.h"
 #include "io/point_cloud_io.h"
@@ -57,7 +58,9 @@ int main(int argc, char** argv) {
   app.add_option("-i,--input", input, "noisy cloud (.xyz, .ply, .off, .obj)")->required();
   app.add_option("-o,--output", output, "result (.ply, or .xyz for positions and normals only)")->required();
   app.add_flag("--normals-only", normals_only, "estimate normals in one pass, without moving points");
-  app.add_option("-k,--iterations", params.iterations, "kappa: classify/normals/update passes")->capture_default_str();
+  app.add_option("-k,--iterations", params.iterations, "kappa: classify/normals/update passes")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   app.add_flag("--save-iterations", save_iterations, "also write OUTPUT_iterK.ply after each pass");
   dfnf::OrientParams orient;
   app.add_option("--orient", orient.method, "orient the output normals: none, mst or viewpoint:x,y,z")->capture_default_str();
@@ -72,8 +75,8 @@ int main(int argc, char** argv) {
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
-  app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str();
-  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str();
+  app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(CLI::NonNegativeNumber);
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);
@@ -96,6 +99,9 @@ int main(int argc, char** argv) {
     dfnf::PointCloud input_cloud = dfnf::read_point_cloud(input);
     dfnf::Points cloud = std::move(input_cloud.points);
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
+    if (const std::string warning = dfnf::degeneracy_warning(dfnf::detect_degeneracy(cloud), input, cloud.size());
+        !warning.empty())
+      spdlog::warn("{}", warning);
     std::vector<uint8_t> outlier(cloud.size(), 0);
     if (flag_outliers) {
       dfnf::OutlierParams op;

@@ -26,14 +26,16 @@ int main(int argc, char** argv) {
   dfnf::tune_allocator();
   CLI::App app{"dfnf-info: the runtime dfnf sees"};
   int threads = 0;
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores")->capture_default_str();
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores")->capture_default_str()->check(CLI::NonNegativeNumber);
   std::string write_dir, check_dir, config, split, commit = "unknown";
   std::vector<double> levels;
   app.add_option("--write-manifest", write_dir, "write DIR/manifest.json for a trained model folder");
   app.add_option("--check", check_dir, "verify DIR/manifest.json and load the models");
   app.add_option("--config", config, "the training config (for --write-manifest)");
   app.add_option("--split", split, "the training split list (for --write-manifest)");
-  app.add_option("--levels", levels, "the training noise levels (for --write-manifest)")->delimiter(',');
+  app.add_option("--levels", levels, "the training noise levels (for --write-manifest)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--commit", commit, "the commit that trained the models (for --write-manifest)");
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();

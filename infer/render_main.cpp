@@ -70,10 +70,12 @@ int main(int argc, char** argv) {
   app.add_option("--color", mode, "shade, features or error")->capture_default_str();
   app.add_option("--dataset", dataset, "dataset folder, for --color error");
   app.add_option("--mesh", mesh, "mesh name in the dataset");
-  app.add_option("--level", level, "noise level in the dataset")->capture_default_str();
+  app.add_option("--level", level, "noise level in the dataset")->capture_default_str()->check(CLI::Range(0.0, 1.0));
   app.add_option("--meshes", meshes_dir, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
-  app.add_option("--max-error", max_error, "degrees at the top of the colour bar")->capture_default_str();
-  app.add_option("--size", size, "pixels per panel side")->capture_default_str();
+  app.add_option("--max-error", max_error, "degrees at the top of the colour bar")
+      ->capture_default_str()
+      ->check(CLI::Range(0.001, 180.0));
+  app.add_option("--size", size, "pixels per panel side")->capture_default_str()->check(CLI::Range(16, 8192));
   app.add_option("--from", from, "view direction x,y,z (toward the viewer)")->expected(3)->delimiter(',');
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();

@@ -14,7 +14,10 @@ add_library(dfnf_geometry STATIC
   io/point_cloud_io.cpp
   io/read_mesh.cpp
   io/text_reader.cpp
+  io/triangulate_polygon.cpp
+  io/input_file.cpp
   geometry/average_spacing.cpp
+  geometry/cloud_degeneracy.cpp
   geometry/kd_tree.cpp
   geometry/mesh_normals.cpp
   geometry/orient_normals.cpp
@@ -74,6 +77,7 @@ if(DFNF_BUILD_LEARNING)
     infer/point_cloud_filter.cpp
     evaluation/compare_methods.cpp
     evaluation/comparison_tables.cpp
+    train/check_resume_config.cpp
     train/checkpoint.cpp
     train/distributed.cpp
     train/loss_plot.cpp

@@ -11,9 +11,12 @@ add_executable(dfnf_geometry_tests
   core/sha256_test.cpp
   io/point_cloud_io_test.cpp
   io/read_mesh_test.cpp
+  io/input_file_test.cpp
+  io/triangulate_polygon_test.cpp
   io/fuzz_regressions_test.cpp
   io/bad_input_matrix_test.cpp
   geometry/average_spacing_test.cpp
+  geometry/cloud_degeneracy_test.cpp
   geometry/pca_frame_test.cpp
   geometry/two_plane_fit_test.cpp
   geometry/normal_voting_test.cpp
@@ -40,7 +43,9 @@ add_executable(dfnf_geometry_tests
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)
-target_compile_definitions(dfnf_geometry_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(dfnf_geometry_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DFNF_DATASET_BINARY="$<TARGET_FILE:dfnf-dataset>")
+add_dependencies(dfnf_geometry_tests dfnf-dataset)
 catch_discover_tests(dfnf_geometry_tests)
 
 if(DFNF_BUILD_LEARNING)
@@ -57,9 +62,11 @@ if(DFNF_BUILD_LEARNING)
     nn/losses_test.cpp
     nn/model_test.cpp
     train/train_config_test.cpp
+    train/check_resume_config_test.cpp
     train/trainer_test.cpp
     train/distributed_test.cpp
     train/kill_resume_test.cpp
+    train/train_main_test.cpp
     infer/infer_main_test.cpp
     infer/point_cloud_filter_test.cpp
     evaluation/compare_methods_test.cpp

@@ -28,11 +28,15 @@ int main(int argc, char** argv) {
   app.add_option("--split", split, "split list (overrides dataset.split)");
   app.add_option("-o,--output", output, "output folder (overrides dataset.output)");
   app.add_option("--meshes", meshes, "folder of NAME.off meshes (overrides dataset.meshes_dir)");
-  app.add_option("-n,--num-points", num_points, "samples per mesh (overrides sampling.num_points)");
-  app.add_option("--levels", levels, "noise levels as fractions of the diagonal")->delimiter(',');
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)");
+  app.add_option("-n,--num-points", num_points, "samples per mesh (overrides sampling.num_points)")
+      ->check(CLI::Range(16L, 1000000000L));
+  app.add_option("--levels", levels, "noise levels as fractions of the diagonal")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)")->check(CLI::NonNegativeNumber);
   long procedural = -1;
-  app.add_option("--procedural", procedural, "procedural CAD-like shapes to add (overrides procedural.count)");
+  app.add_option("--procedural", procedural, "procedural CAD-like shapes to add (overrides procedural.count)")
+      ->check(CLI::Range(0L, 1000000L));
   bool no_rotate = false;
   app.add_flag("--no-rotate", no_rotate, "keep each mesh's own orientation (overrides dataset.rotate)");
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
@@ -43,7 +47,7 @@ int main(int argc, char** argv) {
     if (!split.empty()) config.split = split;
     if (!output.empty()) config.output = output;
     if (!meshes.empty()) config.meshes_dir = meshes;
-    if (num_points > 0) config.ground_truth.sampling.num_points = static_cast<size_t>(num_points);
+    if (num_points >= 0) config.ground_truth.sampling.num_points = static_cast<size_t>(num_points);
     if (!levels.empty()) config.noise_levels = levels;
     if (threads >= 0) config.ground_truth.threads = threads;
     if (no_rotate) config.ground_truth.rotate = false;

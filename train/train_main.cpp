@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 
@@ -42,16 +43,27 @@ int main(int argc, char** argv) {
   app.add_option("--models", models, "train only these of the config's models")->delimiter(',');
   app.add_flag("--resume", resume, "continue from OUTPUT/MODEL/checkpoint.pt where present");
   app.add_option("-o,--output", output, "run folder (overrides run.output)");
-  app.add_option("--epochs", epochs, "epochs (overrides run.epochs)");
-  app.add_option("--max-steps", max_steps, "stop after this many steps per model (overrides run.max_steps)");
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides run.threads)");
+  app.add_option("--epochs", epochs, "epochs (overrides run.epochs)")->check(CLI::PositiveNumber);
+  app.add_option("--max-steps", max_steps, "stop after this many steps per model (overrides run.max_steps), 0 = no limit")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides run.threads)")->check(CLI::NonNegativeNumber);
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
   return dfnf::run_main("training", [&] {
     std::vector<dfnf::TrainConfig> configs;
-    for (dfnf::TrainConfig& config : dfnf::load_train_configs(config_path)) {
+    std::vector<dfnf::TrainConfig> loaded = dfnf::load_train_configs(config_path);
+    // A misspelt --models name would otherwise train nothing and exit 0.
+    std::string known;
+    for (const dfnf::TrainConfig& config : loaded) known += (known.empty() ? "" : ", ") + dfnf::model_kind_name(config.kind);
+    for (const std::string& name : models) {
+      bool found = false;
+      for (const dfnf::TrainConfig& config : loaded) found = found || dfnf::model_kind_name(config.kind) == name;
+      if (!found)
+        throw dfnf::Error("--models: '" + name + "' is not a model of " + config_path + " (it trains " + known + ")");
+    }
+    for (dfnf::TrainConfig& config : loaded) {
       const std::string kind = dfnf::model_kind_name(config.kind);
       if (!models.empty() && std::find(models.begin(), models.end(), kind) == models.end()) continue;
       if (!output.empty()) config.run.output = output + "/" + kind;

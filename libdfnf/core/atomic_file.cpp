@@ -1,11 +1,13 @@
 #include "core/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <climits>
 #include <cstring>
@@ -128,6 +130,40 @@ void check_writable(const std::string& path, size_t reserve_bytes) {
   } catch (const Error& e) {
     throw Error(path + ": cannot write the output there (" + e.what() + ")");
   }
+}
+
+namespace {
+// About when this process started: static initialisation runs before main.
+const fs::file_time_type g_process_start = fs::file_time_type::clock::now();
+
+// The PID in ".dfnf-tmp-PID-N" or ".dfnf-probe-PID-N", or -1 when `name` is not one of ours.
+long own_temporary_pid(const std::string& name) {
+  size_t i = 0;
+  for (const char* prefix : {".dfnf-tmp-", ".dfnf-probe-"})
+    if (name.rfind(prefix, 0) == 0) i = std::strlen(prefix);
+  if (i == 0) return -1;
+  const size_t dash = name.find('-', i);
+  if (dash == std::string::npos || dash == i || dash + 1 == name.size()) return -1;
+  for (size_t k = i; k < name.size(); ++k)
+    if (k != dash && !std::isdigit(static_cast<unsigned char>(name[k]))) return -1;
+  return std::stol(name.substr(i, dash - i));
+}
+}  // namespace
+
+size_t remove_stale_temporaries(const std::string& folder) {
+  std::error_code ec;
+  size_t removed = 0;
+  fs::directory_iterator it(folder.empty() ? fs::path(".") : fs::path(folder), ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const long pid = own_temporary_pid(name);
+    if (pid < 0 || !it->is_regular_file(ec) || it->is_symlink(ec)) continue;
+    if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // still running
+    const auto modified = fs::last_write_time(it->path(), ec);
+    if (ec || modified >= g_process_start) continue;
+    if (fs::remove(it->path(), ec)) ++removed;
+  }
+  return removed;
 }
 
 void remove_temporary_files() noexcept {

@@ -28,6 +28,13 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 /// Throws dfnf::Error naming `path` otherwise; leaves no file behind.
 void check_writable(const std::string& path, size_t reserve_bytes = 1 << 20);
 
+/// Removes the leftovers of earlier runs that were killed (SIGKILL, a crash, a power cut) in
+/// `folder`: only files named as dfnf names its own (`.dfnf-tmp-PID-N`, `.dfnf-probe-PID-N`),
+/// last modified before this process started, whose PID is no running process. A user's file
+/// of any other name, and the temporaries of a dfnf run still going, are never touched.
+/// Returns how many it removed; a file it cannot remove is left (no error).
+size_t remove_stale_temporaries(const std::string& folder);
+
 /// Removes the temporary files of the writes in progress. Async-signal-safe: for a SIGINT
 /// handler, so that an interrupted run leaves neither a half file nor a stray temporary.
 void remove_temporary_files() noexcept;

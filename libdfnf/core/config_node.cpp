@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -49,6 +50,26 @@ void read_scalar(const YAML::Node& parent, const std::string& key, T& value, con
   }
 }
 
+// yaml-cpp keeps both entries of a repeated key and lookups find the first, so a second
+// `width: 64` further down would be ignored without a word: a repeated key is an error.
+void check_unique_keys(const YAML::Node& node, const std::string& path, const std::string& origin) {
+  if (node.IsSequence()) {
+    for (const auto& item : node) check_unique_keys(item, path, origin);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, YAML::Node> seen;
+  for (const auto& kv : node) {
+    if (!kv.first.IsScalar()) continue;  // finish() reports non-scalar keys
+    const std::string full = join(path, kv.first.Scalar());
+    const auto [it, fresh] = seen.emplace(kv.first.Scalar(), kv.first);
+    if (!fresh)
+      throw Error(origin + ": key '" + full + "'" + line_of(kv.first) + " appears twice (first" + line_of(it->second) +
+                  "); keep one");
+    check_unique_keys(kv.second, full, origin);
+  }
+}
+
 }  // namespace
 
 ConfigNode::ConfigNode(std::shared_ptr<State> state, std::shared_ptr<Impl> impl)
@@ -66,6 +87,7 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& origin)
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw Error(origin + ": the top level must be a mapping of sections");
+  check_unique_keys(root, "", origin);
   auto state = std::make_shared<State>();
   state->origin = origin;
   return ConfigNode(state, std::make_shared<Impl>(Impl{{root}, {""}}));

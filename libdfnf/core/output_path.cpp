@@ -1,5 +1,7 @@
 #include "core/output_path.h"
 
+#include <spdlog/spdlog.h>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -145,6 +147,10 @@ void check_outputs(const std::vector<OutputPath>& outputs, const std::vector<Inp
       continue;
     check_writable(file, reserve_bytes);
     probed.push_back(folder.empty() ? "." : folder);
+    // A run killed earlier (kill -9) left its temporaries here; this run would write the same.
+    if (const size_t removed = remove_stale_temporaries(folder))
+      spdlog::info("removed {} temporary file(s) left in {} by an earlier run that was killed", removed,
+                   folder.empty() ? "." : folder);
   }
 }
 

@@ -55,6 +55,27 @@ std::vector<size_t> levels_of(const DatasetConfig& config, const DatasetMesh& me
   return levels;
 }
 
+// The folders a run creates, so that a failed run removes what it wrote and nothing else: a
+// folder that existed before the run is never removed.
+class CreatedFolders {
+ public:
+  void make(const fs::path& folder) {
+    if (fs::exists(folder)) return;
+    fs::create_directories(folder);
+    created_.push_back(folder);
+  }
+  // Newest first: a mesh folder before the output folder that holds it.
+  void remove_all() noexcept {
+    for (auto it = created_.rbegin(); it != created_.rend(); ++it) {
+      std::error_code ec;
+      fs::remove_all(*it, ec);
+    }
+  }
+
+ private:
+  std::vector<fs::path> created_;
+};
+
 }  // namespace
 
 std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const DatasetProgress& progress) {
@@ -74,51 +95,58 @@ std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const Data
   std::vector<ManifestEntry> entries;
   size_t total = 0;
   for (const DatasetMesh& m : meshes) total += levels_of(config, m).size();
-  for (const DatasetMesh& m : meshes) {
-    const std::string& name = m.name;
-    const fs::path folder = fs::path(config.output) / name;
-    TriangleMesh source;
-    if (m.procedural_index >= 0) {
-      source = make_procedural_cad_mesh(derive_seed(config.procedural.seed, "procedural-cad", m.procedural_index));
-      fs::create_directories(folder);
-      write_mesh((folder / "mesh.off").string(), source);
-    } else {
-      source = read_mesh(m.file);
-    }
-    MeshGroundTruth truth = prepare_mesh_ground_truth(name, std::move(source), config.seed, config.ground_truth);
-    PointCloud clean;
-    clean.points = truth.clean.points;
-    clean.normals = truth.clean.normals;
-    clean.set_scalar("face", std::vector<float>(truth.clean.faces.begin(), truth.clean.faces.end()));
-    write_point_cloud((folder / "clean.ply").string(), clean, ply);
-    for (const size_t l : levels_of(config, m)) {
-      const double level = config.noise_levels[l];
-      const uint64_t noise_seed = derive_seed(config.seed, name, 100 + l);
-      const LabeledCloud cloud = make_labeled_cloud(truth, level, noise_seed, config.ground_truth);
-      ManifestEntry e;
-      e.mesh = name;
-      e.level = level;
-      e.sigma = cloud.sigma;
-      e.diagonal = truth.diagonal;
-      e.r_avg = cloud.r_avg;
-      e.points = cloud.noisy.size();
-      for (size_t i = 0; i < cloud.labels.size(); ++i) {
-        e.feature += cloud.labels.feature[i];
-        e.balance += cloud.labels.balance[i];
+  CreatedFolders created;
+  try {
+    created.make(config.output);
+    for (const DatasetMesh& m : meshes) {
+      const std::string& name = m.name;
+      const fs::path folder = fs::path(config.output) / name;
+      TriangleMesh source;
+      created.make(folder);
+      if (m.procedural_index >= 0) {
+        source = make_procedural_cad_mesh(derive_seed(config.procedural.seed, "procedural-cad", m.procedural_index));
+        write_mesh((folder / "mesh.off").string(), source);
+      } else {
+        source = read_mesh(m.file);
       }
-      e.sharp = cloud.sharp_points;
-      e.seed = noise_seed;
-      e.rotation = truth.rotation;
-      e.clean = name + "/clean.ply";
-      e.noisy = name + "/" + noisy_file_name(level);
-      write_point_cloud((folder / noisy_file_name(level)).string(), labeled_cloud_to_ply(cloud.noisy, cloud.labels), ply);
-      entries.push_back(e);
-      if (progress) progress(e, entries.size(), total);
+      MeshGroundTruth truth = prepare_mesh_ground_truth(name, std::move(source), config.seed, config.ground_truth);
+      PointCloud clean;
+      clean.points = truth.clean.points;
+      clean.normals = truth.clean.normals;
+      clean.set_scalar("face", std::vector<float>(truth.clean.faces.begin(), truth.clean.faces.end()));
+      write_point_cloud((folder / "clean.ply").string(), clean, ply);
+      for (const size_t l : levels_of(config, m)) {
+        const double level = config.noise_levels[l];
+        const uint64_t noise_seed = derive_seed(config.seed, name, 100 + l);
+        const LabeledCloud cloud = make_labeled_cloud(truth, level, noise_seed, config.ground_truth);
+        ManifestEntry e;
+        e.mesh = name;
+        e.level = level;
+        e.sigma = cloud.sigma;
+        e.diagonal = truth.diagonal;
+        e.r_avg = cloud.r_avg;
+        e.points = cloud.noisy.size();
+        for (size_t i = 0; i < cloud.labels.size(); ++i) {
+          e.feature += cloud.labels.feature[i];
+          e.balance += cloud.labels.balance[i];
+        }
+        e.sharp = cloud.sharp_points;
+        e.seed = noise_seed;
+        e.rotation = truth.rotation;
+        e.clean = name + "/clean.ply";
+        e.noisy = name + "/" + noisy_file_name(level);
+        write_point_cloud((folder / noisy_file_name(level)).string(), labeled_cloud_to_ply(cloud.noisy, cloud.labels), ply);
+        entries.push_back(e);
+        if (progress) progress(e, entries.size(), total);
+      }
     }
+    write_file_atomically((fs::path(config.output) / "dataset.yaml").string(),
+                          [&](std::ostream& out) { out << dataset_config_to_yaml(config); });
+    write_manifest((fs::path(config.output) / "manifest.tsv").string(), entries);
+  } catch (...) {
+    created.remove_all();  // no half dataset: only the folders this run made
+    throw;
   }
-  write_file_atomically((fs::path(config.output) / "dataset.yaml").string(),
-                        [&](std::ostream& out) { out << dataset_config_to_yaml(config); });
-  write_manifest((fs::path(config.output) / "manifest.tsv").string(), entries);
   return entries;
 }
 

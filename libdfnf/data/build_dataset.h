@@ -20,8 +20,10 @@ namespace dfnf {
 /// Called after each noisy cloud is written: (entry, done, total).
 using DatasetProgress = std::function<void(const ManifestEntry&, size_t, size_t)>;
 
-/// Throws dfnf::Error naming the mesh file for a missing or malformed mesh; files already
-/// written stay valid (each is written atomically) and the manifest is written last.
+/// Throws dfnf::Error naming the mesh file for a missing or malformed mesh. A failed run
+/// removes the folders it created (the output folder and mesh folders that did not exist
+/// before), so no half dataset is left; in a folder that existed before, files already written
+/// stay valid (each is written atomically) and the manifest is written last.
 std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const DatasetProgress& progress = {});
 
 /// "noise_0.01.ply": the file name of one level.

@@ -21,12 +21,11 @@ void apply_sheet_weights(const Points& points, const Normals& normals, const std
                          std::vector<float>& weights, size_t k, const PositionUpdateParams& params, int threads) {
   if (params.sheet_scale <= 0) return;
   const long n = static_cast<long>(points.size());
-  std::vector<double> offsets(points.size());
-  double spacing_sum = 0;
+  std::vector<double> offsets(points.size()), spacings(points.size());
 #pragma omp parallel num_threads(threads)
   {
     std::vector<double> along(k);
-#pragma omp for schedule(static) reduction(+ : spacing_sum)
+#pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       double spacing = 0;
       for (size_t s = 0; s < k; ++s) {
@@ -36,9 +35,13 @@ void apply_sheet_weights(const Points& points, const Normals& normals, const std
       }
       std::nth_element(along.begin(), along.begin() + k / 2, along.end());
       offsets[i] = along[k / 2];
-      spacing_sum += spacing / static_cast<double>(k);
+      spacings[i] = spacing / static_cast<double>(k);
     }
   }
+  // Summed in index order: a reduction(+) would add per-thread partial sums, whose rounding
+  // depends on the thread count, and -j 1 and -j 2 would give different bytes.
+  double spacing_sum = 0;
+  for (double s : spacings) spacing_sum += s;
   // A pair's offset along n_i is N(0, 2σ²) on one sheet, whose median |·| is 0.954σ; the median
   // over the neighbours ignores a far sheet that holds fewer than half of them.
   auto middle = offsets.begin() + offsets.size() / 2;

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "io/text_reader.h"
+#include "io/triangulate_polygon.h"
 
 namespace dfnf {
 
@@ -246,6 +247,17 @@ PlyData read_ply(std::istream& in, const std::string& file) {
       read_binary_element(in, file, spec, format == Format::BinaryBig, data);
     ply.elements.push_back(std::move(data));
   }
+  // Rows beyond the declared counts would be dropped without a word: a header that lies.
+  if (format == Format::Ascii) {
+    if (header.next_line(false))
+      header.fail(fmt::format("data beyond the {} records the header declares (fix the 'element' count)",
+                              specs.empty() ? 0 : specs.back().count));
+  } else if (in.peek() != std::istream::traits_type::eof()) {
+    const std::streampos here = in.tellg();
+    in.seekg(0, std::ios::end);
+    throw Error(fmt::format("{}: {} bytes follow the last record the header declares (fix the 'element' counts)",
+                            file, static_cast<long long>(in.tellg() - here)));
+  }
   return ply;
 }
 
@@ -293,8 +305,8 @@ TriangleMesh ply_to_mesh(const PlyData& ply, const std::string& file) {
     for (size_t k = begin; k < end; ++k)
       if (values[k] < 0 || values[k] >= nv)
         throw Error(fmt::format("{}: face {} uses vertex index {}, but there are {} vertices", file, f, values[k], nv));
-    for (size_t k = begin + 1; k + 1 < end; ++k)
-      mesh.faces.push_back({static_cast<int>(values[begin]), static_cast<int>(values[k]), static_cast<int>(values[k + 1])});
+    const std::vector<long> polygon(values.begin() + static_cast<long>(begin), values.begin() + static_cast<long>(end));
+    for (const auto& t : triangulate_polygon(polygon, mesh.vertices)) mesh.faces.push_back({t[0], t[1], t[2]});
   }
   return mesh;
 }

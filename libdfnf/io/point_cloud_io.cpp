@@ -6,6 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "io/input_file.h"
 #include "io/read_mesh.h"
 #include "io/text_reader.h"
 
@@ -35,9 +36,8 @@ PointCloud read_xyz(std::istream& in, const std::string& file) {
 
 PointCloud read_point_cloud(const std::string& path) {
   const std::string ext = file_extension(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open point cloud file");
-  if (in.peek() == std::ifstream::traits_type::eof()) throw Error(path + ": empty file");
+  std::ifstream in =
+      open_input_file(path, "point cloud file", ext == "ply" ? InputKind::MaybeBinary : InputKind::Text);
   PointCloud cloud;
   if (ext == "xyz" || ext == "txt" || ext == "pts") cloud = read_xyz(in, path);
   else if (ext == "ply") cloud = ply_to_point_cloud(read_ply(in, path), path);
@@ -45,6 +45,7 @@ PointCloud read_point_cloud(const std::string& path) {
   else if (ext == "obj") cloud.points = read_obj(in, path, false).vertices;
   else throw Error(path + ": unknown point cloud format '." + ext + "' (use .xyz, .ply, .off or .obj)");
   if (cloud.points.empty()) throw Error(path + ": the file holds no points");
+  check_coordinate_range(cloud.points, path);
   return cloud;
 }
 

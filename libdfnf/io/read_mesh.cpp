@@ -8,8 +8,10 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "io/input_file.h"
 #include "io/ply_format.h"
 #include "io/text_reader.h"
+#include "io/triangulate_polygon.h"
 
 namespace dfnf {
 
@@ -22,10 +24,10 @@ std::string file_extension(const std::string& path) {
 
 namespace {
 
-// Appends the fan triangulation of a polygon whose indices have been validated.
+// Appends the triangles of a polygon whose indices have been validated (ear clipping, so that
+// a concave face is covered exactly).
 void add_polygon(const std::vector<long>& polygon, TriangleMesh& mesh) {
-  for (size_t k = 1; k + 1 < polygon.size(); ++k)
-    mesh.faces.push_back({static_cast<int>(polygon[0]), static_cast<int>(polygon[k]), static_cast<int>(polygon[k + 1])});
+  for (const auto& t : triangulate_polygon(polygon, mesh.vertices)) mesh.faces.push_back({t[0], t[1], t[2]});
 }
 
 }  // namespace
@@ -106,17 +108,16 @@ TriangleMesh read_obj(std::istream& in, const std::string& file, bool require_fa
 
 TriangleMesh read_mesh(const std::string& path) {
   const std::string ext = file_extension(path);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open mesh file");
-  if (in.peek() == std::ifstream::traits_type::eof()) throw Error(path + ": empty file");
-  if (ext == "off") return read_off(in, path);
-  if (ext == "obj") return read_obj(in, path);
-  if (ext == "ply") {
-    TriangleMesh mesh = ply_to_mesh(read_ply(in, path), path);
-    if (mesh.faces.empty()) throw Error(path + ": mesh has no faces");
-    return mesh;
-  }
-  throw Error(path + ": unknown mesh format '." + ext + "' (use .off, .obj or .ply)");
+  if (ext != "off" && ext != "obj" && ext != "ply")
+    throw Error(path + ": unknown mesh format '." + ext + "' (use .off, .obj or .ply)");
+  std::ifstream in = open_input_file(path, "mesh file", ext == "ply" ? InputKind::MaybeBinary : InputKind::Text);
+  TriangleMesh mesh;
+  if (ext == "off") mesh = read_off(in, path);
+  else if (ext == "obj") mesh = read_obj(in, path);
+  else mesh = ply_to_mesh(read_ply(in, path), path);
+  if (mesh.faces.empty()) throw Error(path + ": mesh has no faces");
+  check_coordinate_range(mesh.vertices, path);
+  return mesh;
 }
 
 void write_mesh(const std::string& path, const TriangleMesh& mesh) {

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Reads a triangle mesh from OFF, OBJ or PLY (by file extension). Polygons are
-/// fan-triangulated. Errors name the file and the line (or the PLY record).
+/// triangulated by ear clipping in their plane (io/triangulate_polygon.h). Errors name the file and the line (or the PLY record).
 #include <istream>
 #include <string>
 

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <vector>
 
 #include "core/error.h"
 #include "core/threads.h"
@@ -83,9 +85,28 @@ EvaluationReport ResultScorer::score(const PointCloud& result) const {
   return score(result.points, result.has_normals() ? &result.normals : nullptr, label ? &predicted : nullptr);
 }
 
+void ResultScorer::check_result_matches(const Points& points, const std::string& name) const {
+  if (points.size() != noisy_.size())
+    throw Error(fmt::format("{}: {} points, but {} (mesh {}, level {}) has {}: is it a result of this mesh and level?",
+                            name, points.size(), entry_.noisy, entry_.mesh, entry_.level, noisy_.size()));
+  std::vector<double> distance(points.size());
+  const long n = static_cast<long>(points.size());
+#pragma omp parallel for schedule(static) num_threads(resolve_threads(threads_))
+  for (long i = 0; i < n; ++i) distance[i] = (points[i] - clean_.points[clean_tree_->nearest(points[i])]).norm();
+  std::nth_element(distance.begin(), distance.begin() + n / 2, distance.end());
+  const double median = distance[n / 2];
+  const double limit = kMaxMedianSpacings * entry_.r_avg + kMaxMedianSigmas * entry_.sigma;
+  if (!(median <= limit))
+    throw Error(fmt::format("{}: its points lie a median {:.4g} from the clean samples of mesh {} (level {}), above {:.4g} "
+                            "({} r_avg + {} sigma): it is not a result of this mesh (check --mesh and --level)",
+                            name, median, entry_.mesh, entry_.level, limit, kMaxMedianSpacings, kMaxMedianSigmas));
+}
+
 EvaluationReport evaluate_result(const PointCloud& result, const ManifestEntry& entry, const std::string& dataset_dir,
-                                 const std::string& meshes_dir, int threads) {
-  return ResultScorer(entry, dataset_dir, meshes_dir, threads).score(result);
+                                 const std::string& meshes_dir, int threads, const std::string& result_name) {
+  const ResultScorer scorer(entry, dataset_dir, meshes_dir, threads);
+  scorer.check_result_matches(result.points, result_name);
+  return scorer.score(result);
 }
 
 std::string report_json(const EvaluationReport& r, const std::string& method) {

@@ -49,6 +49,15 @@ class ResultScorer {
   /// A cloud with optional normals and a `label` property.
   EvaluationReport score(const PointCloud& result) const;
 
+  /// Checks that `points` (a result read from `name`) belongs to this entry before it is scored,
+  /// so that a result of another mesh or level is not scored without a word: it must have as
+  /// many points as the noisy cloud, and the median distance of its points to the nearest clean
+  /// sample must stay below kMaxMedianSpacings × r_avg + kMaxMedianSigmas × σ (a filtered or a
+  /// noisy cloud of this mesh lies well inside; another mesh lies far outside).
+  /// Throws dfnf::Error naming `name`, the manifest entry and the numbers.
+  void check_result_matches(const Points& points, const std::string& name) const;
+  static constexpr double kMaxMedianSpacings = 5, kMaxMedianSigmas = 3;
+
   /// The surface-GT normal at each position: the oracle's normals.
   Normals surface_normals(const Points& points) const;
 
@@ -69,9 +78,11 @@ class ResultScorer {
   int threads_ = 0;
 };
 
-/// One-shot form of ResultScorer::score.
+/// One-shot form of ResultScorer::score, after ResultScorer::check_result_matches (`result_name`
+/// names the result in its messages).
 EvaluationReport evaluate_result(const PointCloud& result, const ManifestEntry& entry, const std::string& dataset_dir,
-                                 const std::string& meshes_dir, int threads = 0);
+                                 const std::string& meshes_dir, int threads = 0,
+                                 const std::string& result_name = "the result");
 
 std::string report_json(const EvaluationReport& report, const std::string& method);
 /// "| method | mesh | level | MSAE surface | MSAE source | RMS° | PGP5 | PGP10 | RMSE | Chamfer | precision | recall |"

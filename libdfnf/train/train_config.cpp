@@ -99,6 +99,10 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   if (c.run.threads < 0) throw Error(run.where("threads") + " must be 0 (all cores) or positive");
   if (c.run.loader_threads < 0) throw Error(run.where("loader_threads") + " must be 0 (no background loader) or positive");
   if (c.run.max_steps < 0) throw Error(run.where("max_steps") + " must be 0 (no limit) or positive");
+  if (!(c.run.max_minutes >= 0)) throw Error(run.where("max_minutes") + " must be 0 (no limit) or positive");
+  if (!(c.optimizer.beta1 >= 0 && c.optimizer.beta1 < 1)) throw Error(opt.where("beta1") + " must be in [0, 1)");
+  if (!(c.optimizer.beta2 >= 0 && c.optimizer.beta2 < 1)) throw Error(opt.where("beta2") + " must be in [0, 1)");
+  if (!(c.optimizer.weight_decay >= 0)) throw Error(opt.where("weight_decay") + " must be 0 or positive");
   return c;
 }
 

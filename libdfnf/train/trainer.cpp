@@ -13,6 +13,7 @@
 #include "core/threads.h"
 #include "data/patch_dataset.h"
 #include "nn/losses.h"
+#include "train/check_resume_config.h"
 #include "train/distributed.h"
 #include "train/loss_plot.h"
 #include "train/progress_bar.h"
@@ -226,6 +227,7 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
   if (options.resume && std::filesystem::exists(checkpoint_path)) {
     std::string saved_yaml;
     load_checkpoint(checkpoint_path, model, adam, state, saved_yaml);
+    check_resume_config(saved_yaml, config_yaml, checkpoint_path);
     if (dist.is_main())
       spdlog::info("{}: resumed from {} at epoch {}, step {}", kind, checkpoint_path, state.epoch + 1, state.step_in_epoch);
   } else if (dist.is_main()) {

@@ -1,6 +1,9 @@
 #include "data/build_dataset.h"
 
+#include <sys/wait.h>
+
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/error.h"
@@ -100,4 +103,44 @@ TEST_CASE("the manifest round-trips exactly", "[data]") {
   CHECK(back[1].noisy == e.noisy);
   test::write_text(dir.file("bad.tsv"), "# dfnf dataset manifest v1\nfandisk\t0.01\n");
   REQUIRE_THROWS_WITH(read_manifest(dir.file("bad.tsv")), Contains("bad.tsv:2") && Contains("13"));
+}
+
+TEST_CASE("a run that fails halfway removes the folders it made, and only those", "[data][errors]") {
+  test::TempDir dir;
+  DatasetConfig config = small_config(dir);
+  config.noise_levels = {0.01};
+  config.ground_truth.sampling.num_points = 500;
+  const std::filesystem::path meshes = dir.path / "meshes";
+  std::filesystem::create_directories(meshes);
+  std::filesystem::copy_file(test::real_mesh_path("tetrahedron"), meshes / "tetrahedron.off");
+  test::write_text((meshes / "broken.off").string(), "OFF\n3 1 0\n0 0 0\n1 0 0\n");  // ends early
+  config.meshes_dir = meshes.string();
+  test::write_text(dir.file("split.txt"), "tetrahedron\nbroken\n");
+  SECTION("a new output folder goes entirely") {
+    REQUIRE_THROWS_WITH(build_dataset(config), Contains("broken.off"));
+    CHECK_FALSE(std::filesystem::exists(dir.file("out")));
+  }
+  SECTION("an existing output folder and the user's files in it stay") {
+    std::filesystem::create_directories(dir.file("out/mine"));
+    test::write_text(dir.file("out/notes.txt"), "keep");
+    REQUIRE_THROWS_WITH(build_dataset(config), Contains("broken.off"));
+    CHECK(std::filesystem::exists(dir.file("out/notes.txt")));
+    CHECK(std::filesystem::is_directory(dir.file("out/mine")));
+    CHECK_FALSE(std::filesystem::exists(dir.file("out/tetrahedron")));
+    CHECK_FALSE(std::filesystem::exists(dir.file("out/manifest.tsv")));
+  }
+}
+
+TEST_CASE("dfnf-dataset: a size or count out of range is a usage error, not 20,000 points", "[data][errors]") {
+  test::TempDir dir;
+  for (const char* bad : {"--num-points 0", "--num-points -5", "--num-points 10", "--procedural -1", "-j -1",
+                          "--levels 0.01,-0.5"}) {
+    INFO(bad);
+    const std::string command = std::string(DFNF_DATASET_BINARY) + " -c " + DFNF_SOURCE_DIR + "/configs/dataset.yaml -o " +
+                                dir.file("out") + " " + bad + " > " + dir.file("log.txt") + " 2>&1";
+    const int status = std::system(command.c_str());
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 2);
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("out")));
 }

@@ -82,3 +82,31 @@ TEST_CASE("with exact normals the two walls of a thin slab stay apart", "[filter
   update_positions(plain, normals, params);
   CHECK(rms_off_wall(plain) > 0.2 * gap);
 }
+
+TEST_CASE("the position update gives the same bytes for every thread count", "[filter]") {
+  // A noise-free sphere: the sheet weight's σ_d comes from the mean spacing, a sum over all
+  // points, whose rounding must not depend on how the points are split among threads.
+  const SurfaceSamples s = sample_mesh_by_area(test::make_icosphere(3), {4000, 5});
+  Normals normals = s.normals;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> tilt(0, 0.05);
+  for (Vec3& n : normals) n = (n + Vec3(tilt(rng), tilt(rng), tilt(rng))).normalized();
+  std::vector<Points> results;
+  for (int threads : {1, 2, 3, 7}) {
+    Points points = s.points;
+    PositionUpdateParams params;
+    params.threads = threads;
+    update_positions(points, normals, params);
+    results.push_back(points);
+  }
+  for (size_t t = 1; t < results.size(); ++t)
+    for (size_t i = 0; i < results[0].size(); ++i) REQUIRE(results[t][i] == results[0][i]);
+}
+
+TEST_CASE("an exact plane with exact normals stays exactly on its plane", "[filter]") {
+  Points points;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) points.emplace_back(0.025 * i, 0.025 * j, 0.0);
+  update_positions(points, Normals(points.size(), Vec3::UnitZ()));
+  for (const Vec3& p : points) REQUIRE(p.z() == 0.0);
+}

@@ -3,6 +3,9 @@
 // identical, collinear, offset clouds) are in infer/point_cloud_filter_test.cpp.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+
 #include "core/config_node.h"
 #include "core/error.h"
 #include "data/dataset_config.h"
@@ -53,6 +56,51 @@ TEST_CASE("bad input matrix: readers", "[io][errors]") {
     test::write_text(dir.file("f.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
     REQUIRE_THROWS_WITH(read_mesh(dir.file("f.obj")), Contains("f.obj:4"));
   }
+  SECTION("PLY rows beyond the declared count are an error naming the file") {
+    test::write_text(dir.file("x.ply"), "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\n"
+                                        "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n");
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("x.ply")), Contains("x.ply:10") && Contains("beyond the 2 records"));
+    PointCloud two;
+    two.points = {Vec3(0, 0, 0), Vec3(1, 0, 0)};
+    write_point_cloud(dir.file("b.ply"), two);
+    { std::ofstream(dir.file("b.ply"), std::ios::app | std::ios::binary) << std::string(24, '\0'); }
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("b.ply")), Contains("b.ply") && Contains("24 bytes follow"));
+  }
+  SECTION("a concave polygon is triangulated inside the face") {
+    // An L-shaped hexagon: the fan from vertex 0 would cover the missing corner.
+    test::write_text(dir.file("l.off"), "OFF\n6 1 0\n0 0 0\n2 0 0\n2 1 0\n1 1 0\n1 2 0\n0 2 0\n6 4 5 0 1 2 3\n");
+    const TriangleMesh mesh = read_mesh(dir.file("l.off"));
+    REQUIRE(mesh.faces.size() == 4);
+    double area = 0;
+    for (const auto& f : mesh.faces)
+      area += 0.5 * (mesh.vertices[f[1]] - mesh.vertices[f[0]]).cross(mesh.vertices[f[2]] - mesh.vertices[f[0]]).norm();
+    CHECK(area == Approx(3.0));  // the L's area; the fan from vertex 4, (1, 2), sums to 4
+  }
+  SECTION("a UTF-8 byte-order mark is accepted") {
+    test::write_text(dir.file("bom.xyz"), "\xEF\xBB\xBF" "0 0 0\n1 0 0\n");
+    CHECK(read_point_cloud(dir.file("bom.xyz")).size() == 2);
+    test::write_text(dir.file("bom.off"), "\xEF\xBB\xBF" "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    CHECK(read_mesh(dir.file("bom.off")).faces.size() == 1);
+  }
+  SECTION("a folder, a missing file, a compressed or binary .xyz say so") {
+    std::filesystem::create_directories(dir.file("folder.xyz"));
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("folder.xyz")), Contains("folder.xyz: is a folder"));
+    REQUIRE_THROWS_WITH(read_mesh(dir.file("folder.xyz")), Contains("unknown mesh format"));
+    std::filesystem::create_directories(dir.file("folder.off"));
+    REQUIRE_THROWS_WITH(read_mesh(dir.file("folder.off")), Contains("folder.off: is a folder"));
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("none.xyz")), Contains("none.xyz") && Contains("no such file"));
+    test::write_text(dir.file("z.xyz"), std::string("\x1f\x8b\x08\x00rest", 8));
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("z.xyz")), Contains("z.xyz") && Contains("gzip-compressed"));
+    PointCloud two;
+    two.points = {Vec3(0, 0, 0), Vec3(1, 0, 0)};
+    write_point_cloud(dir.file("bin.ply"), two);
+    std::filesystem::copy_file(dir.file("bin.ply"), dir.file("bin.xyz"));
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("bin.xyz")), Contains("bin.xyz") && Contains("binary file"));
+  }
+  SECTION("coordinates too large for doubles") {
+    test::write_text(dir.file("huge.xyz"), "0 0 0\n1e300 0 0\n0 1e300 0\n");
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("huge.xyz")), Contains("huge.xyz") && Contains("too large for doubles"));
+  }
   SECTION("coordinates offset by 1e6 read back exactly") {
     test::write_text(dir.file("g.xyz"), "1000000.125 2000000.25 3.5\n1000001.125 2000000.25 3.5\n");
     const PointCloud cloud = read_point_cloud(dir.file("g.xyz"));
@@ -69,6 +117,15 @@ TEST_CASE("bad input matrix: YAML", "[core][config][errors]") {
   SECTION("an unknown key") {
     test::write_text(dir.file("u.yaml"), "dataset:\n  sead: 3\n");
     REQUIRE_THROWS_WITH(load_dataset_config(dir.file("u.yaml")), Contains("u.yaml") && Contains("dataset.sead"));
+  }
+  SECTION("a repeated key") {
+    test::write_text(dir.file("d.yaml"), "sampling:\n  num_points: 5000\n  num_points: 20\n");
+    REQUIRE_THROWS_WITH(load_dataset_config(dir.file("d.yaml")),
+                        Contains("d.yaml") && Contains("sampling.num_points") && Contains("line 3"));
+  }
+  SECTION("a size below the minimum") {
+    test::write_text(dir.file("s.yaml"), "sampling:\n  num_points: 10\n");
+    REQUIRE_THROWS_WITH(load_dataset_config(dir.file("s.yaml")), Contains("sampling.num_points") && Contains("16"));
   }
   SECTION("a negative size") {
     test::write_text(dir.file("n.yaml"), "sampling:\n  num_points: -5\n");

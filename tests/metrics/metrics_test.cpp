@@ -2,12 +2,15 @@
 #include <Eigen/Geometry>
 
 #include "core/error.h"
+#include "data/manifest.h"
 #include "fixtures.h"
 #include "ground_truth/sample_mesh.h"
+#include "metrics/evaluate_result.h"
 #include "metrics/normal_error.h"
 #include "metrics/surface_distance.h"
 
 using namespace dfnf;
+using Catch::Matchers::Contains;
 
 TEST_CASE("identical clouds and normals score zero", "[metrics]") {
   const SurfaceSamples s = sample_mesh_by_area(test::make_cube(), {3000, 1});
@@ -64,4 +67,24 @@ TEST_CASE("the nearest triangle's normal is the face normal, lifted points inclu
   // Inside the cube a point within 0.02 of an edge is nearer the other face; few points are.
   CHECK(agree > 0.97 * exact.size());
   CHECK(agree < exact.size());
+}
+
+TEST_CASE("dfnf-eval refuses a result of another mesh or with another point count", "[metrics][errors]") {
+  test::TempDir dir;
+  const std::string manifest = test::build_tiny_dataset(dir.file("ds"), 1500);
+  const std::vector<ManifestEntry> entries = read_manifest(manifest);
+  REQUIRE(entries.size() == 2);
+  const ManifestEntry& tetrahedron = entries[0].mesh == "tetrahedron" ? entries[0] : entries[1];
+  const ManifestEntry& knob = entries[0].mesh == "tetrahedron" ? entries[1] : entries[0];
+  const std::string meshes = std::filesystem::path(test::real_mesh_path("tetrahedron")).parent_path().string();
+  const ResultScorer scorer(tetrahedron, dir.file("ds"), meshes);
+  // The noisy cloud itself is a result of this mesh (what --positions-only scores).
+  CHECK_NOTHROW(scorer.check_result_matches(scorer.noisy(), "noisy.ply"));
+  const ResultScorer knob_scorer(knob, dir.file("ds"), meshes);
+  REQUIRE(knob_scorer.noisy().size() == scorer.noisy().size());
+  REQUIRE_THROWS_WITH(scorer.check_result_matches(knob_scorer.noisy(), "knob.ply"),
+                      Contains("knob.ply") && Contains("tetrahedron") && Contains("not a result of this mesh"));
+  Points fewer = scorer.noisy();
+  fewer.pop_back();
+  REQUIRE_THROWS_WITH(scorer.check_result_matches(fewer, "fewer.ply"), Contains("fewer.ply") && Contains("1499 points"));
 }
