@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include "core/command_line.h"
 #include "core/error.h"
@@ -56,15 +57,24 @@ int main(int argc, char** argv) {
     std::vector<dfnf::InputPath> inputs{{config_path, "--config"},
                                         {config.meshes_dir.empty() ? dfnf::default_meshes_dir() : config.meshes_dir, "--meshes"}};
     if (!config.split.empty()) inputs.push_back({config.split, "--split"});
+    // check_outputs() creates a missing output folder; a failed run removes it again if it is empty.
+    const bool output_existed = std::filesystem::exists(config.output);
     dfnf::check_outputs({{config.output, "--output", {}, /*folder=*/true}}, inputs);
     spdlog::info("dfnf-dataset: split {} -> {}", config.split, config.output);
 
     const auto start = std::chrono::steady_clock::now();
-    const auto entries = dfnf::build_dataset(config, [&](const dfnf::ManifestEntry& e, size_t done, size_t total) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      spdlog::info("[{}/{}] {:<22} level {:<6} r_avg {:.4g}  feature {:5.1f} %  balance {:4.1f} %  ({:.1f} s)", done,
-                   total, e.mesh, e.level, e.r_avg, 100.0 * e.feature / e.points, 100.0 * e.balance / e.points, s);
-    });
+    std::vector<dfnf::ManifestEntry> entries;
+    try {
+      entries = dfnf::build_dataset(config, [&](const dfnf::ManifestEntry& e, size_t done, size_t total) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        spdlog::info("[{}/{}] {:<22} level {:<6} r_avg {:.4g}  feature {:5.1f} %  balance {:4.1f} %  ({:.1f} s)", done,
+                     total, e.mesh, e.level, e.r_avg, 100.0 * e.feature / e.points, 100.0 * e.balance / e.points, s);
+      });
+    } catch (...) {
+      std::error_code ec;
+      if (!output_existed) std::filesystem::remove(config.output, ec);  // only if empty: removes no file
+      throw;
+    }
     std::printf("\n%-22s %7s %8s %10s %9s %9s %8s  %s\n", "mesh", "level", "points", "r_avg", "feature", "balance",
                 "|Psi|", "noisy cloud");
     for (const auto& e : entries)

@@ -64,8 +64,8 @@ void check_unique_keys(const YAML::Node& node, const std::string& path, const st
     const std::string full = join(path, kv.first.Scalar());
     const auto [it, fresh] = seen.emplace(kv.first.Scalar(), kv.first);
     if (!fresh)
-      throw Error(origin + ": key '" + full + "'" + line_of(kv.first) + " appears twice (first" + line_of(it->second) +
-                  "); keep one");
+      throw Error(origin + ": key '" + full + "'" + line_of(kv.first) + " appears twice (first at line " +
+                  std::to_string(it->second.Mark().line + 1) + "); keep one");
     check_unique_keys(kv.second, full, origin);
   }
 }

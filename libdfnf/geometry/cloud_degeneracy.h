@@ -19,7 +19,7 @@ enum class Degeneracy {
 /// Classifies `points` (N×3) by the eigenvalues λ0 ≤ λ1 ≤ λ2 of their covariance: a spread
 /// √λ below `relative_tolerance` × √λ2 counts as flat (λ2 itself is compared with the squared
 /// bounding-box size). No throw.
-Degeneracy detect_degeneracy(const Points& points, double relative_tolerance = 1e-9);
+Degeneracy detect_degeneracy(const Points& points, double relative_tolerance = 1e-6);
 
 /// A one-line warning for a degenerate cloud ("PATH: all N points lie on one line ..."), or ""
 /// for Degeneracy::None.

@@ -53,10 +53,12 @@ class ResultScorer {
   /// so that a result of another mesh or level is not scored without a word: it must have as
   /// many points as the noisy cloud, and the median distance of its points to the nearest clean
   /// sample must stay below kMaxMedianSpacings × r_avg + kMaxMedianSigmas × σ (a filtered or a
-  /// noisy cloud of this mesh lies well inside; another mesh lies far outside).
+  /// noisy cloud of this mesh lies well inside: on the tiny dataset at 1500 points the noisy
+  /// tetrahedron's median is 0.020 against a limit of 0.123, while the dragknob's cloud scored as
+  /// the tetrahedron lies a median 0.26 away).
   /// Throws dfnf::Error naming `name`, the manifest entry and the numbers.
   void check_result_matches(const Points& points, const std::string& name) const;
-  static constexpr double kMaxMedianSpacings = 5, kMaxMedianSigmas = 3;
+  static constexpr double kMaxMedianSpacings = 2, kMaxMedianSigmas = 2;
 
   /// The surface-GT normal at each position: the oracle's normals.
   Normals surface_normals(const Points& points) const;

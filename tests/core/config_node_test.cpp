@@ -60,7 +60,7 @@ TEST_CASE("the shipped dataset config loads, and a typo in it is caught", "[core
 
 TEST_CASE("a repeated key is an error naming the key and both lines", "[core][config][errors]") {
   REQUIRE_THROWS_WITH(ConfigNode::parse("model:\n  width: 16\n  stem: small\n  width: 64\n", "dup.yaml"),
-                      Contains("dup.yaml") && Contains("'model.width'") && Contains("line 4") && Contains("line 2"));
+                      Contains("dup.yaml") && Contains("'model.width'") && Contains("line 4") && Contains("first at line 2"));
   REQUIRE_THROWS_WITH(ConfigNode::parse("run: {}\nrun: {epochs: 3}\n", "dup.yaml"), Contains("'run'") && Contains("line 2"));
   // The same key in different sections is no repeat.
   CHECK_NOTHROW(ConfigNode::parse("a: {n: 1}\nb: {n: 2}\n", "ok.yaml"));
