@@ -105,9 +105,9 @@ int main(int argc, char** argv) {
   app.add_option("-k,--iterations", params.inference.iterations, "kappa for every update-driven filter")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  app.add_option("--threshold", params.inference.feature_threshold, "dfnf feature score threshold")
+  app.add_option("--threshold", params.inference.feature_threshold, "dfnf feature score threshold (above 1: no feature points)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(CLI::NonNegativeNumber);
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
   app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");

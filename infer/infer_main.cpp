@@ -75,7 +75,9 @@ int main(int argc, char** argv) {
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
-  app.add_option("--threshold", params.feature_threshold, "feature score threshold")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  app.add_option("--threshold", params.feature_threshold, "feature score threshold (above 1: no feature points)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(CLI::NonNegativeNumber);
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
