@@ -3,7 +3,7 @@
 # (a test checks that the two agree); a missing key keeps the default, an unknown key is an
 # error. Command-line options override the file.
 inference:
-  feature_threshold: 0      # ϖ_t in [0, 1); 0 = the threshold stored with the classifier
+  feature_threshold: 0      # ϖ_t; 0 = the threshold stored with the classifier, 1 or more = no features
   iterations: 6             # κ, filtering passes
   move_points: true         # false: normals only
   perturb: true             # the paper's perturbation of feature points' map centres

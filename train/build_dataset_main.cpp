@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 
 #include "core/command_line.h"
 #include "core/error.h"
@@ -28,11 +29,15 @@ int main(int argc, char** argv) {
   app.add_option("--split", split, "split list (overrides dataset.split)");
   app.add_option("-o,--output", output, "output folder (overrides dataset.output)");
   app.add_option("--meshes", meshes, "folder of NAME.off meshes (overrides dataset.meshes_dir)");
-  app.add_option("-n,--num-points", num_points, "samples per mesh (overrides sampling.num_points)");
-  app.add_option("--levels", levels, "noise levels as fractions of the diagonal")->delimiter(',');
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)");
+  app.add_option("-n,--num-points", num_points, "samples per mesh (overrides sampling.num_points)")
+      ->check(CLI::Range(16L, 1000000000L));
+  app.add_option("--levels", levels, "noise levels as fractions of the diagonal")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)")->check(CLI::NonNegativeNumber);
   long procedural = -1;
-  app.add_option("--procedural", procedural, "procedural CAD-like shapes to add (overrides procedural.count)");
+  app.add_option("--procedural", procedural, "procedural CAD-like shapes to add (overrides procedural.count)")
+      ->check(CLI::Range(0L, 1000000L));
   bool no_rotate = false;
   app.add_flag("--no-rotate", no_rotate, "keep each mesh's own orientation (overrides dataset.rotate)");
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
@@ -43,7 +48,7 @@ int main(int argc, char** argv) {
     if (!split.empty()) config.split = split;
     if (!output.empty()) config.output = output;
     if (!meshes.empty()) config.meshes_dir = meshes;
-    if (num_points > 0) config.ground_truth.sampling.num_points = static_cast<size_t>(num_points);
+    if (num_points >= 0) config.ground_truth.sampling.num_points = static_cast<size_t>(num_points);
     if (!levels.empty()) config.noise_levels = levels;
     if (threads >= 0) config.ground_truth.threads = threads;
     if (no_rotate) config.ground_truth.rotate = false;
@@ -52,15 +57,24 @@ int main(int argc, char** argv) {
     std::vector<dfnf::InputPath> inputs{{config_path, "--config"},
                                         {config.meshes_dir.empty() ? dfnf::default_meshes_dir() : config.meshes_dir, "--meshes"}};
     if (!config.split.empty()) inputs.push_back({config.split, "--split"});
+    // check_outputs() creates a missing output folder; a failed run removes it again if it is empty.
+    const bool output_existed = std::filesystem::exists(config.output);
     dfnf::check_outputs({{config.output, "--output", {}, /*folder=*/true}}, inputs);
     spdlog::info("dfnf-dataset: split {} -> {}", config.split, config.output);
 
     const auto start = std::chrono::steady_clock::now();
-    const auto entries = dfnf::build_dataset(config, [&](const dfnf::ManifestEntry& e, size_t done, size_t total) {
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      spdlog::info("[{}/{}] {:<22} level {:<6} r_avg {:.4g}  feature {:5.1f} %  balance {:4.1f} %  ({:.1f} s)", done,
-                   total, e.mesh, e.level, e.r_avg, 100.0 * e.feature / e.points, 100.0 * e.balance / e.points, s);
-    });
+    std::vector<dfnf::ManifestEntry> entries;
+    try {
+      entries = dfnf::build_dataset(config, [&](const dfnf::ManifestEntry& e, size_t done, size_t total) {
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        spdlog::info("[{}/{}] {:<22} level {:<6} r_avg {:.4g}  feature {:5.1f} %  balance {:4.1f} %  ({:.1f} s)", done,
+                     total, e.mesh, e.level, e.r_avg, 100.0 * e.feature / e.points, 100.0 * e.balance / e.points, s);
+      });
+    } catch (...) {
+      std::error_code ec;
+      if (!output_existed) std::filesystem::remove(config.output, ec);  // only if empty: removes no file
+      throw;
+    }
     std::printf("\n%-22s %7s %8s %10s %9s %9s %8s  %s\n", "mesh", "level", "points", "r_avg", "feature", "balance",
                 "|Psi|", "noisy cloud");
     for (const auto& e : entries)

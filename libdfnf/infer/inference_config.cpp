@@ -32,7 +32,7 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   in.read("hedge", p.hedge);
   in.read("no_rival_fallback", p.no_rival_fallback);
   in.read("threads", p.threads);
-  require(p.feature_threshold >= 0 && p.feature_threshold < 1, in, "feature_threshold", "in [0, 1) (0: the classifier's own)");
+  require(p.feature_threshold >= 0, in, "feature_threshold", "0 (the classifier's own) or positive");
   require(p.iterations >= 1, in, "iterations", "at least 1");
   require(p.batch_size >= 1, in, "batch_size", "at least 1");
   require(p.threads >= 0, in, "threads", "0 (all cores) or positive");

@@ -16,8 +16,8 @@ namespace dfnf {
 constexpr double kPaperFeatureThreshold = 0.85;
 
 struct InferenceParams {
-  /// ϖ_t in (0, 1); 0: the threshold stored with the classifier (chosen on its validation
-  /// meshes), else kPaperFeatureThreshold.
+  /// ϖ_t > 0 (1 or more: no feature points); 0: the threshold stored with the classifier
+  /// (chosen on its validation meshes), else kPaperFeatureThreshold.
   double feature_threshold = 0;
   int iterations = 6;               ///< κ
   bool move_points = true;          ///< false: normals only, one pass, positions untouched

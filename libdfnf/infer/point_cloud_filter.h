@@ -45,7 +45,7 @@ struct StageTimes {
 };
 
 /// The ϖ_t that `params` and `models` give (see InferenceParams::feature_threshold). Throws
-/// dfnf::Error for a threshold outside [0, 1) or NaN.
+/// dfnf::Error for a negative or NaN threshold.
 double feature_threshold(const InferenceParams& params, const ModelSet& models);
 
 /// The unit normal n minimising the expected squared angle p·∠(n, a)² + (1 − p)·∠(n, b)², for

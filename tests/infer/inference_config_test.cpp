@@ -54,7 +54,7 @@ TEST_CASE("an inference config sets what it names and rejects bad keys and value
   CHECK(p.update.iterations == InferenceParams().update.iterations);  // missing keys keep their defaults
   CHECK_THROWS_WITH(parse_inference_config("update: {kk: 3}\n", "t.yaml"), Contains("t.yaml") && Contains("kk"));
   CHECK_THROWS_WITH(parse_inference_config("inference: {iterations: 0}\n", "t.yaml"), Contains("inference.iterations"));
-  CHECK_THROWS_WITH(parse_inference_config("inference: {feature_threshold: 1.5}\n", "t.yaml"), Contains("feature_threshold"));
+  CHECK_THROWS_WITH(parse_inference_config("inference: {feature_threshold: -0.5}\n", "t.yaml"), Contains("feature_threshold"));
   CHECK_THROWS_WITH(parse_inference_config("voting: {second_face: -1}\n", "t.yaml"), Contains("voting.second_face"));
   CHECK_THROWS_WITH(parse_inference_config("update: {k: many}\n", "t.yaml"), Contains("update.k"));
   CHECK_THROWS_AS(load_inference_config("no/such/infer.yaml"), Error);
