@@ -82,3 +82,8 @@ if(DFNF_BUILD_LEARNING)
   add_dependencies(dfnf_learning_tests dfnf_distributed_helper dfnf-train dfnf-infer)
   catch_discover_tests(dfnf_learning_tests)
 endif()
+
+# ctest passes a discovered test's name to Catch as a filter, and a name holding ';' becomes
+# a filter that matches nothing, so that test would pass without running: forbid such names.
+add_test(NAME test_names_hold_no_semicolon
+  COMMAND sh -c "! grep -rnE 'TEST_CASE\\(\"[^\"]*;' '${CMAKE_CURRENT_SOURCE_DIR}'")

@@ -9,7 +9,7 @@
 using namespace dfnf;
 using Catch::Matchers::Contains;
 
-TEST_CASE("config sections read into structs; missing keys keep defaults", "[core][config]") {
+TEST_CASE("config sections read into structs, missing keys keep defaults", "[core][config]") {
   const ConfigNode root = ConfigNode::parse("a:\n  n: 7\n  x: 0.5\n  list: [1, 2.5]\n", "test.yaml");
   int n = 1, missing = 42;
   double x = 0;

@@ -142,6 +142,7 @@ TEST_CASE("procedural shapes join the dataset as ordinary meshes, at their drawn
   const std::vector<ManifestEntry> third = build_dataset(other);
   CHECK(third[0].mesh == "cad5-0000");
   CHECK(third[0].feature != entries[0].feature);
+}
 
 TEST_CASE("a run that fails halfway removes the folders it made, and only those", "[data][errors]") {
   test::TempDir dir;

@@ -74,7 +74,7 @@ TEST_CASE("patches are drawn per mesh, reproducibly, from the right points", "[d
   }
 }
 
-TEST_CASE("pair targets keep balance points and carry the point's face; epochs can have a fixed size", "[data]") {
+TEST_CASE("pair targets keep balance points and carry the point's face, epochs can have a fixed size", "[data]") {
   test::TempDir dir;
   const std::string manifest = test::build_tiny_dataset(dir.file("ds"));
   const TinyClouds clouds(dir);

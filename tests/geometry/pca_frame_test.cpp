@@ -25,7 +25,7 @@ TEST_CASE("the PCA frame of a tilted plane patch has μ3 along the plane normal"
   CHECK(frame.eigenvalues(1) >= frame.eigenvalues(2));
 }
 
-TEST_CASE("a centre far off its patch tips the point-centred frame; the centroid frame keeps the plane's normal",
+TEST_CASE("a centre far off its patch tips the point-centred frame, the centroid frame keeps the plane's normal",
           "[geometry]") {
   // A unit disc of the plane z = 0 seen from p = (0, 0, 0.6): about p the normal direction has
   // variance 0.36, more than the in-plane 0.25, so μ3 lies in the plane. About the centroid it is 0.

@@ -22,7 +22,7 @@ TEST_CASE("identical clouds and normals score zero", "[metrics]") {
   CHECK(rmse_per_mille(d, 2 * std::sqrt(3.0)) < 1e-9);
 }
 
-TEST_CASE("a known rotation gives a known angle; orientation does not matter", "[metrics]") {
+TEST_CASE("a known rotation gives a known angle, orientation does not matter", "[metrics]") {
   const SurfaceSamples s = sample_mesh_by_area(test::make_icosphere(2), {1000, 2});
   const double theta = 7.0 * M_PI / 180;
   Normals turned(s.normals.size());

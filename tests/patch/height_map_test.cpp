@@ -107,7 +107,7 @@ TEST_CASE("batches do not depend on the thread count", "[patch]") {
   CHECK(a.frames == b.frames);
 }
 
-TEST_CASE("centres off the cloud work; isolated points give invalid zero maps", "[patch]") {
+TEST_CASE("centres off the cloud work, isolated points give invalid zero maps", "[patch]") {
   Points points = sample_mesh_by_area(test::make_square(), {5000, 1}).points;
   points.emplace_back(50, 50, 50);  // an outlier far from everything
   const KdTree tree(points);
