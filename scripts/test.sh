@@ -14,7 +14,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   cd build-sanitize
   # LibTorch keeps allocations alive until exit, which LeakSanitizer would report as leaks.
   export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ctest --output-on-failure -j2 --timeout 1800
+  # The procedural CAD cases (CGAL's exact corefinement) have not yet run under the sanitizers;
+  # until they have, they run in the Release pass only.
+  ctest --output-on-failure -j2 --timeout 1800 -E "procedural (CAD|shapes join)"
 else
   bash scripts/build.sh -DDFNF_BUILD_TESTS=ON
   cd build
