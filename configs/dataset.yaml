@@ -18,7 +18,10 @@ ground_truth:
   crease_scale: 3.0         # creases must show over 3 x the clean spacing (0 = every mesh-level sharp edge, the paper)
   crease_min_length: 5.0    # and form feature curves at least 5 x the clean spacing long
   spacing_k: 6              # r_avg = mean distance to the k nearest neighbours
-  patch_radius: 5.0         # x r_avg, the patch for n1/n2 and the priorities
+  pair_rule: across         # a feature point's n1/n2: its own face and the face across the crease
+                            # within across_radius (widest = the widest pair of its patch, the paper)
+  across_radius: 3.0        # x r_avg
+  patch_radius: 5.0         # x r_avg, the patch for the priorities (and for widest pairs)
   feature_band: 2.0         # r_f, x r_avg
   sigma_f: 2.0              # x r_avg
   balance_threshold: 0.06   # |w1-w2|/(w1+w2) below this is a balance point

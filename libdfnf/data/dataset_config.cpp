@@ -29,6 +29,10 @@ DatasetConfig load_dataset_config(const std::string& path) {
   g.read("crease_scale", config.ground_truth.crease_scale);
   g.read("crease_min_length", config.ground_truth.crease_min_length);
   g.read("spacing_k", config.ground_truth.spacing.k);
+  std::string pair_rule = pair_rule_name(config.ground_truth.labels.pair_rule);
+  g.read("pair_rule", pair_rule);
+  config.ground_truth.labels.pair_rule = parse_pair_rule(pair_rule, g.where("pair_rule"));
+  g.read("across_radius", config.ground_truth.labels.across_radius);
   g.read("patch_radius", config.ground_truth.labels.patch_radius);
   g.read("feature_band", config.ground_truth.labels.feature_band);
   g.read("sigma_f", config.ground_truth.labels.sigma_f);
@@ -53,7 +57,7 @@ DatasetConfig load_dataset_config(const std::string& path) {
   if (config.ground_truth.spacing.k < 1) throw Error(g.where("spacing_k") + " must be at least 1");
   const auto& l = config.ground_truth.labels;
   const std::pair<const char*, double> positive[] = {
-      {"patch_radius", l.patch_radius}, {"feature_band", l.feature_band}, {"sigma_f", l.sigma_f}};
+      {"across_radius", l.across_radius}, {"patch_radius", l.patch_radius}, {"feature_band", l.feature_band}, {"sigma_f", l.sigma_f}};
   for (const auto& [key, value] : positive)
     if (!(value > 0)) throw Error(g.where(key) + " must be positive");
   if (!(config.ground_truth.sharp.angle_deg > 0 && config.ground_truth.sharp.angle_deg < 90))

@@ -14,6 +14,14 @@ namespace {
 constexpr double kCos30 = 0.86602540378443864676;
 }
 
+PairRule parse_pair_rule(const std::string& name, const std::string& where) {
+  if (name == "across") return PairRule::Across;
+  if (name == "widest") return PairRule::Widest;
+  throw Error(where + ": unknown pair rule '" + name + "' (expected across or widest)");
+}
+
+std::string pair_rule_name(PairRule rule) { return rule == PairRule::Across ? "across" : "widest"; }
+
 double classifier_weight(double theta) {
   const double c = std::cos(theta) / kCos30;
   return std::exp(1.0 - c * c);
@@ -54,10 +62,11 @@ PointLabels compute_point_labels(const Points& noisy, const KdTree& noisy_tree, 
 
   // Pass 2: n1, n2, ω1, ω2, θ of feature points; the rest keep their single normal.
   const double radius = params.patch_radius * r_avg;
+  const double across_radius = params.across_radius * r_avg;
   const double inv_sigma2 = 1.0 / std::pow(params.sigma_f * r_avg, 2);
 #pragma omp parallel num_threads(threads)
   {
-    std::vector<Neighbor> patch;
+    std::vector<Neighbor> patch, near_clean;
     std::vector<std::pair<int, size_t>> faces;  // (source face, a neighbour on it)
 #pragma omp for schedule(dynamic, 64)
     for (long i = 0; i < n; ++i) {
@@ -68,25 +77,39 @@ PointLabels compute_point_labels(const Points& noisy, const KdTree& noisy_tree, 
         continue;
       }
       noisy_tree.radius_search(noisy[i], radius, patch);
-      // One normal per distinct face: samples of one face share its normal. Sorted by face so
-      // that ties between equally good pairs resolve the same way on every run.
-      faces.clear();
-      for (const Neighbor& nb : patch) faces.emplace_back(clean.faces[labels.nearest_clean[nb.first]], nb.first);
-      std::sort(faces.begin(), faces.end());
-      faces.erase(std::unique(faces.begin(), faces.end(),
-                              [](const auto& x, const auto& y) { return x.first == y.first; }),
-                  faces.end());
       Vec3 a = labels.normal[i], b = labels.normal[i];
-      double best = 2.0;
-      for (size_t u = 0; u < faces.size(); ++u) {
-        const Vec3& nu = labels.normal[faces[u].second];
-        for (size_t v = u + 1; v < faces.size(); ++v) {
-          const Vec3& nv = labels.normal[faces[v].second];
-          const double c = std::abs(nu.dot(nv));
+      if (params.pair_rule == PairRule::Across) {
+        // The own face, and the clean normal farthest from it nearby: the face across the crease.
+        clean_tree.radius_search(noisy[i], across_radius, near_clean);
+        double best = 2.0;
+        for (const Neighbor& nb : near_clean) {
+          const Vec3& nc = clean.normals[nb.first];
+          const double c = std::abs(a.dot(nc));
           if (c < best) {
             best = c;
-            a = nu;
-            b = nv;
+            b = nc;
+          }
+        }
+      } else {
+        // One normal per distinct face: samples of one face share its normal. Sorted by face so
+        // that ties between equally good pairs resolve the same way on every run.
+        faces.clear();
+        for (const Neighbor& nb : patch) faces.emplace_back(clean.faces[labels.nearest_clean[nb.first]], nb.first);
+        std::sort(faces.begin(), faces.end());
+        faces.erase(std::unique(faces.begin(), faces.end(),
+                                [](const auto& x, const auto& y) { return x.first == y.first; }),
+                    faces.end());
+        double best = 2.0;
+        for (size_t u = 0; u < faces.size(); ++u) {
+          const Vec3& nu = labels.normal[faces[u].second];
+          for (size_t v = u + 1; v < faces.size(); ++v) {
+            const Vec3& nv = labels.normal[faces[v].second];
+            const double c = std::abs(nu.dot(nv));
+            if (c < best) {
+              best = c;
+              a = nu;
+              b = nv;
+            }
           }
         }
       }

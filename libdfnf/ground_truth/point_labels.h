@@ -6,9 +6,15 @@
 /// For noisy point p with patch χ = the noisy points within r = patch_radius·r_avg:
 ///   - feature:   ‖p − g‖ < r_f = feature_band·r_avg for some g ∈ Ψ (the paper's ∀ means ∃);
 ///   - normal:    the GT normal of the clean sample nearest to p ("surface GT");
-///   - n1, n2:    feature points only: of the surface-GT normals of χ, the pair with the
-///                largest unoriented angle (smallest |n_a·n_b|). Normals are unoriented, so a
-///                thin plate's two sides count as parallel, not as 180° apart;
+///   - n1, n2:    feature points only, by pair_rule:
+///                  across (default): the point's own surface-GT normal, and of the clean
+///                  samples within across_radius·r_avg of p the normal at the largest
+///                  unoriented angle from it: the face across the nearest crease;
+///                  widest (the paper's reading): of the surface-GT normals of χ, the pair with
+///                  the largest unoriented angle. Near a corner or on a curved face it can leave
+///                  out the point's own face;
+///                Normals are unoriented, so a thin plate's two sides count as parallel, not as
+///                180° apart;
 ///   - ω1, ω2:    paper Eq. (weights): Σ_{p_i∈χ} softmax over the two planes through p of
 ///                −d(p_i, P_k)²/σ_f², with σ_f = sigma_f·r_avg; the larger goes first (dominant);
 ///   - θ:         angle between n1 and n2 (0 for non-feature points), in radians;
@@ -17,6 +23,7 @@
 ///                normal is ill-defined, so the feature net does not train on it.
 /// Non-feature points have n1 = n2 = normal, ω1 = 1, ω2 = 0 (their patches are not searched).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/types.h"
@@ -26,7 +33,16 @@ namespace dfnf {
 
 class KdTree;
 
+/// How a feature point's pair (n1, n2) is chosen (see compute_point_labels).
+enum class PairRule { Across, Widest };
+
+/// "across" or "widest"; throws dfnf::Error naming `where` for anything else.
+PairRule parse_pair_rule(const std::string& name, const std::string& where);
+std::string pair_rule_name(PairRule rule);
+
 struct LabelParams {
+  PairRule pair_rule = PairRule::Across;
+  double across_radius = 3.0;      ///< × r_avg: PairRule::Across searches the clean samples this near p
   double patch_radius = 5.0;       ///< × r_avg: the patch χ, as for the height map
   double feature_band = 2.0;       ///< r_f, × r_avg
   double sigma_f = 2.0;            ///< σ_f, × r_avg

@@ -35,6 +35,8 @@ PatchTask task_of(ModelKind kind) {
   return PatchTask::Classify;
 }
 
+}  // namespace
+
 PatchDatasetParams dataset_params(const TrainConfig& c) {
   PatchDatasetParams p;
   const int loader_threads = c.run.loader_threads > 0 ? c.run.loader_threads : c.run.threads;
@@ -56,6 +58,8 @@ PatchDatasetParams dataset_params(const TrainConfig& c) {
   p.threads = loader_threads;
   return p;
 }
+
+namespace {
 
 struct Tensors {
   torch::Tensor maps, targets, weights;
@@ -117,6 +121,8 @@ ThresholdChoice choose_threshold(const std::vector<float>& scores, const std::ve
   }
   return reached ? best : best_f1;
 }
+
+}  // namespace
 
 ValidationResult validate_model(Model& model, const TrainConfig& config, const PatchDataset& data, int batch_size) {
   ValidationResult r;
@@ -193,6 +199,8 @@ ValidationResult validate_model(Model& model, const TrainConfig& config, const P
   }
   return r;
 }
+
+namespace {
 
 void set_lr(torch::optim::Adam& adam, double lr) {
   for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);

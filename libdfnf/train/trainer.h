@@ -16,6 +16,7 @@
 #include <functional>
 #include <string>
 
+#include "data/patch_dataset.h"
 #include "train/checkpoint.h"
 #include "train/train_config.h"
 
@@ -57,5 +58,12 @@ struct ValidationResult {
   double pca_rms_angle_deg = 0;
   size_t count = 0;
 };
+
+/// The patch dataset a config trains on (its manifest, task, height maps and validation meshes).
+PatchDatasetParams dataset_params(const TrainConfig& config);
+
+/// Runs `model` over data's validation patches in batches of batch_size, as the trainer does
+/// after each epoch. The model is left in training mode.
+ValidationResult validate_model(Model& model, const TrainConfig& config, const PatchDataset& data, int batch_size);
 
 }  // namespace dfnf

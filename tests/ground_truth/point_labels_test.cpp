@@ -125,3 +125,40 @@ TEST_CASE("labels on a wedge of known angle: the apex edge's two faces and their
   for (size_t i = 0; i < cloud.noisy.size(); ++i)
     if (cloud.noisy[i].head<2>().norm() < 0.05 && std::abs(cloud.noisy[i].z()) < 0.3) CHECK_FALSE(cloud.labels.feature[i]);
 }
+
+TEST_CASE("near a cube corner the across rule pairs the own face with one across a crease", "[ground_truth]") {
+  GroundTruthParams params = unrotated();
+  const MeshGroundTruth truth = prepare_mesh_ground_truth("cube", test::make_cube(), 1, params);
+  size_t own_left_out[2] = {0, 0}, near_corner = 0;
+  for (PairRule rule : {PairRule::Across, PairRule::Widest}) {
+    params.labels.pair_rule = rule;
+    const LabeledCloud cloud = make_labeled_cloud(truth, 0.0, 2, params);
+    const PointLabels& l = cloud.labels;
+    near_corner = 0;
+    for (size_t i = 0; i < cloud.noisy.size(); ++i) {
+      const Vec3 q = cloud.noisy[i].cwiseAbs();
+      // On some face, within 2 r_avg of the two edges through one of its corners.
+      if ((Vec3::Ones() - q).maxCoeff() > 2 * cloud.r_avg || !l.feature[i]) continue;
+      ++near_corner;
+      const Vec3& own = l.normal[i];
+      const bool own_in_pair = std::abs(l.n1[i].dot(own)) > 1 - 1e-9 || std::abs(l.n2[i].dot(own)) > 1 - 1e-9;
+      own_left_out[rule == PairRule::Widest] += !own_in_pair;
+      if (rule == PairRule::Across) {
+        CHECK(own_in_pair);
+        CHECK(l.theta[i] == Approx(M_PI / 2));  // the other member is one of the two faces across
+      }
+    }
+  }
+  REQUIRE(near_corner > 20);
+  CHECK(own_left_out[0] == 0);
+  // The widest pair of a corner's patch is any two of its three faces: often not the own one.
+  CHECK(own_left_out[1] > near_corner / 10);
+}
+
+TEST_CASE("pair rules parse by name", "[ground_truth]") {
+  CHECK(parse_pair_rule("across", "k") == PairRule::Across);
+  CHECK(parse_pair_rule("widest", "k") == PairRule::Widest);
+  CHECK(pair_rule_name(PairRule::Widest) == "widest");
+  CHECK_THROWS_WITH(parse_pair_rule("wide", "file.yaml:3 ground_truth.pair_rule"),
+                    Catch::Contains("file.yaml:3") && Catch::Contains("across or widest"));
+}
