@@ -9,9 +9,9 @@ if(DFNF_BUILD_LEARNING)
   target_link_libraries(network_throughput PRIVATE dfnf_learning CLI11::CLI11)
   target_precompile_headers(network_throughput REUSE_FROM dfnf_learning)
 
-  add_executable(feature_validation feature_validation.cpp)
-  target_link_libraries(feature_validation PRIVATE dfnf_learning CLI11::CLI11)
-  target_precompile_headers(feature_validation REUSE_FROM dfnf_learning)
+  add_executable(validation_breakdown validation_breakdown.cpp)
+  target_link_libraries(validation_breakdown PRIVATE dfnf_learning CLI11::CLI11)
+  target_precompile_headers(validation_breakdown REUSE_FROM dfnf_learning)
 
   add_executable(infer_pipeline infer_pipeline.cpp)
   target_link_libraries(infer_pipeline PRIVATE dfnf_learning CLI11::CLI11)

@@ -15,7 +15,7 @@ bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=OFF
 levels=0.005,0.01,0.015,0.02
 shapes=300   # procedural CAD-like shapes beside the train split (ground_truth/procedural_cad.h)
 # A dataset from another recipe (no or other procedural shapes) is rebuilt.
-grep -qx "  count: $shapes" build/datasets/train/dataset.yaml 2>/dev/null ||
+{ grep -qx "  count: $shapes" build/datasets/train/dataset.yaml && grep -qx "  pair_rule: across" build/datasets/train/dataset.yaml; } 2>/dev/null ||
   ./build/train/dfnf-dataset --config configs/dataset.yaml --split datasets/splits/train.txt \
     --output build/datasets/train --levels "$levels" --procedural "$shapes"
 # A run interrupted on another machine continues from the checkpoints committed under

@@ -27,7 +27,7 @@ LoadedModel load_model(const std::string& path) {
   std::vector<TrainConfig> configs = parse_train_configs(config.toStringRef(), path + " (its stored config)");
   LoadedModel loaded;
   loaded.config = configs.at(0);
-  loaded.model = std::make_unique<Model>(loaded.config.kind, loaded.config.resnet);
+  loaded.model = std::make_unique<Model>(loaded.config.kind, loaded.config.resnet, loaded.config.classifier_net);
   load_weights(path, *loaded.model);
   loaded.threshold = load_threshold(path);
   loaded.model->module().eval();

@@ -17,8 +17,8 @@ void validate(const ResNetOptions& o) {
     throw Error("resnet stem '" + o.stem + "' is unknown: use 'cifar' (the paper's) or 'imagenet'");
   if (o.width < 1) throw Error("resnet width must be at least 1");
   if (o.input_size != 48 && o.input_size != 32) throw Error("resnet input_size must be 48 or 32");
-  if (o.outputs != 3 && o.outputs != 6 && o.outputs != 7)
-    throw Error("resnet outputs must be 3 (non-feature), 6 (feature, ordered pair) or 7 (feature, unordered pair)");
+  if (o.outputs != 2 && o.outputs != 3 && o.outputs != 6 && o.outputs != 7)
+    throw Error("resnet outputs must be 2 (classifier), 3 (non-feature), 6 (feature, ordered pair) or 7 (feature, unordered pair)");
 }
 
 BasicBlockImpl::BasicBlockImpl(int in_channels, int out_channels, int stride) {

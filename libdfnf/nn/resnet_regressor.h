@@ -19,10 +19,10 @@ struct ResNetOptions {
   std::string stem = "cifar";  ///< "cifar" or "imagenet"
   int width = 64;              ///< channels of layer1; layers 2-4 double it
   int input_size = 48;         ///< 48 or 32 (the loader resizes)
-  int outputs = 3;             ///< 3 non-feature; feature: 6 (ordered pair) or 7 (pair + membership logit)
+  int outputs = 3;             ///< 2 classifier; 3 non-feature; feature: 6 (ordered pair) or 7 (pair + membership logit)
 };
 
-/// Throws dfnf::Error for an unknown stem, a width < 1, or outputs other than 3, 6 or 7.
+/// Throws dfnf::Error for an unknown stem, a width < 1, or outputs other than 2, 3, 6 or 7.
 void validate(const ResNetOptions& options);
 
 class BasicBlockImpl : public torch::nn::Module {

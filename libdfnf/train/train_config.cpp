@@ -10,7 +10,9 @@
 
 namespace dfnf {
 
-int TrainConfig::input_size() const { return kind == ModelKind::Classifier ? 32 : resnet.input_size; }
+int TrainConfig::input_size() const {
+  return kind == ModelKind::Classifier && classifier_net == ClassifierNet::LeNet ? 32 : resnet.input_size;
+}
 int TrainConfig::outputs() const {
   if (kind == ModelKind::Classifier) return 2;
   if (kind == ModelKind::NonFeatureNormals) return 3;
@@ -28,6 +30,9 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   model.read("stem", c.resnet.stem);
   model.read("width", c.resnet.width);
   model.read("input_size", c.resnet.input_size);
+  std::string classifier_net = classifier_net_name(c.classifier_net);
+  model.read("classifier_net", classifier_net);
+  c.classifier_net = parse_classifier_net(classifier_net, model.where("classifier_net"));
 
   const ConfigNode hm = root.section("height_map");
   hm.read("radius_scale", c.height_map.radius_scale);
@@ -77,8 +82,8 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   run.read("max_minutes", c.run.max_minutes);
   if (!output_is_final) c.run.output += "/" + model_kind_name(kind);
 
-  c.resnet.outputs = c.outputs() == 2 ? 3 : c.outputs();
-  if (c.kind != ModelKind::Classifier) {
+  c.resnet.outputs = c.outputs();
+  if (c.kind != ModelKind::Classifier || c.classifier_net == ClassifierNet::ResNet) {
     try {
       validate(c.resnet);
     } catch (const Error& e) {
@@ -142,7 +147,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
   std::string val;
   for (const auto& m : c.data.validation_meshes) val += fmt::format("{}\"{}\"", val.empty() ? "" : ", ", m);
   return fmt::format(
-      "models: [{}]\noutput_is_final: true\nmodel:\n  stem: {}\n  width: {}\n  input_size: {}\n"
+      "models: [{}]\noutput_is_final: true\nmodel:\n  stem: {}\n  width: {}\n  input_size: {}\n  classifier_net: {}\n"
       "height_map:\n  radius_scale: {}\n  frame_center: {}\n"
       "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  patches_per_epoch: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
       "  validation_patches_per_mesh: {}\n  exclude_prefix: \"{}\"\n"
@@ -151,7 +156,8 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       "optimizer:\n  lr: {}\n  beta1: {}\n  beta2: {}\n  weight_decay: {}\n  lr_decay: {}\n  lr_decay_every: {}\n"
       "run:\n  output: \"{}\"\n  epochs: {}\n  batch_size: {}\n  seed: {}\n  threads: {}\n  loader_threads: {}\n  max_steps: {}\n"
       "  max_minutes: {}\n",
-      model_kind_name(c.kind), c.resnet.stem, c.resnet.width, c.resnet.input_size, c.height_map.radius_scale,
+      model_kind_name(c.kind), c.resnet.stem, c.resnet.width, c.resnet.input_size, classifier_net_name(c.classifier_net),
+      c.height_map.radius_scale,
       frame_center_name(c.height_map.frame_center),
       c.data.manifest, c.data.patches_per_mesh, c.data.patches_per_epoch, val, c.data.validation_fraction, c.data.validation_patches_per_mesh, c.data.exclude_prefix,
       c.augment.swap_axes, c.augment.flip_axes, feature_target_name(c.loss.feature_target), c.loss.membership_weight, c.loss.sign_invariant,

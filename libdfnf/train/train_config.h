@@ -80,7 +80,8 @@ struct RunParams {
 
 struct TrainConfig {
   ModelKind kind = ModelKind::Classifier;
-  ResNetOptions resnet;     ///< normal nets only; outputs follow the kind
+  ResNetOptions resnet;     ///< normal nets, and a ResNet classifier; outputs follow the kind
+  ClassifierNet classifier_net = ClassifierNet::LeNet;  ///< YAML model.classifier_net
   HeightMapParams height_map;
   TrainDataParams data;
   AugmentParams augment;
@@ -88,7 +89,7 @@ struct TrainConfig {
   OptimizerParams optimizer;
   RunParams run;
 
-  /// The network's input side: 32 for the classifier, resnet.input_size otherwise.
+  /// The network's input side: 32 for a LeNet classifier, resnet.input_size otherwise.
   int input_size() const;
   int outputs() const;
 };

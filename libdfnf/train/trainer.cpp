@@ -94,21 +94,25 @@ struct ThresholdChoice {
   double threshold = kFeatureThreshold, precision = 0, recall = 0;
 };
 
+ThresholdChoice precision_recall_at(double threshold, const std::vector<float>& scores, const std::vector<uint8_t>& actual) {
+  size_t tp = 0, fp = 0, fn = 0;
+  for (size_t i = 0; i < scores.size(); ++i) {
+    const bool predicted = scores[i] > threshold;
+    tp += predicted && actual[i];
+    fp += predicted && !actual[i];
+    fn += !predicted && actual[i];
+  }
+  return {threshold, tp + fp ? static_cast<double>(tp) / (tp + fp) : 0.0, tp + fn ? static_cast<double>(tp) / (tp + fn) : 0.0};
+}
+
 ThresholdChoice choose_threshold(const std::vector<float>& scores, const std::vector<uint8_t>& actual) {
   ThresholdChoice best, best_f1;
   bool reached = false;
   double f1_max = -1;
   for (int step = 5; step <= 99; ++step) {
     const double threshold = step / 100.0;
-    size_t tp = 0, fp = 0, fn = 0;
-    for (size_t i = 0; i < scores.size(); ++i) {
-      const bool predicted = scores[i] > threshold;
-      tp += predicted && actual[i];
-      fp += predicted && !actual[i];
-      fn += !predicted && actual[i];
-    }
-    const double precision = tp + fp ? static_cast<double>(tp) / (tp + fp) : 0.0;
-    const double recall = tp + fn ? static_cast<double>(tp) / (tp + fn) : 0.0;
+    const ThresholdChoice at = precision_recall_at(threshold, scores, actual);
+    const double precision = at.precision, recall = at.recall;
     if (precision >= kTargetPrecision && (!reached || recall > best.recall)) {
       best = {threshold, precision, recall};
       reached = true;
@@ -124,7 +128,8 @@ ThresholdChoice choose_threshold(const std::vector<float>& scores, const std::ve
 
 }  // namespace
 
-ValidationResult validate_model(Model& model, const TrainConfig& config, const PatchDataset& data, int batch_size) {
+ValidationResult validate_model(Model& model, const TrainConfig& config, const PatchDataset& data, int batch_size,
+                                double threshold) {
   ValidationResult r;
   const auto& refs = data.validation_patches();
   if (refs.empty()) return r;
@@ -182,7 +187,7 @@ ValidationResult validate_model(Model& model, const TrainConfig& config, const P
   r.loss = loss_sum / r.count;
   auto rms_deg = [&](double sum, double n) { return std::sqrt(sum / n) * 180.0 / M_PI; };
   if (model.kind() == ModelKind::Classifier) {
-    const ThresholdChoice choice = choose_threshold(scores, actual);
+    const ThresholdChoice choice = threshold > 0 ? precision_recall_at(threshold, scores, actual) : choose_threshold(scores, actual);
     r.threshold = choice.threshold;
     r.precision = choice.precision;
     r.recall = choice.recall;
@@ -226,8 +231,8 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
   const std::string kind = model_kind_name(config.kind);
   const PatchDataset data(dataset_params(config));
   ResNetOptions resnet = config.resnet;
-  resnet.outputs = config.outputs() == 2 ? 3 : config.outputs();
-  Model model(config.kind, resnet);
+  resnet.outputs = config.outputs();
+  Model model(config.kind, resnet, config.classifier_net);
   torch::optim::Adam adam(model.module().parameters(), torch::optim::AdamOptions(config.optimizer.lr)
                                                             .betas({config.optimizer.beta1, config.optimizer.beta2})
                                                             .weight_decay(config.optimizer.weight_decay));
@@ -236,7 +241,9 @@ TrainResult train_model(const TrainConfig& config, const TrainOptions& options) 
   if (options.resume && std::filesystem::exists(checkpoint_path)) {
     std::string saved_yaml;
     load_checkpoint(checkpoint_path, model, adam, state, saved_yaml);
-    check_resume_config(saved_yaml, config_yaml, checkpoint_path);
+    // Read back through the parser, so that keys newer than the checkpoint take their defaults.
+    const std::vector<TrainConfig> saved = parse_train_configs(saved_yaml, checkpoint_path);
+    check_resume_config(saved.size() == 1 ? train_config_to_yaml(saved[0]) : saved_yaml, config_yaml, checkpoint_path);
     if (dist.is_main())
       spdlog::info("{}: resumed from {} at epoch {}, step {}", kind, checkpoint_path, state.epoch + 1, state.step_in_epoch);
   } else if (dist.is_main()) {

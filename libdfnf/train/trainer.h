@@ -63,7 +63,9 @@ struct ValidationResult {
 PatchDatasetParams dataset_params(const TrainConfig& config);
 
 /// Runs `model` over data's validation patches in batches of batch_size, as the trainer does
-/// after each epoch. The model is left in training mode.
-ValidationResult validate_model(Model& model, const TrainConfig& config, const PatchDataset& data, int batch_size);
+/// after each epoch. A classifier's precision and recall are taken at `threshold` when it is
+/// positive, else at the threshold chosen on these patches. The model is left in training mode.
+ValidationResult validate_model(Model& model, const TrainConfig& config, const PatchDataset& data, int batch_size,
+                                double threshold = 0);
 
 }  // namespace dfnf

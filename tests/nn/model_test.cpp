@@ -30,6 +30,25 @@ TEST_CASE("network output shapes", "[nn]") {
     }
 }
 
+TEST_CASE("a ResNet classifier takes the normal nets' maps and keeps LeNet's softmax contract", "[nn]") {
+  torch::NoGradGuard no_grad;
+  ResNetOptions o;
+  o.stem = "imagenet";
+  o.width = 8;
+  o.input_size = 48;
+  Model classifier(ModelKind::Classifier, o, ClassifierNet::ResNet);
+  classifier.module().eval();
+  CHECK(classifier.input_size() == 48);
+  CHECK(classifier.outputs() == 2);
+  const torch::Tensor scores = classifier.forward(torch::randn({4, 1, 48, 48}));
+  REQUIRE(scores.sizes() == torch::IntArrayRef({4, 2}));
+  CHECK(torch::allclose(scores.sum(1), torch::ones({4})));
+  CHECK(parse_classifier_net("resnet", "k") == ClassifierNet::ResNet);
+  CHECK(classifier_net_name(ClassifierNet::LeNet) == "lenet");
+  CHECK_THROWS_WITH(parse_classifier_net("vgg", "cpu.yaml:7 model.classifier_net"),
+                    Contains("cpu.yaml:7") && Contains("lenet or resnet"));
+}
+
 TEST_CASE("networks reject wrong shapes and options clearly", "[nn][errors]") {
   Model classifier(ModelKind::Classifier);
   REQUIRE_THROWS_WITH(classifier.forward(torch::randn({2, 1, 48, 48})), Contains("32×32"));

@@ -34,6 +34,21 @@ TEST_CASE("a config names its models, with shared sections and per-model overrid
   CHECK(back[0].height_map.frame_center == FrameCenter::Centroid);
 }
 
+TEST_CASE("a ResNet classifier reads back, takes the ResNet's input size and two outputs", "[train][config]") {
+  const auto configs = parse_train_configs(
+      "models: [classifier]\nmodel: {stem: imagenet, width: 16, input_size: 48}\n"
+      "classifier:\n  model: {classifier_net: resnet}\n", "t.yaml");
+  REQUIRE(configs.size() == 1);
+  CHECK(configs[0].classifier_net == ClassifierNet::ResNet);
+  CHECK(configs[0].input_size() == 48);
+  CHECK(configs[0].outputs() == 2);
+  const auto back = parse_train_configs(train_config_to_yaml(configs[0]), "resolved");
+  CHECK(back[0].classifier_net == ClassifierNet::ResNet);
+  CHECK(parse_train_configs("models: [classifier]\n", "t.yaml")[0].input_size() == 32);  // LeNet, the paper's
+  REQUIRE_THROWS_WITH(parse_train_configs("model: {classifier_net: vgg}\n", "t.yaml"),
+                      Contains("model.classifier_net") && Contains("vgg"));
+}
+
 TEST_CASE("bad training configs give errors naming the key", "[train][config][errors]") {
   REQUIRE_THROWS_WITH(parse_train_configs("run:\n  epoch: 3\n", "t.yaml"), Contains("'run.epoch'") && Contains("line 2"));
   REQUIRE_THROWS_WITH(parse_train_configs("models: [classifier]\nfeature: {run: {epochs: 3}}\n", "t.yaml"),

@@ -1,0 +1,198 @@
+// A trained net's validation figures broken down by mesh and noise level: what the single
+// figure in metrics.csv averages over. For each (mesh, level) of the manifest it makes the same
+// kind of validation patches the trainer makes (--patches of them, drawn from that
+// mesh's feature points at that level) and prints one Markdown row.
+//
+//   build/bench/validation_breakdown --model build/runs/cpu/feature/best.pt
+//                              [--meshes dragknob,cow,cad1-0000] [--patches 500] [--manifest M]
+// Meshes default to the model's own validation meshes, the manifest (--manifest) to its own.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/runtime.h"
+#include "data/labeled_cloud_io.h"
+#include "geometry/kd_tree.h"
+#include "geometry/two_plane_fit.h"
+#include "infer/model_set.h"
+#include "nn/torch_runtime.h"
+#include "train/trainer.h"
+
+using namespace dfnf;
+
+namespace {
+
+struct Row {
+  std::string mesh, level;
+  double r_avg = 0;
+  std::string noisy;  ///< the labeled cloud, relative to the manifest's folder
+};
+
+// The membership that the noisy patch supports when the truth is handed over: each of the two
+// planes fitted to the neighbours whose own face it is (geometry/two_plane_fit.h, one round),
+// then the face nearer to p as a half-plane. A ceiling estimate for what a net can read there.
+struct Ceiling {
+  double membership = 0;
+  double pair_rms_deg = 0;  ///< the two fitted planes against the pair, after the best matching
+  size_t count = 0;
+};
+
+Ceiling oracle_two_plane_membership(const std::string& cloud_path, double r_avg, size_t max_points) {
+  Points noisy;
+  PointLabels labels;
+  read_labeled_cloud(cloud_path, noisy, labels);
+  const KdTree tree(noisy);
+  std::vector<size_t> features;
+  for (size_t i = 0; i < noisy.size(); ++i)
+    if (labels.feature[i] && labels.theta[i] > 0) features.push_back(i);
+  const size_t stride = std::max<size_t>(1, features.size() / std::max<size_t>(1, max_points));
+  TwoPlaneParams params;
+  params.iterations = 1;  // the planes of the neighbours' true faces, not reassigned by residuals
+  std::vector<Neighbor> patch;
+  size_t right = 0, count = 0;
+  double pair2 = 0;
+  auto angle2 = [](const Vec3& x, const Vec3& y) { return std::pow(std::acos(std::min(1.0, std::abs(x.dot(y)))), 2); };
+  for (size_t k = 0; k < features.size(); k += stride) {
+    const size_t i = features[k];
+    tree.radius_search(noisy[i], params.radius * r_avg, patch);
+    const TwoPlaneResult fit = fit_two_planes(noisy, labels.normal, patch, noisy[i], labels.n1[i], labels.n2[i], r_avg, params);
+    const Vec3& own = labels.normal[i];
+    const Vec3& other = std::abs(labels.n1[i].dot(own)) >= std::abs(labels.n2[i].dot(own)) ? labels.n2[i] : labels.n1[i];
+    right += std::abs(fit.normal.dot(own)) >= std::abs(fit.normal.dot(other));
+    pair2 += std::min(angle2(fit.n1, labels.n1[i]) + angle2(fit.n2, labels.n2[i]),
+                      angle2(fit.n1, labels.n2[i]) + angle2(fit.n2, labels.n1[i]));
+    ++count;
+  }
+  if (count == 0) return {};
+  return {static_cast<double>(right) / count, std::sqrt(pair2 / (2.0 * count)) * 180 / M_PI, count};
+}
+
+// Writes a manifest next to `manifest` holding the header lines, the (mesh, level) row and the
+// first row of another mesh (the dataset needs one training mesh). Returns its path.
+std::string write_subset_manifest(const std::string& manifest, const Row& row, const std::string& path) {
+  std::ifstream in(manifest);
+  if (!in) throw Error("cannot read manifest " + manifest);
+  std::ofstream out(path);
+  std::string line, other;
+  bool found = false;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') {
+      out << line << '\n';
+      continue;
+    }
+    std::istringstream cells(line);
+    std::string mesh, level;
+    std::getline(cells, mesh, '\t');
+    std::getline(cells, level, '\t');
+    if (mesh == row.mesh && level == row.level) {
+      out << line << '\n';
+      found = true;
+    } else if (other.empty() && mesh != row.mesh) {
+      other = line;
+    }
+  }
+  if (!found) throw Error(fmt::format("{}: no cloud of {} at level {}", manifest, row.mesh, row.level));
+  out << other << '\n';
+  return path;
+}
+
+std::vector<Row> rows_of(const std::string& manifest, const std::vector<std::string>& meshes) {
+  std::ifstream in(manifest);
+  if (!in) throw Error("cannot read manifest " + manifest);
+  std::vector<Row> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream cells(line);
+    Row r;
+    std::getline(cells, r.mesh, '\t');
+    std::getline(cells, r.level, '\t');
+    std::vector<std::string> rest;
+    for (std::string cell; std::getline(cells, cell, '\t');) rest.push_back(cell);
+    if (rest.size() < 11) throw Error(manifest + ": a row with fewer than 13 columns");
+    r.r_avg = std::stod(rest[2]);
+    r.noisy = rest.back();
+    for (const auto& m : meshes)
+      if (m == r.mesh) rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  tune_allocator();
+  CLI::App app{"the feature net's validation figures per mesh and noise level"};
+  std::string model_path, manifest;
+  std::vector<std::string> meshes;
+  size_t patches = 500;
+  int threads = 0;
+  app.add_option("--model", model_path, "a feature net's best.pt or checkpoint.pt")->required();
+  app.add_option("--meshes", meshes, "meshes of the manifest (default: the model's validation meshes)")->delimiter(',');
+  app.add_option("--manifest", manifest, "a dataset manifest (default: the model's own)");
+  app.add_option("--patches", patches, "patches per mesh and level")->capture_default_str();
+  app.add_option("-j,--threads", threads)->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    configure_torch_runtime(threads);
+    LoadedModel loaded = load_model(model_path);
+    const bool classifier = loaded.model->kind() == ModelKind::Classifier;
+    if (loaded.model->kind() == ModelKind::NonFeatureNormals) throw Error(model_path + ": not a classifier or feature net");
+    const double threshold = loaded.threshold > 0 ? loaded.threshold : 0.85;
+    TrainConfig config = loaded.config;
+    if (meshes.empty()) meshes = config.data.validation_meshes;
+    if (manifest.empty()) manifest = config.data.manifest;
+    const std::string subset = (std::filesystem::path(manifest).parent_path() / ".validation_breakdown.tsv").string();
+    if (classifier) {
+      std::printf("classifier threshold %.2f\n\n| mesh | level | precision | recall | patches |\n|---|---|---|---|---|\n", threshold);
+    } else {
+    std::printf("| mesh | level | pair RMS (deg) | sharp normal (deg) | PCA normal (deg) | membership | ceiling | oracle-fit pair RMS (deg) | patches |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
+    }
+    double pair2 = 0, sharp2 = 0, pca2 = 0, members = 0, count = 0, ceiling_sum = 0, fit2 = 0;
+    const std::filesystem::path folder = std::filesystem::path(manifest).parent_path();
+    for (const Row& row : rows_of(manifest, meshes)) {
+      config.data.manifest = write_subset_manifest(manifest, row, subset);
+      PatchDatasetParams params = dataset_params(config);
+      params.validation_meshes = {row.mesh};
+      params.validation_patches_per_mesh = patches;
+      params.threads = threads;
+      params.height_map.threads = threads;
+      const PatchDataset data(params);
+      const ValidationResult v = validate_model(*loaded.model, config, data, 256, threshold);
+      if (classifier) {
+        std::printf("| %s | %s | %.3f | %.3f | %zu |\n", row.mesh.c_str(), row.level.c_str(), v.precision, v.recall, v.count);
+        std::fflush(stdout);
+        continue;
+      }
+      const Ceiling ceiling = oracle_two_plane_membership((folder / row.noisy).string(), row.r_avg, patches);
+      std::printf("| %s | %s | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %zu |\n", row.mesh.c_str(), row.level.c_str(),
+                  v.pair_rms_angle_deg, v.surface_rms_angle_deg, v.pca_rms_angle_deg, v.membership_accuracy,
+                  ceiling.membership, ceiling.pair_rms_deg, v.count);
+      ceiling_sum += ceiling.membership * v.count;
+      fit2 += ceiling.pair_rms_deg * ceiling.pair_rms_deg * v.count;
+      std::fflush(stdout);
+      auto sq = [](double deg) { return deg * deg; };
+      pair2 += sq(v.pair_rms_angle_deg) * v.count;
+      sharp2 += sq(v.surface_rms_angle_deg) * v.count;
+      pca2 += sq(v.pca_rms_angle_deg) * v.count;
+      members += v.membership_accuracy * v.count;
+      count += v.count;
+    }
+    std::filesystem::remove(subset);
+    if (count > 0)
+      std::printf("| all | | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %.0f |\n", std::sqrt(pair2 / count),
+                  std::sqrt(sharp2 / count), std::sqrt(pca2 / count), members / count, ceiling_sum / count,
+                  std::sqrt(fit2 / count), count);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "validation_breakdown: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
