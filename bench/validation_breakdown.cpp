@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include "core/error.h"
 #include "core/runtime.h"
 #include "data/labeled_cloud_io.h"
+#include "data/manifest.h"
 #include "geometry/kd_tree.h"
 #include "geometry/two_plane_fit.h"
 #include "infer/model_set.h"
@@ -28,11 +30,6 @@ using namespace dfnf;
 
 namespace {
 
-struct Row {
-  std::string mesh, level;
-  double r_avg = 0;
-  std::string noisy;  ///< the labeled cloud, relative to the manifest's folder
-};
 
 // The membership that the noisy patch supports when the truth is handed over: each of the two
 // planes fitted to the neighbours whose own face it is (geometry/two_plane_fit.h, one round),
@@ -73,56 +70,15 @@ Ceiling oracle_two_plane_membership(const std::string& cloud_path, double r_avg,
   return {static_cast<double>(right) / count, std::sqrt(pair2 / (2.0 * count)) * 180 / M_PI, count};
 }
 
-// Writes a manifest next to `manifest` holding the header lines, the (mesh, level) row and the
-// first row of another mesh (the dataset needs one training mesh). Returns its path.
-std::string write_subset_manifest(const std::string& manifest, const Row& row, const std::string& path) {
-  std::ifstream in(manifest);
-  if (!in) throw Error("cannot read manifest " + manifest);
-  std::ofstream out(path);
-  std::string line, other;
-  bool found = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') {
-      out << line << '\n';
-      continue;
-    }
-    std::istringstream cells(line);
-    std::string mesh, level;
-    std::getline(cells, mesh, '\t');
-    std::getline(cells, level, '\t');
-    if (mesh == row.mesh && level == row.level) {
-      out << line << '\n';
-      found = true;
-    } else if (other.empty() && mesh != row.mesh) {
-      other = line;
-    }
-  }
-  if (!found) throw Error(fmt::format("{}: no cloud of {} at level {}", manifest, row.mesh, row.level));
-  out << other << '\n';
-  return path;
+// The manifest of one cloud, for the validation patches, plus one cloud of another mesh: the
+// dataset needs a training mesh. Written next to the full manifest, whose paths it shares.
+void write_subset_manifest(const std::vector<ManifestEntry>& all, const ManifestEntry& row, const std::string& path) {
+  const auto other = std::find_if(all.begin(), all.end(), [&](const ManifestEntry& e) { return e.mesh != row.mesh; });
+  if (other == all.end()) throw Error("the manifest holds no mesh but " + row.mesh);
+  write_manifest(path, {row, *other});
 }
 
-std::vector<Row> rows_of(const std::string& manifest, const std::vector<std::string>& meshes) {
-  std::ifstream in(manifest);
-  if (!in) throw Error("cannot read manifest " + manifest);
-  std::vector<Row> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream cells(line);
-    Row r;
-    std::getline(cells, r.mesh, '\t');
-    std::getline(cells, r.level, '\t');
-    std::vector<std::string> rest;
-    for (std::string cell; std::getline(cells, cell, '\t');) rest.push_back(cell);
-    if (rest.size() < 11) throw Error(manifest + ": a row with fewer than 13 columns");
-    r.r_avg = std::stod(rest[2]);
-    r.noisy = rest.back();
-    for (const auto& m : meshes)
-      if (m == r.mesh) rows.push_back(r);
-  }
-  return rows;
-}
+std::string level_text(double level) { return fmt::format("{}", level); }
 
 }  // namespace
 
@@ -157,8 +113,11 @@ int main(int argc, char** argv) {
     }
     double pair2 = 0, sharp2 = 0, pca2 = 0, members = 0, count = 0, ceiling_sum = 0, fit2 = 0;
     const std::filesystem::path folder = std::filesystem::path(manifest).parent_path();
-    for (const Row& row : rows_of(manifest, meshes)) {
-      config.data.manifest = write_subset_manifest(manifest, row, subset);
+    const std::vector<ManifestEntry> all = read_manifest(manifest);
+    for (const ManifestEntry& row : all) {
+      if (std::find(meshes.begin(), meshes.end(), row.mesh) == meshes.end()) continue;
+      write_subset_manifest(all, row, subset);
+      config.data.manifest = subset;
       PatchDatasetParams params = dataset_params(config);
       params.validation_meshes = {row.mesh};
       params.validation_patches_per_mesh = patches;
@@ -167,12 +126,12 @@ int main(int argc, char** argv) {
       const PatchDataset data(params);
       const ValidationResult v = validate_model(*loaded.model, config, data, 256, threshold);
       if (classifier) {
-        std::printf("| %s | %s | %.3f | %.3f | %zu |\n", row.mesh.c_str(), row.level.c_str(), v.precision, v.recall, v.count);
+        std::printf("| %s | %s | %.3f | %.3f | %zu |\n", row.mesh.c_str(), level_text(row.level).c_str(), v.precision, v.recall, v.count);
         std::fflush(stdout);
         continue;
       }
       const Ceiling ceiling = oracle_two_plane_membership((folder / row.noisy).string(), row.r_avg, patches);
-      std::printf("| %s | %s | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %zu |\n", row.mesh.c_str(), row.level.c_str(),
+      std::printf("| %s | %s | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %zu |\n", row.mesh.c_str(), level_text(row.level).c_str(),
                   v.pair_rms_angle_deg, v.surface_rms_angle_deg, v.pca_rms_angle_deg, v.membership_accuracy,
                   ceiling.membership, ceiling.pair_rms_deg, v.count);
       ceiling_sum += ceiling.membership * v.count;

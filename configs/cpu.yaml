@@ -3,7 +3,8 @@
 # (7x7/2 conv + max-pool) at width 16 on 48x48 maps trains 53x faster than the paper's
 # CIFAR-stem width-64 form here and reached a lower validation angle in the same 4 minutes.
 # Beyond the paper (configs/paper.yaml keeps its formulation): the feature net's unordered pair
-# target, procedural CAD-like training shapes, a fixed epoch size and a halving lr schedule.
+# target, a ResNet classifier, procedural CAD-like training shapes, a fixed epoch size and a
+# halving lr schedule.
 # Train with:  scripts/train_default.sh   (the dataset, then build/train/dfnf-train --config configs/cpu.yaml)
 models: [classifier, feature, nonfeature]
 model:
@@ -38,11 +39,13 @@ run:
 # (nn/losses.h, pair_normal_loss): the ordered target of the paper is ill-posed near an edge.
 feature:
   loss: {feature_target: pair}
-  run: {epochs: 150}
-# LeNet alone is cheap: a background loader on 1 thread hides the height maps (measured:
-# 10,790 against 9,563 samples/s, loader share 1 % against 35 %, docs/training.md, "Training speed").
+  run: {epochs: 100}
+# The classifier is the same ResNet with two softmax outputs: after 4 epochs its validation
+# loss is 0.248 and its recall 0.36 at precision 0.86, where LeNet (configs/paper.yaml) had
+# 0.299 and 0.22 (docs/learning.md, "The classifier").
 classifier:
-  run: {loader_threads: 1}
+  model: {classifier_net: resnet}
+  run: {epochs: 60}
 # The non-feature net's maps use the PCA frame about the patch's centroid, not about p (paper
 # Eq. 1): on the smooth training meshes at 1 % noise the point-centred frame alone scores
 # surface-GT MSAE 0.366 and the centroid frame 0.135 (docs/training.md, "The non-feature net's frame"),
