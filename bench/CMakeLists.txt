@@ -13,6 +13,10 @@ if(DFNF_BUILD_LEARNING)
   target_link_libraries(validation_breakdown PRIVATE dfnf_learning CLI11::CLI11)
   target_precompile_headers(validation_breakdown REUSE_FROM dfnf_learning)
 
+  add_executable(scan_benchmark scan_benchmark.cpp)
+  target_link_libraries(scan_benchmark PRIVATE dfnf_learning CLI11::CLI11)
+  target_precompile_headers(scan_benchmark REUSE_FROM dfnf_learning)
+
   add_executable(infer_pipeline infer_pipeline.cpp)
   target_link_libraries(infer_pipeline PRIVATE dfnf_learning CLI11::CLI11)
   target_precompile_headers(infer_pipeline REUSE_FROM dfnf_learning)

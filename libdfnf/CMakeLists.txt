@@ -56,6 +56,7 @@ add_library(dfnf_geometry STATIC
   infer/model_manifest.cpp
   metrics/evaluate_result.cpp
   metrics/normal_error.cpp
+  metrics/scan_reference.cpp
   metrics/surface_distance.cpp
 )
 set_source_files_properties(core/run_main.cpp PROPERTIES COMPILE_DEFINITIONS DFNF_VERSION="${PROJECT_VERSION}")

@@ -40,6 +40,7 @@ add_executable(dfnf_geometry_tests
   filter/position_update_test.cpp
   filter/statistical_outliers_test.cpp
   metrics/metrics_test.cpp
+  metrics/scan_reference_test.cpp
   infer/model_manifest_test.cpp
   infer/inference_config_test.cpp
 )

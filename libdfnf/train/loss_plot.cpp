@@ -61,7 +61,9 @@ void write_loss_plot(const std::string& path, const std::vector<EpochMetrics>& h
   canvas.line(left, H - bottom, W - right, H - bottom, ink);
   canvas.text((W - Canvas::text_width("epoch")) / 2, H - 20, "epoch", ink);
   canvas.text(8, top - 24, "loss (log)", ink);
-  canvas.text(left + 10, 12, title, ink, 2);
+  // The title at double size where it fits, else at single size so that none of it is cut off.
+  const int title_scale = Canvas::text_width(title, 2) <= W - left - 10 - right ? 2 : 1;
+  canvas.text(left + 10, title_scale == 2 ? 12 : 16, title, ink, title_scale);
   auto curve = [&](double EpochMetrics::*field, Rgb color) {
     for (size_t i = 0; i < history.size(); ++i) {
       const double v = history[i].*field;

@@ -1,0 +1,95 @@
+// Real scans without ground truth, the clean scan as its own reference (metrics/scan_reference.h):
+//   - harm: each filter run on the clean scan; RMS distance to the scan's surface ÷ spacing;
+//   - noise removed: Gaussian noise of LEVEL × the bounding-box diagonal added, then filtered;
+//     RMS distance ÷ spacing and Chamfer (× 1e5, D = 1) against the clean scan.
+// Side by side in one run: the input itself, jet smoothing, CGAL bilateral smoothing,
+// PCA+update (configs/baselines.yaml: neighbourhoods in k nearest neighbours, so they follow the
+// scan's density) and dfnf with its defaults. Prints one Markdown row per (scan, level, method).
+//
+//   build/bench/scan_benchmark [--scans a.xyz,b.ply] [--levels 0,0.005,0.01] [--model models/default]
+// Scans default to libcgal-demo's building.ply, hippo2.ply, ball.ply, poste_france.xyz, radar.xyz
+// and point_set_3.xyz (datasets/get_meshes.sh puts them under $DFNF_CACHE/data/points_3).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "baselines/baseline_config.h"
+#include "baselines/normal_baselines.h"
+#include "baselines/position_baselines.h"
+#include "core/error.h"
+#include "core/runtime.h"
+#include "core/triangle_mesh.h"
+#include "data/dataset_config.h"
+#include "infer/model_set.h"
+#include "infer/point_cloud_filter.h"
+#include "io/point_cloud_io.h"
+#include "metrics/scan_reference.h"
+#include "metrics/surface_distance.h"
+#include "noise/gaussian_noise.h"
+#include "nn/torch_runtime.h"
+
+using namespace dfnf;
+
+int main(int argc, char** argv) {
+  tune_allocator();
+  CLI::App app{"filters on real scans, the clean scan as its own reference"};
+  const std::string points_dir = std::filesystem::path(default_meshes_dir()).parent_path().string() + "/points_3";
+  std::vector<std::string> scans{"building.ply", "hippo2.ply", "ball.ply", "poste_france.xyz", "radar.xyz", "point_set_3.xyz"};
+  std::vector<double> levels{0, 0.005, 0.01};
+  std::vector<std::string> filters{"jet-smooth", "bilateral", "pca+update"};
+  std::string model_dir = "models/default", baselines_path = "configs/baselines.yaml";
+  int reference_k = 20, threads = 0;
+  app.add_option("--scans", scans, "scan files (a bare name is looked up in " + points_dir + ")")->delimiter(',');
+  app.add_option("--levels", levels, "noise levels, × the bounding-box diagonal (0 = the clean scan)")->delimiter(',');
+  app.add_option("--filters", filters, "classical filters")->delimiter(',');
+  app.add_option("--model", model_dir)->capture_default_str();
+  app.add_option("--baselines", baselines_path)->capture_default_str();
+  app.add_option("--reference-k", reference_k, "neighbours of the clean scan's PCA normals")->capture_default_str();
+  app.add_option("-j,--threads", threads)->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  try {
+    configure_torch_runtime(threads);
+    ModelSet models = load_model_set(model_dir);
+    BaselineConfig baselines = load_baseline_config(baselines_path);
+    baselines.filters.threads = threads;
+    InferenceParams inference;
+    inference.threads = threads;
+    std::printf("| scan | points | level | method | RMS distance / spacing | Chamfer (1e-5) | seconds |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (const std::string& scan : scans) {
+      const std::string path = std::filesystem::path(scan).has_parent_path() ? scan : points_dir + "/" + scan;
+      const Points clean = read_point_cloud(path).points;
+      PcaNormalParams pca;
+      pca.k = reference_k;
+      const ScanReference reference(clean, pca_normals(clean, pca, threads));
+      const double diagonal = bounding_box_diagonal(clean);
+      const std::string name = std::filesystem::path(path).stem().string();
+      for (double level : levels) {
+        const Points input = level > 0 ? add_gaussian_noise(clean, level * diagonal, 1) : clean;
+        auto row = [&](const std::string& method, const Points& result, double seconds) {
+          std::printf("| %s | %zu | %g | %s | %.3f | %.3f | %.1f |\n", name.c_str(), clean.size(), level, method.c_str(),
+                      reference.rms_distance(result, threads) / reference.spacing(),
+                      chamfer_e5(result, clean, diagonal, threads), seconds);
+          std::fflush(stdout);
+        };
+        row("input", input, 0);
+        for (const std::string& filter : filters) {
+          const auto start = std::chrono::steady_clock::now();
+          const FilteredCloud out = run_position_baseline(filter, input, baselines.filters);
+          row(filter, out.points, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+        Points filtered = input;
+        const auto start = std::chrono::steady_clock::now();
+        filter_point_cloud(filtered, models, inference);
+        row("dfnf", filtered, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      }
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "scan_benchmark: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
