@@ -86,12 +86,13 @@ int main(int argc, char** argv) {
   tune_allocator();
   CLI::App app{"the feature net's validation figures per mesh and noise level"};
   std::string model_path, manifest;
-  std::vector<std::string> meshes;
+  std::vector<std::string> meshes, smooth_meshes{"cow"};
   size_t patches = 500;
   int threads = 0;
   app.add_option("--model", model_path, "a feature net's best.pt or checkpoint.pt")->required();
   app.add_option("--meshes", meshes, "meshes of the manifest (default: the model's validation meshes)")->delimiter(',');
   app.add_option("--manifest", manifest, "a dataset manifest (default: the model's own)");
+  app.add_option("--smooth", smooth_meshes, "meshes left out of the CAD-like aggregates")->delimiter(',')->capture_default_str();
   app.add_option("--patches", patches, "patches per mesh and level")->capture_default_str();
   app.add_option("-j,--threads", threads)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -111,7 +112,11 @@ int main(int argc, char** argv) {
     std::printf("| mesh | level | pair RMS (deg) | sharp normal (deg) | PCA normal (deg) | membership | ceiling | oracle-fit pair RMS (deg) | patches |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     }
-    double pair2 = 0, sharp2 = 0, pca2 = 0, members = 0, count = 0, ceiling_sum = 0, fit2 = 0;
+    // Aggregates: every row; the CAD-like meshes (all but --smooth) at every level and at 1 %.
+    struct Sum {
+      double pair2 = 0, sharp2 = 0, pca2 = 0, members = 0, count = 0, ceiling = 0, fit2 = 0;
+    };
+    std::map<std::string, Sum> sums;
     const std::filesystem::path folder = std::filesystem::path(manifest).parent_path();
     const std::vector<ManifestEntry> all = read_manifest(manifest);
     for (const ManifestEntry& row : all) {
@@ -134,21 +139,31 @@ int main(int argc, char** argv) {
       std::printf("| %s | %s | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %zu |\n", row.mesh.c_str(), level_text(row.level).c_str(),
                   v.pair_rms_angle_deg, v.surface_rms_angle_deg, v.pca_rms_angle_deg, v.membership_accuracy,
                   ceiling.membership, ceiling.pair_rms_deg, v.count);
-      ceiling_sum += ceiling.membership * v.count;
-      fit2 += ceiling.pair_rms_deg * ceiling.pair_rms_deg * v.count;
-      std::fflush(stdout);
-      auto sq = [](double deg) { return deg * deg; };
-      pair2 += sq(v.pair_rms_angle_deg) * v.count;
-      sharp2 += sq(v.surface_rms_angle_deg) * v.count;
-      pca2 += sq(v.pca_rms_angle_deg) * v.count;
-      members += v.membership_accuracy * v.count;
-      count += v.count;
+      const bool smooth = std::find(smooth_meshes.begin(), smooth_meshes.end(), row.mesh) != smooth_meshes.end();
+      std::vector<std::string> groups{"all"};
+      if (!smooth) groups.push_back("CAD-like");
+      if (!smooth && std::abs(row.level - 0.01) < 1e-12) groups.push_back("CAD-like at 1 %");
+      for (const std::string& g : groups) {
+        Sum& t = sums[g];
+        auto sq = [](double deg) { return deg * deg; };
+        t.pair2 += sq(v.pair_rms_angle_deg) * v.count;
+        t.sharp2 += sq(v.surface_rms_angle_deg) * v.count;
+        t.pca2 += sq(v.pca_rms_angle_deg) * v.count;
+        t.members += v.membership_accuracy * v.count;
+        t.ceiling += ceiling.membership * v.count;
+        t.fit2 += sq(ceiling.pair_rms_deg) * v.count;
+        t.count += v.count;
+      }
     }
     std::filesystem::remove(subset);
-    if (count > 0)
-      std::printf("| all | | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %.0f |\n", std::sqrt(pair2 / count),
-                  std::sqrt(sharp2 / count), std::sqrt(pca2 / count), members / count, ceiling_sum / count,
-                  std::sqrt(fit2 / count), count);
+    for (const char* g : {"all", "CAD-like", "CAD-like at 1 %"}) {
+      const auto it = sums.find(g);
+      if (it == sums.end()) continue;
+      const Sum& t = it->second;
+      std::printf("| %s | | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %.0f |\n", g, std::sqrt(t.pair2 / t.count),
+                  std::sqrt(t.sharp2 / t.count), std::sqrt(t.pca2 / t.count), t.members / t.count, t.ceiling / t.count,
+                  std::sqrt(t.fit2 / t.count), t.count);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "validation_breakdown: %s\n", e.what());
     return 1;

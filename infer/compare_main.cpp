@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   dfnf::tune_allocator();
   CLI::App app{"dfnf-compare: dfnf against classical normal estimators and filters, as Markdown tables"};
   std::vector<std::string> datasets;
-  std::string model_dir = "models/default", baselines_path = "configs/baselines.yaml", output, jsonl, meshes_dir, title = "dfnf against classical baselines",
+  std::string model_dir = dfnf::default_model_folder(), baselines_path = "configs/baselines.yaml", output, jsonl, meshes_dir, title = "dfnf against classical baselines",
                        label_kind = "mesh", note;
   std::vector<std::string> mesh_names, tables{"normals", "filtered-normals", "rmse", "chamfer", "classification",
                                               "iterations", "timing"};

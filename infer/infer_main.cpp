@@ -53,7 +53,7 @@ std::string iteration_path(const std::string& output, int iteration) {
 int main(int argc, char** argv) {
   dfnf::tune_allocator();
   CLI::App app{"dfnf-infer: feature-preserving normal estimation and point cloud filtering"};
-  std::string model_dir = "models/default", input, output;
+  std::string model_dir = dfnf::default_model_folder(), input, output;
   // --config is read before the other options are declared, so that those given on the
   // command line override the file: CLI11 writes into `params` only what was given.
   std::string config_path;
@@ -73,7 +73,10 @@ int main(int argc, char** argv) {
   }
   bool normals_only = false, save_iterations = false;
   app.add_option("--config", config_path, "inference parameters (YAML, like configs/infer.yaml); options given here override it");
-  app.add_option("-m,--model", model_dir, "folder with classifier/, feature/, nonfeature/ best.pt")->capture_default_str();
+  app.add_option("-m,--model", model_dir,
+                 "folder with classifier/, feature/, nonfeature/ best.pt (default: $DFNF_MODELS, else ./models/default, "
+                 "else the shipped models beside the binary)")
+      ->capture_default_str();
   app.add_option("-i,--input", input, "noisy cloud (.xyz, .ply, .off, .obj)")->required();
   app.add_option("-o,--output", output, "result (.ply, or .xyz for positions and normals only)")->required();
   app.add_flag("--normals-only", normals_only, "estimate normals in one pass, without moving points");

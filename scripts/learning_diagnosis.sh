@@ -6,6 +6,8 @@
 #   scripts/learning_diagnosis.sh [EPOCHS] > docs/tuning/learning_diagnosis.md
 # Variants:
 #   pair          the default: unordered pair + membership (loss.feature_target: pair)
+#   widest        pair, on labels whose pair is the widest of the patch (ground_truth.pair_rule:
+#                 widest, the paper's reading; the dataset is built into build/datasets/train-widest)
 #   ordered       the paper's ordered (dominant, secondary) target
 #   signed        pair, but each normal compared with its z >= 0 label sign, not up to sign
 #   real-only     pair, trained on the train split's real meshes only (no procedural shapes)
@@ -20,6 +22,7 @@ mkdir -p "$out"
 variant_override() {
   case "$1" in
     pair) echo "" ;;
+    widest) echo "feature: {loss: {feature_target: pair}, data: {manifest: build/datasets/train-widest/manifest.tsv}}" ;;
     ordered) echo "feature: {loss: {feature_target: ordered}}" ;;
     signed) echo "feature: {loss: {feature_target: pair, sign_invariant: false}}" ;;
     real-only) echo "feature: {loss: {feature_target: pair}, data: {exclude_prefix: cad}}" ;;
@@ -27,7 +30,12 @@ variant_override() {
     lr3e-4) echo "feature: {loss: {feature_target: pair}, optimizer: {lr: 0.0003}}" ;;
   esac
 }
-variants="pair ordered signed real-only width32 lr3e-4"
+variants=${DFNF_DIAGNOSIS_VARIANTS:-"pair widest ordered signed real-only width32 lr3e-4"}
+if [[ " $variants " == *" widest "* ]] && [ ! -f build/datasets/train-widest/manifest.tsv ]; then
+  sed -e 's#^  pair_rule: .*#  pair_rule: widest#' -e 's#^  output: .*#  output: build/datasets/train-widest#' \
+    configs/dataset.yaml > "$out/dataset-widest.yaml"
+  ./build/train/dfnf-dataset --config "$out/dataset-widest.yaml" --levels 0.005,0.01,0.015,0.02 --procedural 300 >&2
+fi
 for v in $variants; do
   [ -f "$out/$v/feature/metrics.csv" ] && [ "$(($(wc -l < "$out/$v/feature/metrics.csv") - 1))" -ge "$epochs" ] && continue
   override=$(variant_override "$v")
@@ -47,7 +55,8 @@ echo "# The feature net's diagnosis"
 echo
 echo "Made by \`scripts/learning_diagnosis.sh $epochs\`: each variant changes one thing of configs/cpu.yaml's"
 echo "feature net and trains it for $epochs epochs of 36,000 patches; validation on dragknob, cow and"
-echo "the procedural shapes cad1-0000 to cad1-0009."
+echo "the procedural shapes cad1-0000 to cad1-0009 (the pair RMS over all of them: \`build/bench/validation_breakdown\`"
+echo "splits it by mesh and noise level)."
 echo
 echo "| variant | train loss, epoch 1 → $epochs | pair RMS angle, epoch 1 → best (deg) | membership | sharp normal (deg) | PCA normal (deg) |"
 echo "|---|---|---|---|---|---|"

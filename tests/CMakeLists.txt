@@ -71,6 +71,7 @@ if(DFNF_BUILD_LEARNING)
     train/kill_resume_test.cpp
     train/train_main_test.cpp
     infer/infer_main_test.cpp
+    infer/model_set_test.cpp
     infer/point_cloud_filter_test.cpp
     evaluation/compare_methods_test.cpp
   )

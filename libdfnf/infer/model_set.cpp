@@ -2,6 +2,7 @@
 
 #include <torch/torch.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/error.h"
@@ -34,9 +35,23 @@ LoadedModel load_model(const std::string& path) {
   return loaded;
 }
 
+std::string default_model_folder() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("DFNF_MODELS"); env && *env) return env;
+  const std::string relative = "models/default";
+  std::error_code ec;
+  if (fs::is_directory(relative, ec)) return relative;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (const fs::path& candidate : {exe.parent_path() / "../../models/default", exe.parent_path() / "../share/dfnf/models/default"})
+      if (fs::is_directory(candidate, ec)) return fs::weakly_canonical(candidate, ec).string();
+  return relative;
+}
+
 ModelSet load_model_set(const std::string& folder) {
   if (!std::filesystem::is_directory(folder))
-    throw Error(folder + ": model folder not found (expected classifier/, feature/ and nonfeature/ with best.pt each)");
+    throw Error(folder + ": model folder not found (expected classifier/, feature/ and nonfeature/ with best.pt each; "
+                         "give it with --model or DFNF_MODELS)");
   verify_model_folder(folder);  // checksums, when the folder ships a manifest.json
   ModelSet set;
   const std::pair<LoadedModel*, ModelKind> parts[] = {{&set.classifier, ModelKind::Classifier},

@@ -30,4 +30,12 @@ struct ModelSet {
 /// or models trained with different height-map radii.
 ModelSet load_model_set(const std::string& folder);
 
+/// The model folder a binary uses when none is given, the first that exists of:
+///   1. $DFNF_MODELS, when set (returned even if it does not exist, so that the error names it);
+///   2. models/default in the working directory;
+///   3. next to the running binary: BIN/../../models/default (the build tree) or
+///      BIN/../share/dfnf/models/default (an installed tree).
+/// Else "models/default", which load_model_set() reports as missing.
+std::string default_model_folder();
+
 }  // namespace dfnf
