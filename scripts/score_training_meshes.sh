@@ -25,10 +25,10 @@ data=build/tuning/$set_name
 runs=$data/runs
 mkdir -p "$runs"
 if [ ! -f "$data/manifest.tsv" ]; then
-  tr ' ' '\n' <<<"$meshes" > "$data/split.txt"
-  sed -e "s#^  split: .*#  split: $data/split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
-    configs/dataset.yaml > "$data/dataset.yaml"
-  ./build/train/dfnf-dataset --config "$data/dataset.yaml" --levels 0.01 >/dev/null
+  tr ' ' '\n' <<<"$meshes" > "$data.split.txt"
+  sed -e "s#^  split: .*#  split: $data.split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
+    configs/dataset.yaml > "$data.dataset.yaml"
+  ./build/train/dfnf-dataset --config "$data.dataset.yaml" --levels 0.01 >/dev/null
 fi
 for mesh in $meshes; do
   noisy=$data/$mesh/noise_0.01.ply

@@ -35,14 +35,14 @@ for set_name in cad smooth; do
   data=$build/tuning/$set_name
   if [ ! -f "$data/manifest.tsv" ] && [ -z "$dry_run" ]; then
     mkdir -p "$data"
-    tr ' ' '\n' <<<"${set_meshes[$set_name]}" > "$data/split.txt"
+    tr ' ' '\n' <<<"${set_meshes[$set_name]}" > "$data.split.txt"
     # No test mesh may enter.
-    if grep -qxFf <(grep -v -e '^#' -e '^$' datasets/splits/test.txt) "$data/split.txt"; then
-      echo "$data/split.txt: a tuning mesh is in datasets/splits/test.txt" >&2; exit 1
+    if grep -qxFf <(grep -v -e '^#' -e '^$' datasets/splits/test.txt) "$data.split.txt"; then
+      echo "$data.split.txt: a tuning mesh is in datasets/splits/test.txt" >&2; exit 1
     fi
-    sed -e "s#^  split: .*#  split: $data/split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
-      configs/dataset.yaml > "$data/dataset.yaml"
-    "$build/train/dfnf-dataset" --config "$data/dataset.yaml" --levels 0.01 --threads "$threads" >/dev/null
+    sed -e "s#^  split: .*#  split: $data.split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
+      configs/dataset.yaml > "$data.dataset.yaml"
+    "$build/train/dfnf-dataset" --config "$data.dataset.yaml" --levels 0.01 --threads "$threads" >/dev/null
   fi
   datasets+=("$data")
 done
