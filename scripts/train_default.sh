@@ -1,11 +1,10 @@
 #!/usr/bin/env bash
-# Reproduces models/default from scratch: the classifier, the feature net and the non-feature
-# net of configs/cpu.yaml, trained on the train split only (datasets/splits/train.txt, at the
-# noise levels of configs/dataset.yaml), then writes models/default/manifest.json.
-# About 70 minutes on 2 cores with nothing else running (the shipped run: 7, 45 and 15 minutes of
-# training, by the seconds column of models/default/*/metrics.csv; the non-feature net was
-# retrained alone, with --models nonfeature). Checkpoints go to build/runs/cpu every epoch; run the script
-# again after an interruption and it resumes where it stopped.
+# Trains models/default from scratch: the classifier, the feature net and the non-feature
+# net of configs/cpu.yaml, on the train split (datasets/splits/train.txt) at four noise levels
+# plus 300 procedural CAD-like shapes, then writes models/default/manifest.json.
+# About 2 hours on 2 cores (the run in models/training/cpu: 23, 67 and 26 minutes of training,
+# by the seconds column of its metrics.csv). Checkpoints go to build/runs/cpu every epoch; run
+# the script again after an interruption and it resumes where it stopped.
 #   scripts/train_default.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."

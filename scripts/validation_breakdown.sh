@@ -15,7 +15,7 @@ echo "mesh at each of its noise levels (500 each), scored as the trainer scores 
 echo
 echo "## Classifier"
 echo
-"$bin" --model "$model/classifier/best.pt" 2>/dev/null
+"$bin" --model "$model/classifier/best.pt" 2>/dev/null | grep -v "^\[20"
 echo
 echo "## Feature net"
 echo
@@ -25,4 +25,4 @@ echo "the point's own face; *membership*: the likelier face is the point's own; 
 echo "membership when each face's plane is fitted to the noisy neighbours truly on it and p goes"
 echo "to the nearer half-plane; *oracle-fit pair*: those two fitted planes against the pair."
 echo
-"$bin" --model "$model/feature/best.pt" 2>/dev/null
+"$bin" --model "$model/feature/best.pt" 2>/dev/null | grep -v "^\[20"
