@@ -22,6 +22,7 @@
 #include "data/manifest.h"
 #include "geometry/kd_tree.h"
 #include "geometry/two_plane_fit.h"
+#include "infer/inference_params.h"
 #include "infer/model_set.h"
 #include "nn/torch_runtime.h"
 #include "train/trainer.h"
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> meshes, smooth_meshes{"cow"};
   size_t patches = 500;
   int threads = 0;
-  app.add_option("--model", model_path, "a feature net's best.pt or checkpoint.pt")->required();
+  app.add_option("--model", model_path, "a classifier's or feature net's best.pt or checkpoint.pt")->required();
   app.add_option("--meshes", meshes, "meshes of the manifest (default: the model's validation meshes)")->delimiter(',');
   app.add_option("--manifest", manifest, "a dataset manifest (default: the model's own)");
   app.add_option("--smooth", smooth_meshes, "meshes left out of the CAD-like aggregates")->delimiter(',')->capture_default_str();
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
     LoadedModel loaded = load_model(model_path);
     const bool classifier = loaded.model->kind() == ModelKind::Classifier;
     if (loaded.model->kind() == ModelKind::NonFeatureNormals) throw Error(model_path + ": not a classifier or feature net");
-    const double threshold = loaded.threshold > 0 ? loaded.threshold : 0.85;
+    const double threshold = loaded.threshold > 0 ? loaded.threshold : kPaperFeatureThreshold;
     TrainConfig config = loaded.config;
     if (meshes.empty()) meshes = config.data.validation_meshes;
     if (manifest.empty()) manifest = config.data.manifest;
