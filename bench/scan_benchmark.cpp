@@ -7,6 +7,7 @@
 // scan's density) and dfnf with its defaults. Prints one Markdown row per (scan, level, method).
 //
 //   build/bench/scan_benchmark [--scans a.xyz,b.ply] [--levels 0,0.005,0.01] [--model models/default]
+//                              [--fixed-passes 6]
 // Scans default to libcgal-demo's building.ply, hippo2.ply, ball.ply, poste_france.xyz, radar.xyz
 // and point_set_3.xyz (datasets/get_meshes.sh puts them under $DFNF_CACHE/data/points_3).
 #include <CLI/CLI.hpp>
@@ -41,13 +42,15 @@ int main(int argc, char** argv) {
   std::vector<double> levels{0, 0.005, 0.01};
   std::vector<std::string> filters{"jet-smooth", "bilateral", "pca+update"};
   std::string model_dir = "models/default", baselines_path = "configs/baselines.yaml";
-  int reference_k = 20, threads = 0;
+  int reference_k = 20, threads = 0, fixed_passes = 0;
   app.add_option("--scans", scans, "scan files (a bare name is looked up in " + points_dir + ")")->delimiter(',');
   app.add_option("--levels", levels, "noise levels, × the bounding-box diagonal (0 = the clean scan)")->delimiter(',');
   app.add_option("--filters", filters, "classical filters")->delimiter(',');
   app.add_option("--model", model_dir)->capture_default_str();
   app.add_option("--baselines", baselines_path)->capture_default_str();
   app.add_option("--reference-k", reference_k, "neighbours of the clean scan's PCA normals")->capture_default_str();
+  app.add_option("--fixed-passes", fixed_passes, "also dfnf with exactly this many passes, not adaptive (0 = not)")
+      ->capture_default_str();
   app.add_option("-j,--threads", threads)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
@@ -81,10 +84,19 @@ int main(int argc, char** argv) {
           const FilteredCloud out = run_position_baseline(filter, input, baselines.filters);
           row(filter, out.points, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         }
-        Points filtered = input;
-        const auto start = std::chrono::steady_clock::now();
-        filter_point_cloud(filtered, models, inference);
-        row("dfnf", filtered, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        auto run_dfnf = [&](const std::string& method, const InferenceParams& params) {
+          Points filtered = input;
+          const auto start = std::chrono::steady_clock::now();
+          filter_point_cloud(filtered, models, params);
+          row(method, filtered, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        };
+        run_dfnf("dfnf", inference);
+        if (fixed_passes > 0) {
+          InferenceParams fixed = inference;
+          fixed.adaptive = false;
+          fixed.iterations = fixed_passes;
+          run_dfnf("dfnf (" + std::to_string(fixed_passes) + " passes)", fixed);
+        }
       }
     }
   } catch (const std::exception& e) {

@@ -4,23 +4,18 @@
 # error. Command-line options override the file.
 inference:
   feature_threshold: 0      # ϖ_t; 0 = the threshold stored with the classifier, 1 or more = no features
-  iterations: 6             # κ, filtering passes
+  iterations: 6             # κ, filtering passes (with adaptive: the most of them)
   move_points: true         # false: normals only
+  adaptive: true            # measure the noise σ̂ first; cap moves and stop early by it
+  max_shift: 3.0            # × σ̂, the farthest a point may move in all
+  stop_shift: 0.4           # × σ̂, a pass that moves points less (RMS) ends filtering
   perturb: true             # the paper's perturbation of feature points' map centres
   batch_size: 1024          # maps per network call
-  refine_features: true     # two-plane refinement of feature normals
   vote: true                # plane voting over every point
   hedge: true               # report the hedged normals (false: the sharp ones)
-  no_rival_fallback: true   # with voting: the non-feature net's normal where no second face is near
   threads: 0                # 0 = all cores
 spacing:
   k: 6                      # r_avg: mean distance to the k nearest neighbours
-two_plane:
-  radius: 5.0               # × r_avg
-  iterations: 4
-  weight_radius: 2.5        # × r_avg; 0 = uniform weights
-  min_angle_deg: 10
-  min_support: 6
 voting:
   radius: 2.5               # R_v, × r_avg
   fit_radius: 5.0           # R_f, × r_avg
@@ -32,7 +27,6 @@ voting:
   edge_scale: 0.4
   stray_scale: 2.0
   credible_rival: 0.5
-  second_face: 0.7
   exact_noise: 0.01         # × r_avg
 update:
   k: 20                     # neighbours of the Lu 2018 position update

@@ -99,30 +99,27 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--outlier-radius", outlier_radius, "outlier displacement radius, × D")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(dfnf::non_negative());
   app.add_option("--baselines", baselines_path, "the classical methods' parameters (YAML)")->capture_default_str();
   app.add_option("--normals", params.normal_methods, "single-shot normal baselines")->delimiter(',')->capture_default_str();
   app.add_option("--filters", params.filter_methods, "filter baselines")->delimiter(',')->capture_default_str();
   app.add_flag("--no-dfnf", no_dfnf, "baselines only");
   app.add_flag("--no-oracle", no_oracle, "skip the oracle and floor updates and the exact-surface reference");
-  app.add_option("-k,--iterations", params.inference.iterations, "kappa for dfnf, the oracle and the floor (the baselines': --baselines)")
+  app.add_option("-k,--iterations", params.inference.iterations, "kappa for the oracle and the floor, and at most for dfnf; given here, dfnf runs exactly this many passes "
+                 "(the baselines': --baselines)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   app.add_option("--threshold", params.inference.feature_threshold,
                  "feature score threshold; 0 = the one stored with the classifier (chosen on its validation meshes), "
                  "1 or more = no feature points")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(dfnf::non_negative());
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
   app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");
-  bool no_vote = false, sharp_normals = false, no_fallback = false;
+  bool no_vote = false, sharp_normals = false;
   app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
-  app.add_flag("--no-fallback", no_fallback,
-               "vote at every point, also where its ball holds no second face (default there: the non-feature net's normal)");
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
-  bool no_refine = false;
-  app.add_flag("--no-refine", no_refine, "dfnf without the two-plane refinement of feature normals");
   app.add_option("--tables", tables, "tables to write")->delimiter(',')->capture_default_str();
   app.add_option("--label", label_kind, "row label: mesh, points or outliers")->capture_default_str();
   app.add_option("--title", title, "Markdown title")->capture_default_str();
@@ -130,15 +127,14 @@ int main(int argc, char** argv) {
   std::string save_clouds;
   app.add_option("--save-clouds", save_clouds, "write every method's output cloud here as MESH_LEVEL_METHOD_PROTOCOL.ply");
   app.add_option("--meshes", meshes_dir, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
-  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(dfnf::non_negative());
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);
   params.dfnf = !no_dfnf;
+  if (app.count("--iterations") > 0) params.inference.adaptive = false;
   params.inference.perturb = !no_perturb;
-  params.inference.refine_features = !no_refine;
   params.inference.vote = !no_vote;
-  params.inference.no_rival_fallback = !no_fallback;
   params.inference.hedge = !sharp_normals;
   for (auto* names : {&params.normal_methods, &params.filter_methods})  // --filters "" means none
     names->erase(std::remove(names->begin(), names->end(), std::string()), names->end());

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--meshes", meshes, "folder of NAME.off (default: the datasets/get_meshes.sh cache)");
   app.add_flag("--header", header, "print the Markdown header first");
   app.add_flag("--positions-only", positions_only, "ignore the result's normals and labels (to score a noisy input)");
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores")->check(CLI::NonNegativeNumber);
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores")->check(dfnf::non_negative());
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
   threads = dfnf::cap_threads(threads);

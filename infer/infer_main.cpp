@@ -80,7 +80,9 @@ int main(int argc, char** argv) {
   app.add_option("-i,--input", input, "noisy cloud (.xyz, .ply, .off, .obj)")->required();
   app.add_option("-o,--output", output, "result (.ply, or .xyz for positions and normals only)")->required();
   app.add_flag("--normals-only", normals_only, "estimate normals in one pass, without moving points");
-  app.add_option("-k,--iterations", params.iterations, "kappa: classify/normals/update passes")
+  app.add_option("-k,--iterations", params.iterations,
+                 "kappa: classify/normals/update passes; given here, exactly this many (by default at most this many, "
+                 "stopping when a pass moves the points by less than the noise calls for)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
   app.add_flag("--save-iterations", save_iterations, "also write OUTPUT_iterK.ply after each pass");
@@ -90,26 +92,21 @@ int main(int argc, char** argv) {
   app.add_flag("--outliers", flag_outliers,
                "flag statistical outliers first (property 'outlier'): they stay out of every neighbourhood, "
                "then move onto the filtered surface; none is dropped");
-  bool no_vote = false, sharp_normals = false, no_fallback = false;
+  bool no_vote = false, sharp_normals = false;
   app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
-  app.add_flag("--no-fallback", no_fallback,
-               "vote at every point, also where its ball holds no second face (default there: the non-feature net's normal)");
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
-  bool no_refine = false;
-  app.add_flag("--no-refine", no_refine, "the paper's feature normals, without the two-plane refinement");
   app.add_option("--threshold", params.feature_threshold,
                  "feature score threshold; 0 = the one stored with the classifier (chosen on its validation meshes), "
                  "1 or more = no feature points")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->check(dfnf::non_negative());
+  app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(dfnf::non_negative());
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);
   params.move_points = !normals_only;
-  params.refine_features = !no_refine;
+  if (app.count("--iterations") > 0) params.adaptive = false;
   params.vote = !no_vote;
-  params.no_rival_fallback = !no_fallback;
   params.hedge = !sharp_normals;
 
   return dfnf::run_main("filtering " + input, [&] {
@@ -125,9 +122,20 @@ int main(int argc, char** argv) {
     dfnf::PointCloud input_cloud = dfnf::read_point_cloud(input);
     dfnf::Points cloud = std::move(input_cloud.points);
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
-    if (const std::string warning = dfnf::degeneracy_warning(dfnf::detect_degeneracy(cloud), input, cloud.size());
-        !warning.empty())
+    const dfnf::Degeneracy degeneracy = dfnf::detect_degeneracy(cloud);
+    if (const std::string warning = dfnf::degeneracy_warning(degeneracy, input, cloud.size()); !warning.empty())
       spdlog::warn("{}", warning);
+    if (degeneracy == dfnf::Degeneracy::Coplanar) {  // the exact answer, without the networks' bias
+      dfnf::PassResult flat;
+      flat.normals.assign(cloud.size(), dfnf::plane_normal(cloud));
+      flat.scores.assign(cloud.size(), 0.0f);
+      flat.feature.assign(cloud.size(), 0);
+      dfnf::PointCloud result = to_output(cloud, flat, nullptr);
+      dfnf::orient_normals(result.points, result.normals, orient);
+      dfnf::write_point_cloud(output, result);
+      std::printf("wrote %s (%zu points, unmoved, with the plane's normal)\n", output.c_str(), result.size());
+      return dfnf::kExitOk;
+    }
     std::vector<uint8_t> outlier(cloud.size(), 0);
     if (flag_outliers) {
       dfnf::OutlierParams op;
@@ -146,12 +154,16 @@ int main(int argc, char** argv) {
           for (uint8_t f : pass.feature) features += f;
           const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           bar.update(iteration, points.size() * iteration / seconds, 0, seconds / iteration * (passes - iteration));
-          spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points", iteration, passes, pass.r_avg,
-                       100.0 * features / points.size());
+          spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes,
+                       pass.r_avg, 100.0 * features / points.size(), pass.moved);
+          if (iteration == 1 && params.adaptive && params.move_points)
+            spdlog::info("noise along the normals: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", pass.noise,
+                         pass.noise / pass.r_avg, params.max_shift * pass.noise);
+          if (!pass.stopped.empty()) spdlog::info("filtering stopped: {}", pass.stopped);
           if (save_iterations) dfnf::write_point_cloud(iteration_path(output, iteration), to_output(points, pass, flags));
         },
         &times);
-    bar.finish("done");
+    bar.finish(last.stopped.empty() ? "done" : "stopped early");
     dfnf::PointCloud result = to_output(cloud, last, flags);
     if (const size_t left = dfnf::orient_normals(result.points, result.normals, orient))
       spdlog::warn("--orient {}: {} points were not reached and keep their sign", orient.method, left);

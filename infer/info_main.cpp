@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   dfnf::tune_allocator();
   CLI::App app{"dfnf-info: the runtime dfnf sees"};
   int threads = 0;
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores")->capture_default_str()->check(dfnf::non_negative());
   std::string write_dir, check_dir, config, split, commit = "unknown";
   std::vector<double> levels;
   app.add_option("--write-manifest", write_dir, "write DIR/manifest.json for a trained model folder");

@@ -1,14 +1,13 @@
 #!/usr/bin/env bash
 # The inference's stages beyond the networks, one at a time, on the seed-7 training clouds of
 # scripts/score_training_meshes.sh (never the test split). Prints a Markdown table: per set and
-# variant, the mean surface-GT MSAE single shot / after kappa = 6 and the RMSE (x1e-3).
+# variant, the mean surface-GT MSAE single shot / after filtering and the RMSE (x1e-3).
 #   scripts/ablate_stages.sh [MODEL_DIR] [SET ...]     (default: models/default, cad smooth)
 # Variants (dfnf-infer options):
 #   default          every stage
-#   learned          --no-vote --no-refine: the networks' normals alone (the paper's pipeline)
-#   no-vote          without plane voting (and so without hedged normals)
-#   no-refine        without the two-plane refinement of the feature normals
-#   no-fallback      voting at every point, not the non-feature net where no second face is
+#   no-vote          without plane voting: the networks' normals alone (a pair feature net's
+#                    reported normal is still its expected-angle minimiser)
+#   no-hedge         the sharp normals reported, not the hedged ones
 #   no-features      --threshold 1: the non-feature net everywhere
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,19 +15,17 @@ model=${1:-models/default}
 shift || true
 sets=("$@")
 [ ${#sets[@]} -gt 0 ] || sets=(cad smooth)
-variants=${DFNF_ABLATE_VARIANTS:-"default learned no-vote no-refine no-fallback no-features"}
+variants=${DFNF_ABLATE_VARIANTS:-"default no-vote no-hedge no-features"}
 flags_of() {
   case "$1" in
     default) echo "" ;;
-    learned) echo "--no-vote --no-refine" ;;
     no-vote) echo "--no-vote" ;;
-    no-refine) echo "--no-refine" ;;
-    no-fallback) echo "--no-fallback" ;;
+    no-hedge) echo "--sharp-normals" ;;
     no-features) echo "--threshold 1" ;;
     *) echo "ablate_stages.sh: unknown variant '$1'" >&2; exit 2 ;;
   esac
 }
-echo "| set | variant | MSAE single | MSAE after κ = 6 | RMSE (×1e-3) |"
+echo "| set | variant | MSAE single | MSAE after filtering | RMSE (×1e-3) |"
 echo "|---|---|---|---|---|"
 for set in "${sets[@]}"; do
   for v in $variants; do

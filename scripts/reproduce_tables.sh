@@ -10,7 +10,7 @@
 #   results/density.md   fandisk at 10K, 50K and 100K points (1 % noise);
 #   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers;
 #   results/outliers_step.md  the same with dfnf's outlier step (dfnf-infer --outliers).
-# About 35 minutes on 2 cores.
+# About 35 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/).
 #   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,14 +18,15 @@ model=${1:-models/default}
 bash scripts/setup.sh
 bash datasets/get_meshes.sh >/dev/null
 bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=OFF
-bin=build/infer/dfnf-compare
+build=${DFNF_BUILD_DIR:-build}
+bin=$build/infer/dfnf-compare
 mkdir -p results/raw build/datasets
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 note() { echo "Made by \`scripts/reproduce_tables.sh $model\` ($1) at commit $commit on $(date -u +%Y-%m-%d), $(nproc) cores."; }
 
 test_set=build/datasets/test_tables
 [ -f "$test_set/manifest.tsv" ] ||
-  ./build/train/dfnf-dataset --config configs/dataset.yaml --split datasets/splits/test.txt --output "$test_set" \
+  "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/test.txt --output "$test_set" \
     --levels 0.01,0.015 >/dev/null
 group() { sed -n "/^# $1/,/^# $2/p" datasets/splits/test.txt | grep -v '^#' | grep -v '^$' | paste -sd, -; }
 cad=$(group CAD smooth)
@@ -43,7 +44,7 @@ densities=()
 for n in 10000 50000 100000; do
   dir=build/datasets/density_$n
   [ -f "$dir/manifest.tsv" ] || { echo fandisk > build/datasets/density.txt
-    ./build/train/dfnf-dataset --config configs/dataset.yaml --split build/datasets/density.txt --output "$dir" \
+    "$build/train/dfnf-dataset" --config configs/dataset.yaml --split build/datasets/density.txt --output "$dir" \
       --num-points $n --levels 0.01 >/dev/null; }
   densities+=("$dir")
 done

@@ -6,7 +6,8 @@
 # surface-GT MSAE single shot / after filtering and the RMSE (x1e-3), per mesh and the mean.
 #   scripts/score_training_meshes.sh SET [dfnf-infer options...]
 # SET: cad (anchor cheese oblong mpi), poly (icosahedron tetrahedron blade dragknob) or
-# smooth (bunny00 armadillo bear cow dino homer knot1). Needs a build (scripts/build.sh).
+# smooth (bunny00 armadillo bear cow dino homer knot1). Needs a build (scripts/build.sh; the
+# binaries of $DFNF_BUILD_DIR, default build/).
 # Writes build/tuning/SET/ (the clouds) and build/tuning/SET/runs/ (the results).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,8 +19,9 @@ case "$set_name" in
   smooth) meshes="bunny00 armadillo bear cow dino homer knot1" ;;
   *) echo "unknown set '$set_name': use cad, poly or smooth" >&2; exit 2 ;;
 esac
+bin=${DFNF_BUILD_DIR:-build}
 for tool in dfnf-dataset dfnf-infer dfnf-eval; do
-  [ -x "build/train/$tool" ] || [ -x "build/infer/$tool" ] || { echo "build/*/$tool missing: run scripts/build.sh" >&2; exit 1; }
+  [ -x "$bin/train/$tool" ] || [ -x "$bin/infer/$tool" ] || { echo "$bin/*/$tool missing: run scripts/build.sh" >&2; exit 1; }
 done
 data=build/tuning/$set_name
 runs=$data/runs
@@ -28,14 +30,14 @@ if [ ! -f "$data/manifest.tsv" ]; then
   tr ' ' '\n' <<<"$meshes" > "$data.split.txt"
   sed -e "s#^  split: .*#  split: $data.split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
     configs/dataset.yaml > "$data.dataset.yaml"
-  ./build/train/dfnf-dataset --config "$data.dataset.yaml" --levels 0.01 >/dev/null
+  "$bin/train/dfnf-dataset" --config "$data.dataset.yaml" --levels 0.01 >/dev/null
 fi
 for mesh in $meshes; do
   noisy=$data/$mesh/noise_0.01.ply
-  ./build/infer/dfnf-infer --input "$noisy" --output "$runs/${mesh}_single.ply" --normals-only "$@" >/dev/null 2>&1
-  ./build/infer/dfnf-infer --input "$noisy" --output "$runs/${mesh}_filtered.ply" "$@" >/dev/null 2>&1
+  "$bin/infer/dfnf-infer" --input "$noisy" --output "$runs/${mesh}_single.ply" --normals-only "$@" >/dev/null 2>&1
+  "$bin/infer/dfnf-infer" --input "$noisy" --output "$runs/${mesh}_filtered.ply" "$@" >/dev/null 2>&1
   for run in single filtered; do
-    ./build/infer/dfnf-eval --dataset "$data" --mesh "$mesh" --result "$runs/${mesh}_$run.ply" \
+    "$bin/infer/dfnf-eval" --dataset "$data" --mesh "$mesh" --result "$runs/${mesh}_$run.ply" \
       --json "$runs/${mesh}_$run.json" >/dev/null
   done
 done

@@ -13,13 +13,9 @@ namespace dfnf {
 
 namespace {
 
-// Scales every weight by exp(−((n_i·d)² + (n_k·d)²) / (2σ_d²)), d = p_k − p_i: a neighbour
-// further off the point's plane than the noise explains lies on another sheet (the far wall
-// of a thin part, whose normals are parallel and so pass the normal weight).
-// σ_d = max(sheet_scale·σ̂, min_sheet·ρ) (see the header).
-void apply_sheet_weights(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
-                         std::vector<float>& weights, size_t k, const PositionUpdateParams& params, int threads) {
-  if (params.sheet_scale <= 0) return;
+// σ̂ and ρ (see NormalNoise) from a table of k neighbours per point.
+NormalNoise noise_from_neighbors(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
+                                 size_t k, int threads) {
   const long n = static_cast<long>(points.size());
   std::vector<double> offsets(points.size()), spacings(points.size());
 #pragma omp parallel num_threads(threads)
@@ -46,7 +42,40 @@ void apply_sheet_weights(const Points& points, const Normals& normals, const std
   // over the neighbours ignores a far sheet that holds fewer than half of them.
   auto middle = offsets.begin() + offsets.size() / 2;
   std::nth_element(offsets.begin(), middle, offsets.end());
-  const double noise = *middle / 0.954, spacing = spacing_sum / static_cast<double>(n);
+  return {*middle / 0.954, spacing_sum / static_cast<double>(n)};
+}
+
+// The k nearest neighbours of every point, itself excluded; a point with fewer gets itself in
+// the spare slots.
+std::vector<uint32_t> neighbor_table(const Points& points, size_t k, int threads) {
+  const long n = static_cast<long>(points.size());
+  std::vector<uint32_t> neighbors(points.size() * k);
+  const KdTree tree(points);
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<Neighbor> found;
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      tree.knn_search(points[i], k + 1, found);
+      size_t slot = 0;
+      for (const Neighbor& nb : found)
+        if (nb.first != static_cast<size_t>(i) && slot < k) neighbors[i * k + slot++] = static_cast<uint32_t>(nb.first);
+      for (; slot < k; ++slot) neighbors[i * k + slot] = static_cast<uint32_t>(i);
+    }
+  }
+  return neighbors;
+}
+
+// Scales every weight by exp(−((n_i·d)² + (n_k·d)²) / (2σ_d²)), d = p_k − p_i: a neighbour
+// further off the point's plane than the noise explains lies on another sheet (the far wall
+// of a thin part, whose normals are parallel and so pass the normal weight).
+// σ_d = max(sheet_scale·σ̂, min_sheet·ρ) (see the header).
+void apply_sheet_weights(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
+                         std::vector<float>& weights, size_t k, const PositionUpdateParams& params, int threads) {
+  if (params.sheet_scale <= 0) return;
+  const long n = static_cast<long>(points.size());
+  const NormalNoise measured = noise_from_neighbors(points, normals, neighbors, k, threads);
+  const double noise = measured.sigma, spacing = measured.spacing;
   const double sigma = std::max(params.sheet_scale * noise, params.min_sheet * spacing);
   const double inv = 1 / (2 * sigma * sigma);
 #pragma omp parallel num_threads(threads)
@@ -71,6 +100,18 @@ void apply_sheet_weights(const Points& points, const Normals& normals, const std
 
 }  // namespace
 
+NormalNoise estimate_normal_noise(const Points& points, const Normals& normals, int k, int threads) {
+  if (normals.size() != points.size())
+    throw Error("noise estimate: " + std::to_string(normals.size()) + " normals for " + std::to_string(points.size()) +
+                " points");
+  if (k < 1 || points.size() <= static_cast<size_t>(k))
+    throw Error("noise estimate: the cloud has " + std::to_string(points.size()) + " points; k = " + std::to_string(k) +
+                " neighbours need more");
+  const int resolved = resolve_threads(threads);
+  const size_t kk = static_cast<size_t>(k);
+  return noise_from_neighbors(points, normals, neighbor_table(points, kk, resolved), kk, resolved);
+}
+
 void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params) {
   const long n = static_cast<long>(points.size());
   if (normals.size() != points.size())
@@ -80,37 +121,20 @@ void update_positions(Points& points, const Normals& normals, const PositionUpda
                 " neighbours need more");
   const int threads = resolve_threads(params.threads);
   const size_t k = static_cast<size_t>(params.k);
-  // Neighbourhoods and weights, fixed for this call.
-  std::vector<uint32_t> neighbors(static_cast<size_t>(n) * k);
+  // Neighbourhoods and weights, fixed for this call; a spare slot (the point itself) pulls nothing.
+  const std::vector<uint32_t> neighbors = neighbor_table(points, k, threads);
   std::vector<float> weights(static_cast<size_t>(n) * k);
-  {
-    const KdTree tree(points);
-#pragma omp parallel num_threads(threads)
-    {
-      std::vector<Neighbor> found;
-#pragma omp for schedule(static)
-      for (long i = 0; i < n; ++i) {
-        tree.knn_search(points[i], k + 1, found);
-        size_t slot = 0;
-        for (const Neighbor& nb : found) {
-          if (nb.first == static_cast<size_t>(i) || slot == k) continue;
-          const size_t j = nb.first;
-          double w = 1.0;
-          if (params.normal_sigma > 0) {
-            const double c = normals[i].dot(normals[j]);
-            w = std::exp(-(1.0 - c * c) / (params.normal_sigma * params.normal_sigma));
-          }
-          neighbors[i * k + slot] = static_cast<uint32_t>(j);
-          weights[i * k + slot] = static_cast<float>(w);
-          ++slot;
-        }
-        for (; slot < k; ++slot) {  // duplicates of the point itself: no pull
-          neighbors[i * k + slot] = static_cast<uint32_t>(i);
-          weights[i * k + slot] = 0.0f;
-        }
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long i = 0; i < n; ++i)
+    for (size_t slot = 0; slot < k; ++slot) {
+      const size_t j = neighbors[i * k + slot];
+      double w = j == static_cast<size_t>(i) ? 0.0 : 1.0;
+      if (w > 0 && params.normal_sigma > 0) {
+        const double c = normals[i].dot(normals[j]);
+        w = std::exp(-(1.0 - c * c) / (params.normal_sigma * params.normal_sigma));
       }
+      weights[i * k + slot] = static_cast<float>(w);
     }
-  }
   apply_sheet_weights(points, normals, neighbors, weights, k, params, threads);
   Points next(points.size());
   for (int iteration = 0; iteration < params.iterations; ++iteration) {

@@ -30,6 +30,18 @@ struct PositionUpdateParams {
   int threads = 0;             ///< 0 = all cores; the result does not depend on it
 };
 
+/// The noise along the normals, σ̂, and the spacing ρ, as the sheet weights measure them.
+struct NormalNoise {
+  double sigma = 0;    ///< σ̂: the median over points of the median |n_i·(p_k − p_i)| over the k nearest, / 0.954
+  double spacing = 0;  ///< ρ: the mean distance to the k nearest neighbours
+};
+
+/// σ̂ and ρ of `points` with unit `normals` (unoriented) over k nearest neighbours. For
+/// Gaussian noise of σ along the normal of a plane, σ̂ → σ; on an exact plane it is 0; on clean
+/// samples of a curved surface it is the sag of a k-neighbourhood (≈ ρ²/R at radius R). Throws
+/// dfnf::Error if the sizes differ or N ≤ k.
+NormalNoise estimate_normal_noise(const Points& points, const Normals& normals, int k = 20, int threads = 0);
+
 /// Moves `points` (N×3) in place; `normals` N×3 unit (unoriented). The index of every point
 /// is kept. Throws dfnf::Error if the sizes differ or N ≤ k.
 void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params = {});

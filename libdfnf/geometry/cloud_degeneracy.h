@@ -21,6 +21,11 @@ enum class Degeneracy {
 /// bounding-box size). No throw.
 Degeneracy detect_degeneracy(const Points& points, double relative_tolerance = 1e-6);
 
+/// The unit normal of the least-squares plane of `points` (the covariance's thinnest direction);
+/// +z for fewer than 2 distinct points. For a coplanar cloud it is the plane's normal to
+/// rounding. No throw.
+Vec3 plane_normal(const Points& points);
+
 /// A one-line warning for a degenerate cloud ("PATH: all N points lie on one line ..."), or ""
 /// for Degeneracy::None.
 std::string degeneracy_warning(Degeneracy degeneracy, const std::string& path, size_t points);

@@ -107,24 +107,4 @@ TwoPlaneResult fit_two_planes(const Points& points, const Normals& normals, cons
   return result;
 }
 
-void refine_feature_normals(const Points& points, const KdTree& tree, double r_avg, const std::vector<uint8_t>& mask,
-                            Normals& normals, Normals& secondary, const TwoPlaneParams& params, int threads) {
-  const long n = static_cast<long>(points.size());
-  const double radius = params.radius * r_avg;
-  const Normals input = normals;  // every fit sees the unrefined normals, whatever the order
-  Normals& refined = normals;
-#pragma omp parallel num_threads(resolve_threads(threads))
-  {
-    std::vector<Neighbor> patch;
-#pragma omp for schedule(dynamic, 64)
-    for (long i = 0; i < n; ++i) {
-      if (!mask[i]) continue;
-      tree.radius_search(points[i], radius, patch);
-      const TwoPlaneResult fit = fit_two_planes(points, input, patch, points[i], input[i], secondary[i], r_avg, params);
-      refined[i] = fit.normal;
-      secondary[i] = fit.n2;
-    }
-  }
-}
-
 }  // namespace dfnf

@@ -1,21 +1,18 @@
 #pragma once
 /// \file
-/// Two-plane refinement of a feature point's normal (dfnf's step beyond the paper).
-///
-/// The feature net gives a pair of normals (n1, n2) for a point near a sharp edge and ranks
-/// them. The refinement fits the two faces themselves (2-means on planes): the patch
+/// A two-face fit about a point near a sharp edge, from a pair of normals (n1, n2). It is the
+/// membership ceiling of bench/validation_breakdown: what the nearer face gives when each
+/// plane is fitted to the neighbours truly on it. The fit is 2-means on planes: the patch
 /// neighbours are split first by their own current normals (nearer n1 or n2), then the rounds
 /// alternate between refitting each plane by weighted PCA (weight exp(−‖q − p‖²/h²)) and
 /// reassigning each neighbour to the plane with the smaller residual. The point takes the
 /// normal of the face nearer to it, with faces as half-planes bounded by the planes'
 /// intersection line: the face whose clean samples are nearest, the surface-GT rule that the
 /// labels and the position update use.
-///
-/// The measurements behind the design and the defaults: docs/tuning/two_plane_fit.md.
 #include <vector>
 
 #include "core/types.h"
-#include "geometry/kd_tree.h"
+#include "geometry/kd_tree.h"  // Neighbor
 
 namespace dfnf {
 
@@ -42,11 +39,5 @@ struct TwoPlaneResult {
 /// rounds and keeps its last fit. Throws nothing.
 TwoPlaneResult fit_two_planes(const Points& points, const Normals& normals, const std::vector<Neighbor>& neighbors,
                               const Vec3& p, const Vec3& n1, const Vec3& n2, double r_avg, const TwoPlaneParams& params = {});
-
-/// fit_two_planes for every i with mask[i] (N flags), with normals[i] and secondary[i] (both
-/// N×3) as the input pair: normals[i] ← the refined normal, secondary[i] ← the other plane's
-/// normal. `tree` indexes `points`. threads: 0 = all cores; results do not depend on it.
-void refine_feature_normals(const Points& points, const KdTree& tree, double r_avg, const std::vector<uint8_t>& mask,
-                            Normals& normals, Normals& secondary, const TwoPlaneParams& params = {}, int threads = 0);
 
 }  // namespace dfnf

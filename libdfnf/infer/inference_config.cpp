@@ -23,35 +23,26 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   in.read("feature_threshold", p.feature_threshold);
   in.read("iterations", p.iterations);
   in.read("move_points", p.move_points);
+  in.read("adaptive", p.adaptive);
+  in.read("max_shift", p.max_shift);
+  in.read("stop_shift", p.stop_shift);
   in.read("perturb", p.perturb);
   unsigned long batch = p.batch_size;
   in.read("batch_size", batch);
   p.batch_size = batch;
-  in.read("refine_features", p.refine_features);
   in.read("vote", p.vote);
   in.read("hedge", p.hedge);
-  in.read("no_rival_fallback", p.no_rival_fallback);
   in.read("threads", p.threads);
   require(p.feature_threshold >= 0, in, "feature_threshold", "0 (the classifier's own) or positive");
   require(p.iterations >= 1, in, "iterations", "at least 1");
   require(p.batch_size >= 1, in, "batch_size", "at least 1");
+  require(p.max_shift >= 0, in, "max_shift", "0 or positive");
+  require(p.stop_shift >= 0, in, "stop_shift", "0 or positive");
   require(p.threads >= 0, in, "threads", "0 (all cores) or positive");
 
   const ConfigNode sp = root.section("spacing");
   sp.read("k", p.spacing.k);
   require(p.spacing.k >= 1, sp, "k", "at least 1");
-
-  const ConfigNode tp = root.section("two_plane");
-  tp.read("radius", p.two_plane.radius);
-  tp.read("iterations", p.two_plane.iterations);
-  tp.read("weight_radius", p.two_plane.weight_radius);
-  tp.read("min_angle_deg", p.two_plane.min_angle_deg);
-  tp.read("min_support", p.two_plane.min_support);
-  require(p.two_plane.radius > 0, tp, "radius", "positive");
-  require(p.two_plane.iterations >= 1, tp, "iterations", "at least 1");
-  require(p.two_plane.weight_radius >= 0, tp, "weight_radius", "0 (uniform) or positive");
-  require(p.two_plane.min_angle_deg >= 0 && p.two_plane.min_angle_deg < 90, tp, "min_angle_deg", "in [0, 90)");
-  require(p.two_plane.min_support >= 3, tp, "min_support", "at least 3");
 
   NormalVotingParams& v = p.voting;
   const ConfigNode vo = root.section("voting");
@@ -66,7 +57,7 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   vo.read("fit_iterations", v.fit_iterations);
   require(v.fit_iterations >= 0, vo, "fit_iterations", "0 or positive");
   const std::pair<const char*, double*> shares[] = {
-      {"credible_rival", &v.credible_rival}, {"second_face", &v.second_face}, {"exact_noise", &v.exact_noise}};
+      {"credible_rival", &v.credible_rival}, {"exact_noise", &v.exact_noise}};
   for (const auto& [key, value] : shares) {
     vo.read(key, *value);
     require(*value >= 0 && *value <= 1, vo, key, "in [0, 1]");

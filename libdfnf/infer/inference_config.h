@@ -4,10 +4,8 @@
 /// (infer/inference_params.h) section by section and holds exactly its defaults:
 ///
 ///     inference:  feature_threshold, iterations, move_points, perturb, batch_size,
-///                 refine_features, vote, hedge, no_rival_fallback, threads
+///                 adaptive, max_shift, stop_shift, vote, hedge, threads
 ///     spacing:    k                                   (geometry/average_spacing.h)
-///     two_plane:  radius, iterations, weight_radius, min_angle_deg, min_support
-///                                                     (geometry/two_plane_fit.h)
 ///     voting:     radius, fit_radius, ..., exact_noise (geometry/normal_voting.h)
 ///     update:     k, iterations, normal_sigma, sheet_scale, min_sheet
 ///                                                     (filter/position_update.h)

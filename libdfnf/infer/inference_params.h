@@ -8,7 +8,6 @@
 #include "filter/position_update.h"
 #include "geometry/average_spacing.h"
 #include "geometry/normal_voting.h"
-#include "geometry/two_plane_fit.h"
 
 namespace dfnf {
 
@@ -19,17 +18,19 @@ struct InferenceParams {
   /// ϖ_t > 0 (1 or more: no feature points); 0: the threshold stored with the classifier
   /// (chosen on its validation meshes), else kPaperFeatureThreshold.
   double feature_threshold = 0;
-  int iterations = 6;               ///< κ
+  int iterations = 6;               ///< κ: the passes, or with `adaptive` the most of them
   bool move_points = true;          ///< false: normals only, one pass, positions untouched
+  /// Noise-adaptive filtering: σ̂ is measured on the input with the first pass's normals
+  /// (filter/position_update.h, estimate_normal_noise); no point moves further than
+  /// max_shift·σ̂ from where it started, and filtering stops after a pass whose RMS move is
+  /// below stop_shift·σ̂. A clean cloud (σ̂ ≈ 0) passes nearly untouched. false: κ full passes.
+  bool adaptive = true;
+  double max_shift = 3.0;           ///< × σ̂, the farthest a point may move in all (adaptive)
+  double stop_shift = 0.4;          ///< × σ̂, a pass that moves points less ends filtering (adaptive)
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
   size_t batch_size = 1024;         ///< maps per network call
-  bool refine_features = true;      ///< two-plane refinement of feature normals (geometry/two_plane_fit.h)
-  TwoPlaneParams two_plane;
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)
   bool hedge = true;                ///< report the hedged normals; false: the sharp ones that drive the update
-  /// With voting: where a point's ball holds no second face, the non-feature net's normal at p,
-  /// feature points included, instead of the plane refit (geometry/normal_voting.h).
-  bool no_rival_fallback = true;
   NormalVotingParams voting;
   PositionUpdateParams update;
   AverageSpacingParams spacing;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include "core/error.h"
 #include "core/threads.h"
@@ -19,6 +21,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::string format_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
 
 // Runs `model` over the maps of `centers` in batches; `consume(first, output)` gets each
 // batch's output (B×K) with the frames of that batch.
@@ -190,25 +198,14 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
     pass.secondary[feature_rows[k]] = second[k];
     pass.membership[feature_rows[k]] = membership[k];
   }
-  // The non-feature net, about p itself. For the voting fallback it runs at every point, the
-  // feature points too: where voting finds no second face in the ball, its normal is the better one.
-  const bool fallback = params.vote && params.no_rival_fallback;
-  Normals plain;
-  if (fallback) {
-    predict_normals(nonfeature_maps, cloud, models.nonfeature, params.batch_size, plain);
-    for (const size_t i : other_rows) pass.normals[i] = plain[i];
-  } else {
-    predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, dominant);
-    for (size_t k = 0; k < other_rows.size(); ++k) pass.normals[other_rows[k]] = dominant[k];
-  }
-  if (params.refine_features)
-    refine_feature_normals(cloud, tree, pass.r_avg, pass.feature, pass.normals, pass.secondary, params.two_plane, params.threads);
+  // The non-feature net, about p itself.
+  predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, dominant);
+  for (size_t k = 0; k < other_rows.size(); ++k) pass.normals[other_rows[k]] = dominant[k];
   if (params.vote) {
     NormalVotingParams voting = params.voting;
     voting.threads = params.threads;
     Normals hedged;
-    vote_normals(cloud, tree, pass.r_avg, pass.normals, nullptr, voting, params.hedge ? &hedged : nullptr,
-                 fallback ? &plain : nullptr);
+    vote_normals(cloud, tree, pass.r_avg, pass.normals, nullptr, voting, params.hedge ? &hedged : nullptr);
     pass.sharp = pass.normals;
     if (params.hedge) pass.normals = std::move(hedged);
   } else {
@@ -221,25 +218,65 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   return pass;
 }
 
+namespace {
+
+// Pulls every point of `cloud` back to within `cap` of where it started; returns the RMS
+// distance between `cloud` and `before`.
+double cap_moves(Points& cloud, const Points& start, const Points& before, double cap) {
+  double sum = 0;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const Vec3 d = cloud[i] - start[i];
+    const double length = d.norm();
+    if (length > cap) cloud[i] = start[i] + d * (cap / length);
+    sum += (cloud[i] - before[i]).squaredNorm();
+  }
+  return cloud.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(cloud.size()));
+}
+
+}  // namespace
+
 PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params, const PassCallback& on_pass,
                               StageTimes* times) {
   if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
+  if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0))
+    throw Error("inference: max_shift and stop_shift must be 0 or positive");
   StageTimes local;
   StageTimes& t = times ? *times : local;
   const int passes = params.move_points ? params.iterations : 1;
+  const bool adaptive = params.move_points && params.adaptive;
+  const Points start = adaptive ? cloud : Points{};
+  Points before;
+  double noise = 0;
   PassResult pass;
   for (int iteration = 1; iteration <= passes; ++iteration) {
     pass = estimate_normals(cloud, models, params, &t);
     if (params.move_points) {
-      const auto start = Clock::now();
+      const auto begin = Clock::now();
       PositionUpdateParams update = params.update;
       update.threads = params.threads;
+      if (adaptive && iteration == 1) noise = estimate_normal_noise(cloud, pass.sharp, update.k, params.threads).sigma;
+      before = cloud;
       update_positions(cloud, pass.sharp, update);
-      t.update += since(start);
+      pass.moved = adaptive ? cap_moves(cloud, start, before, params.max_shift * noise)
+                            : cap_moves(cloud, before, before, std::numeric_limits<double>::infinity());
+      pass.noise = noise;
+      if (adaptive && pass.moved <= params.stop_shift * noise)
+        pass.stopped = "pass " + std::to_string(iteration) + " moved the points by " + format_number(pass.moved) +
+                       " (RMS), under " + format_number(params.stop_shift) + " × the noise " + format_number(noise);
+      else if (adaptive && iteration == passes)
+        pass.stopped = "the most passes, " + std::to_string(passes) + ", were run";
+      t.update += since(begin);
     }
     if (on_pass) on_pass(iteration, cloud, pass);
+    if (!pass.stopped.empty()) break;
   }
-  if (params.move_points) pass = estimate_normals(cloud, models, params, &t);
+  if (params.move_points) {
+    const PassResult ended = pass;
+    pass = estimate_normals(cloud, models, params, &t);
+    pass.noise = ended.noise;
+    pass.moved = ended.moved;
+    pass.stopped = ended.stopped;
+  }
   return pass;
 }
 
@@ -287,6 +324,9 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
   auto scatter = [&](const Points& filtered, const PassResult& part) {
     PassResult full;
     full.r_avg = part.r_avg;
+    full.noise = part.noise;
+    full.moved = part.moved;
+    full.stopped = part.stopped;
     full.normals.assign(cloud.size(), Vec3::UnitZ());
     full.sharp.assign(cloud.size(), Vec3::UnitZ());
     full.secondary.assign(cloud.size(), Vec3::Zero());

@@ -9,9 +9,8 @@
 ///   5. normals: the feature net's sharp normal at p̃ (an ordered net's dominant normal; a pair
 ///      net's likelier face, whose expected-angle minimiser is reported when voting is off),
 ///      the non-feature net's at p, mapped back to the world frame (n = E·n_local) and normalized; then, beyond
-///      the paper, the two-plane refinement of feature normals (geometry/two_plane_fit.h) and
-///      plane voting over every point (geometry/normal_voting.h), whose sharp normals drive the
-///      update and whose hedged normals are reported;
+///      the paper, plane voting over every point (geometry/normal_voting.h), whose sharp normals
+///      drive the update and whose hedged normals are reported;
 ///   6. unless normals only: the position update (filter/position_update.h).
 /// filter_point_cloud() runs κ passes, then estimates the normals of the final positions.
 /// Every stage runs in batches of batch_size maps, so memory is bounded by the batch, not by
@@ -37,6 +36,10 @@ struct PassResult {
   std::vector<uint8_t> feature;  ///< N, ϖ > threshold
   Points centers;              ///< N, the map centre used (p̃ for feature points, else p)
   double r_avg = 0;
+  // Set by filter_point_cloud when points move:
+  double noise = 0;            ///< σ̂ of the input (adaptive filtering; 0 otherwise)
+  double moved = 0;            ///< RMS distance the points moved in this pass's update
+  std::string stopped;         ///< on the pass that ended adaptive filtering: why it stopped
 };
 
 /// Seconds per stage, summed over passes.
@@ -65,6 +68,9 @@ Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, 
 /// κ passes (or one, for normals only). `on_pass(iteration, cloud, pass)` after each one, with
 /// the normals the pass estimated before it moved the points. When points move, the result is
 /// one more estimate_normals on the final positions, so that its normals belong to them.
+/// With params.adaptive, moves are capped at max_shift·σ̂ from the input and filtering stops
+/// early after a pass that moved the points by less than stop_shift·σ̂ (RMS); the pass that
+/// ended it carries the reason in `stopped`.
 ///
 /// Every point moves in every pass: holding near-edge points back in the first pass was measured
 /// and dropped (docs/tuning/filtering_near_edges.md).

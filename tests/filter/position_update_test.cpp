@@ -29,6 +29,22 @@ TEST_CASE("the position update flattens a noisy plane with exact normals", "[fil
   CHECK(tangential < 1e-12);  // with n = z, points only move along z
 }
 
+TEST_CASE("the noise along the normals is measured: σ on a noisy plane, 0 on an exact one", "[filter]") {
+  Points points = sample_mesh_by_area(test::make_square(), {5000, 1}).points;
+  const Normals normals(points.size(), Vec3::UnitZ());
+  const NormalNoise exact = estimate_normal_noise(points, normals);
+  CHECK(exact.sigma < 1e-12);
+  CHECK(exact.spacing > 0);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss(0, 0.004);
+  for (Vec3& p : points) p.z() = gauss(rng);
+  const NormalNoise noisy = estimate_normal_noise(points, normals);
+  CHECK(noisy.sigma == Approx(0.004).epsilon(0.1));
+  CHECK(noisy.spacing == Approx(exact.spacing).epsilon(0.1));
+  REQUIRE_THROWS_WITH(estimate_normal_noise(points, Normals(3, Vec3::UnitZ())), Contains("3 normals"));
+  REQUIRE_THROWS_WITH(estimate_normal_noise(Points(5, Vec3::Zero()), Normals(5, Vec3::UnitZ())), Contains("5 points"));
+}
+
 TEST_CASE("on a cube with exact normals the edges stay sharp", "[filter]") {
   const SurfaceSamples s = sample_mesh_by_area(test::make_cube(), {20000, 3});
   Points points = s.points;

@@ -27,3 +27,10 @@ TEST_CASE("a plane, a line and a point are told apart from a volume", "[geometry
   CHECK_THAT(degeneracy_warning(Degeneracy::Collinear, "c.xyz", 50), Contains("c.xyz") && Contains("one line"));
   CHECK_THAT(degeneracy_warning(Degeneracy::Coplanar, "c.xyz", 100), Contains("one plane"));
 }
+
+TEST_CASE("a coplanar cloud's plane normal is exact", "[geometry]") {
+  const Vec3 n = plane_normal(grid(0.5));  // z = 0.5 (x + y) + c: normal ∝ (−0.5, −0.5, 1)
+  const Vec3 expected = Vec3(-0.5, -0.5, 1).normalized();
+  CHECK(std::abs(n.dot(expected)) == Approx(1.0).epsilon(1e-12));
+  CHECK(n.norm() == Approx(1.0));
+}

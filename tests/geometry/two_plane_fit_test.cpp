@@ -72,34 +72,3 @@ TEST_CASE("a near-parallel pair is one plane and stays unrefined", "[geometry]")
       fit_two_planes(edge.points, edge.normals, edge.all(), Vec3(-2, 0, 0), Vec3::UnitZ(), Vec3::Zero(), 1.0);
   CHECK_FALSE(no_pair.refined);
 }
-
-TEST_CASE("refining a cube's noisy edge points picks the face the point came from, mostly", "[geometry]") {
-  // Points on the edge band of a cube with 0.3·spacing noise: the nearer face is clear for
-  // most; the rule is judged against the face each sample came from.
-  const Edge edge;
-  std::mt19937_64 rng(4);
-  std::normal_distribution<double> gauss(0, 0.3);
-  Points noisy = edge.points;
-  for (Vec3& p : noisy) p += Vec3(gauss(rng), 0.0, gauss(rng));
-  const KdTree tree(noisy);
-  std::vector<uint8_t> mask(noisy.size(), 0);
-  Normals normals(noisy.size()), secondary(noisy.size());
-  size_t band = 0;
-  for (size_t k = 0; k < noisy.size(); ++k) {
-    normals[k] = edge.normals[k];
-    secondary[k] = edge.normals[k].x() > 0.5 ? Vec3::UnitZ() : Vec3::UnitX();
-    const bool in_band = std::abs(edge.points[k].y()) <= 4 && (edge.points[k].x() > -3 && edge.points[k].z() > -3);
-    mask[k] = in_band;
-    band += in_band;
-  }
-  const Normals truth = edge.normals;
-  refine_feature_normals(noisy, tree, 1.0, mask, normals, secondary);
-  size_t right = 0, judged = 0;
-  for (size_t k = 0; k < noisy.size(); ++k)
-    if (mask[k] && (edge.points[k].x() != 0 || edge.points[k].z() != 0)) {  // the edge line itself is a coin toss
-      right += angle_deg(normals[k], truth[k]) < 10;
-      ++judged;
-    }
-  CHECK(band > judged);
-  CHECK(right > 0.9 * judged);
-}

@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "fixtures.h"
+#include "io/point_cloud_io.h"
 
 extern char** environ;
 
@@ -100,5 +101,27 @@ TEST_CASE("dfnf-infer: a wrong output extension fails before any work", "[infer]
                                dir.file(name)}, dir.path.string());
     CHECK(done.code == 1);
     CHECK(done.log.find(".ply or .xyz") != std::string::npos);
+  }
+}
+
+TEST_CASE("dfnf-infer: an exact plane keeps its points and gets the plane's normal", "[infer]") {
+  dfnf::test::TempDir dir;
+  std::ofstream plane(dir.file("plane.xyz"));
+  plane.precision(17);
+  for (int a = 0; a < 50; ++a)
+    for (int b = 0; b < 50; ++b) plane << 0.02 * a << ' ' << 0.02 * b << ' ' << 0.01 * a - 0.03 * b << '\n';
+  plane.close();
+  const Finished done = run({DFNF_INFER_BINARY, "-m", std::string(DFNF_SOURCE_DIR) + "/models/default", "-i",
+                             dir.file("plane.xyz"), "-o", dir.file("out.ply"), "-k", "2"}, dir.path.string());
+  INFO(done.log);
+  REQUIRE(done.code == 0);
+  CHECK(done.log.find("one plane") != std::string::npos);
+  const dfnf::PointCloud in = dfnf::read_point_cloud(dir.file("plane.xyz"));
+  const dfnf::PointCloud out = dfnf::read_point_cloud(dir.file("out.ply"));
+  REQUIRE(out.size() == in.size());
+  const dfnf::Vec3 normal = dfnf::Vec3(-0.5, 1.5, 1).normalized();  // z = 0.5 x − 1.5 y
+  for (size_t i = 0; i < in.size(); ++i) {
+    CHECK((out.points[i] - in.points[i]).norm() < 1e-12);
+    CHECK(std::abs(out.normals[i].dot(normal)) > 1 - 1e-9);
   }
 }

@@ -13,19 +13,15 @@ TEST_CASE("configs/infer.yaml holds exactly InferenceParams' defaults", "[infer]
   CHECK(file.feature_threshold == d.feature_threshold);
   CHECK(file.iterations == d.iterations);
   CHECK(file.move_points == d.move_points);
+  CHECK(file.adaptive == d.adaptive);
+  CHECK(file.max_shift == d.max_shift);
+  CHECK(file.stop_shift == d.stop_shift);
   CHECK(file.perturb == d.perturb);
   CHECK(file.batch_size == d.batch_size);
-  CHECK(file.refine_features == d.refine_features);
   CHECK(file.vote == d.vote);
   CHECK(file.hedge == d.hedge);
-  CHECK(file.no_rival_fallback == d.no_rival_fallback);
   CHECK(file.threads == d.threads);
   CHECK(file.spacing.k == d.spacing.k);
-  CHECK(file.two_plane.radius == d.two_plane.radius);
-  CHECK(file.two_plane.iterations == d.two_plane.iterations);
-  CHECK(file.two_plane.weight_radius == d.two_plane.weight_radius);
-  CHECK(file.two_plane.min_angle_deg == d.two_plane.min_angle_deg);
-  CHECK(file.two_plane.min_support == d.two_plane.min_support);
   const NormalVotingParams &v = file.voting, &dv = d.voting;
   CHECK(v.radius == dv.radius);
   CHECK(v.fit_radius == dv.fit_radius);
@@ -37,7 +33,6 @@ TEST_CASE("configs/infer.yaml holds exactly InferenceParams' defaults", "[infer]
   CHECK(v.edge_scale == dv.edge_scale);
   CHECK(v.stray_scale == dv.stray_scale);
   CHECK(v.credible_rival == dv.credible_rival);
-  CHECK(v.second_face == dv.second_face);
   CHECK(v.exact_noise == dv.exact_noise);
   CHECK(file.update.k == d.update.k);
   CHECK(file.update.iterations == d.update.iterations);
@@ -55,7 +50,8 @@ TEST_CASE("an inference config sets what it names and rejects bad keys and value
   CHECK_THROWS_WITH(parse_inference_config("update: {kk: 3}\n", "t.yaml"), Contains("t.yaml") && Contains("kk"));
   CHECK_THROWS_WITH(parse_inference_config("inference: {iterations: 0}\n", "t.yaml"), Contains("inference.iterations"));
   CHECK_THROWS_WITH(parse_inference_config("inference: {feature_threshold: -0.5}\n", "t.yaml"), Contains("feature_threshold"));
-  CHECK_THROWS_WITH(parse_inference_config("voting: {second_face: -1}\n", "t.yaml"), Contains("voting.second_face"));
+  CHECK_THROWS_WITH(parse_inference_config("inference: {max_shift: -1}\n", "t.yaml"), Contains("inference.max_shift"));
+  CHECK_THROWS_WITH(parse_inference_config("voting: {credible_rival: -1}\n", "t.yaml"), Contains("voting.credible_rival"));
   CHECK_THROWS_WITH(parse_inference_config("update: {k: many}\n", "t.yaml"), Contains("update.k"));
   CHECK_THROWS_AS(load_inference_config("no/such/infer.yaml"), Error);
 }

@@ -62,6 +62,7 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
   Points cloud = noisy;
   InferenceParams params;
   params.iterations = 2;
+  params.adaptive = false;  // exactly two passes
   params.threads = 1;
   // A one-epoch classifier's scores bunch up: put the threshold at their median, so that both
   // nets and the perturbation run.
@@ -107,6 +108,35 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     REQUIRE(c.find("dfnf", "filter"));
     CHECK(c.find("dfnf", "normals")->report.has_labels);
     CHECK(c.find("dfnf", "filter")->iterations.size() == 2);
+  }
+  // Noise-adaptive filtering: no point moves further than max_shift·σ̂ from where it started, and
+  // a pass that moves the points by less than stop_shift·σ̂ ends it, saying why.
+  {
+    InferenceParams adaptive = params;
+    adaptive.adaptive = true;
+    adaptive.iterations = 3;
+    adaptive.max_shift = 1.0;
+    Points capped = noisy;
+    std::vector<int> seen;
+    const PassResult pass = filter_point_cloud(capped, models, adaptive, [&](int k, const Points&, const PassResult& p) {
+      seen.push_back(k);
+      CHECK(p.noise > 0);
+    });
+    REQUIRE(pass.noise > 0.2 * pass.r_avg);  // 1 % noise is about r_avg here
+    double farthest = 0;
+    for (size_t i = 0; i < noisy.size(); ++i) farthest = std::max(farthest, (capped[i] - noisy[i]).norm());
+    CHECK(farthest <= adaptive.max_shift * pass.noise * (1 + 1e-9));
+    CHECK(farthest > 0.5 * adaptive.max_shift * pass.noise);
+    CHECK_FALSE(pass.stopped.empty());
+    adaptive.stop_shift = 1e9;  // every pass moves less than this: one pass
+    Points once = noisy;
+    seen.clear();
+    const PassResult first = filter_point_cloud(once, models, adaptive, [&](int k, const Points&, const PassResult&) {
+      seen.push_back(k);
+    });
+    CHECK(seen == std::vector<int>{1});
+    CHECK_THAT(first.stopped, Contains("pass 1 moved"));
+    CHECK(once != noisy);
   }
   // Excluded points (outliers) stay in order and only join the filtered surface at the end; the
   // rest is filtered without them.
