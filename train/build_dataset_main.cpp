@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--levels", levels, "noise levels as fractions of the diagonal")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)")->check(CLI::NonNegativeNumber);
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides dataset.threads)")->check(dfnf::non_negative());
   long procedural = -1;
   app.add_option("--procedural", procedural, "procedural CAD-like shapes to add (overrides procedural.count)")
       ->check(CLI::Range(0L, 1000000L));

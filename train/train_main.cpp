@@ -43,10 +43,10 @@ int main(int argc, char** argv) {
   app.add_option("--models", models, "train only these of the config's models")->delimiter(',');
   app.add_flag("--resume", resume, "continue from OUTPUT/MODEL/checkpoint.pt where present");
   app.add_option("-o,--output", output, "run folder (overrides run.output)");
-  app.add_option("--epochs", epochs, "epochs (overrides run.epochs)")->check(CLI::PositiveNumber);
+  app.add_option("--epochs", epochs, "epochs (overrides run.epochs)")->check(dfnf::positive());
   app.add_option("--max-steps", max_steps, "stop after this many steps per model (overrides run.max_steps), 0 = no limit")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides run.threads)")->check(CLI::NonNegativeNumber);
+      ->check(dfnf::non_negative());
+  app.add_option("-j,--threads", threads, "threads, 0 = all cores (overrides run.threads)")->check(dfnf::non_negative());
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -4,24 +4,32 @@ model:
   stem: imagenet
   width: 16
   input_size: 48
+  classifier_net: lenet
 height_map:
   radius_scale: 5
+  frame_center: point
 data:
   manifest: "build/datasets/train/manifest.tsv"
   patches_per_mesh: 2000
-  validation_meshes: ["dragknob", "cow"]
+  patches_per_epoch: 36000
+  validation_meshes: ["dragknob", "cow", "cad1-0000", "cad1-0001", "cad1-0002", "cad1-0003", "cad1-0004", "cad1-0005", "cad1-0006", "cad1-0007", "cad1-0008", "cad1-0009"]
   validation_fraction: 0.1
   validation_patches_per_mesh: 500
+  exclude_prefix: ""
 augment:
   swap_axes: true
   flip_axes: true
+loss:
+  feature_target: pair
+  membership_weight: 0.25
+  sign_invariant: true
 optimizer:
   lr: 0.001
   beta1: 0.9
   beta2: 0.999
   weight_decay: 0
-  lr_decay: 0.9
-  lr_decay_every: 100
+  lr_decay: 0.5
+  lr_decay_every: 30
 run:
   output: "build/runs/cpu/feature"
   epochs: 100
