@@ -194,7 +194,8 @@ int main(int argc, char** argv) {
           dfnf::PointCloud cloud;
           cloud.points = points;
           cloud.normals = normals;
-          if (labels) cloud.set_scalar("label", std::vector<float>(labels->begin(), labels->end()));
+          if (labels)
+            cloud.set_scalar("label", std::vector<double>(labels->begin(), labels->end()), dfnf::ScalarType::UInt8);
           std::string name = fmt::format("{}_{:g}{}_{}_{}.ply", entry->mesh, entry->level,
                                          share > 0 ? fmt::format("_outliers{:g}", share) : "", score.method, score.protocol);
           std::replace(name.begin(), name.end(), '+', '-');

@@ -3,8 +3,9 @@
 //   dfnf-infer --model models/default --input noisy.xyz --output filtered.ply
 //              [--config configs/infer.yaml] [--normals-only] [--iterations 6] [--save-iterations] [--threads N]
 //
-// The output PLY holds, per input point and in input order: position, normal, `score` (ϖ)
-// and `label` (1 = feature point).
+// The output PLY holds, per input point and in input order: position, normal, the input's own
+// scalar properties (colour, intensity, ...) unchanged, then `quality` (float, the classifier's
+// ϖ; MeshLab's name for a per-point scalar) and `label` (uchar, 1 = feature point).
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -13,10 +14,12 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "core/command_line.h"
 #include "core/error.h"
 #include "core/output_path.h"
+#include "core/progress_line.h"
 #include "core/run_main.h"
 #include "core/runtime.h"
 #include "core/threads.h"
@@ -26,18 +29,29 @@
 #include "infer/inference_config.h"
 #include "infer/point_cloud_filter.h"
 #include "io/point_cloud_io.h"
+#include "io/text_cloud.h"
 #include "nn/torch_runtime.h"
-#include "train/progress_bar.h"
 
 namespace {
 
-dfnf::PointCloud to_output(const dfnf::Points& points, const dfnf::PassResult& pass, const std::vector<uint8_t>* outlier) {
+// What the output keeps of the input besides its points: its fields, in their order and types
+// (dfnf's own fields replace any of the same name), and the scanner's position.
+struct CarriedOver {
+  std::vector<dfnf::ScalarField> scalars;
+  std::optional<dfnf::Vec3> viewpoint;
+};
+
+dfnf::PointCloud to_output(const dfnf::Points& points, const dfnf::PassResult& pass, const std::vector<uint8_t>* outlier,
+                           const CarriedOver& carried) {
+  using dfnf::ScalarType;
   dfnf::PointCloud cloud;
   cloud.points = points;
   cloud.normals = pass.normals;
-  cloud.set_scalar("score", pass.scores);
-  cloud.set_scalar("label", std::vector<float>(pass.feature.begin(), pass.feature.end()));
-  if (outlier) cloud.set_scalar("outlier", std::vector<float>(outlier->begin(), outlier->end()));
+  cloud.scalars = carried.scalars;
+  cloud.viewpoint = carried.viewpoint;
+  cloud.set_scalar("quality", pass.scores);
+  cloud.set_scalar("label", std::vector<double>(pass.feature.begin(), pass.feature.end()), ScalarType::UInt8);
+  if (outlier) cloud.set_scalar("outlier", std::vector<double>(outlier->begin(), outlier->end()), ScalarType::UInt8);
   return cloud;
 }
 
@@ -77,8 +91,18 @@ int main(int argc, char** argv) {
                  "folder with classifier/, feature/, nonfeature/ best.pt (default: $DFNF_MODELS, else ./models/default, "
                  "else the shipped models beside the binary)")
       ->capture_default_str();
-  app.add_option("-i,--input", input, "noisy cloud (.xyz, .ply, .off, .obj)")->required();
-  app.add_option("-o,--output", output, "result (.ply, or .xyz for positions and normals only)")->required();
+  app.add_option("-i,--input", input, std::string("noisy cloud (") + dfnf::kReadableCloudExtensions + ")")->required();
+  dfnf::CloudReadOptions read_options;
+  app.add_option("--columns", read_options.columns,
+                 "text input: what each column holds, e.g. x,y,z,i,r,g,b (x y z, nx ny nz, r g b, i, _ = skip, "
+                 "other names are kept as fields)");
+  app.add_option("-o,--output", output, "result (.ply or .pcd with every field, .xyz for positions and normals only)")
+      ->required();
+  std::string precision = "auto";
+  app.add_option("--precision", precision,
+                 "coordinates and normals as double or float (auto: double, but float in .pcd, as PCL's point types hold)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "double", "float"}));
   app.add_flag("--normals-only", normals_only, "estimate normals in one pass, without moving points");
   app.add_option("-k,--iterations", params.iterations,
                  "kappa: classify/normals/update passes; given here, exactly this many (by default at most this many, "
@@ -87,7 +111,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000));
   app.add_flag("--save-iterations", save_iterations, "also write OUTPUT_iterK.ply after each pass");
   dfnf::OrientParams orient;
-  app.add_option("--orient", orient.method, "orient the output normals: none, mst or viewpoint:x,y,z")->capture_default_str();
+  orient.method = "auto";
+  app.add_option("--orient", orient.method,
+                 "orient the output normals: auto (toward the scanner when the input gives its position, else mst), "
+                 "mst, viewpoint:x,y,z or none")
+      ->capture_default_str();
   bool flag_outliers = false;
   app.add_flag("--outliers", flag_outliers,
                "flag statistical outliers first (property 'outlier'): they stay out of every neighbourhood, "
@@ -108,20 +136,39 @@ int main(int argc, char** argv) {
   if (app.count("--iterations") > 0) params.adaptive = false;
   params.vote = !no_vote;
   params.hedge = !sharp_normals;
+  dfnf::CloudWriteOptions write_options;
+  write_options.precision = precision == "float"    ? dfnf::CoordinatePrecision::Float
+                  : precision == "double" ? dfnf::CoordinatePrecision::Double
+                                          : dfnf::CoordinatePrecision::Default;
 
   return dfnf::run_main("filtering " + input, [&] {
-    dfnf::check_orient_method(orient.method);
+    if (orient.method != "auto") dfnf::check_orient_method(orient.method);
+    dfnf::check_column_map(read_options.columns);
     const int passes = params.move_points ? params.iterations : 1;
-    std::vector<dfnf::OutputPath> outputs{{output, "--output", {"ply", "xyz"}}};
+    std::vector<dfnf::OutputPath> outputs{{output, "--output", {"ply", "pcd", "xyz"}}};
     if (save_iterations)
-      for (int k = 1; k <= passes; ++k) outputs.push_back({iteration_path(output, k), "--save-iterations", {"ply", "xyz"}});
+      for (int k = 1; k <= passes; ++k)
+        outputs.push_back({iteration_path(output, k), "--save-iterations", {"ply", "pcd", "xyz"}});
     dfnf::check_outputs(outputs, {{input, "--input"}});
     dfnf::configure_torch_runtime(params.threads);
     const auto start = std::chrono::steady_clock::now();
+    dfnf::ProgressLine progress("dfnf-infer");
+    progress.update(0, "reading " + input, -1);
+    dfnf::PointCloud input_cloud = dfnf::read_point_cloud(input, read_options);
+    progress.update(0, "loading the models", -1);
     dfnf::ModelSet models = dfnf::load_model_set(model_dir);
-    dfnf::PointCloud input_cloud = dfnf::read_point_cloud(input);
+    progress.clear();
     dfnf::Points cloud = std::move(input_cloud.points);
+    const CarriedOver carried{std::move(input_cloud.scalars), input_cloud.viewpoint};
+    if (orient.method == "auto") {
+      const std::optional<dfnf::Vec3>& view = carried.viewpoint;
+      orient.method = view ? fmt::format("viewpoint:{},{},{}", view->x(), view->y(), view->z()) : "mst";
+    }
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
+    for (const char* name : {"quality", "label", "outlier"})
+      if (std::any_of(carried.scalars.begin(), carried.scalars.end(), [&](const dfnf::ScalarField& f) { return f.name == name; }))
+        spdlog::warn("{}: its property '{}' is replaced by dfnf's in the output", input, name);
+    spdlog::info("normals oriented by {}", orient.method);
     const dfnf::Degeneracy degeneracy = dfnf::detect_degeneracy(cloud);
     if (const std::string warning = dfnf::degeneracy_warning(degeneracy, input, cloud.size()); !warning.empty())
       spdlog::warn("{}", warning);
@@ -130,9 +177,9 @@ int main(int argc, char** argv) {
       flat.normals.assign(cloud.size(), dfnf::plane_normal(cloud));
       flat.scores.assign(cloud.size(), 0.0f);
       flat.feature.assign(cloud.size(), 0);
-      dfnf::PointCloud result = to_output(cloud, flat, nullptr);
+      dfnf::PointCloud result = to_output(cloud, flat, nullptr, carried);
       dfnf::orient_normals(result.points, result.normals, orient);
-      dfnf::write_point_cloud(output, result);
+      dfnf::write_point_cloud(output, result, write_options);
       std::printf("wrote %s (%zu points, unmoved, with the plane's normal)\n", output.c_str(), result.size());
       return dfnf::kExitOk;
     }
@@ -145,29 +192,39 @@ int main(int argc, char** argv) {
                    std::count(outlier.begin(), outlier.end(), 1));
     }
     const std::vector<uint8_t>* flags = flag_outliers ? &outlier : nullptr;
-    dfnf::ProgressBar bar("dfnf-infer", passes);
     dfnf::StageTimes times;
+    const auto seconds_since_start = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    const double setup = seconds_since_start();  // reading, models: not part of the passes' rate
+    const auto on_progress = [&](int pass, int planned, const char* stage, double fraction) {
+      const double done = (pass - 1 + fraction) / planned, spent = seconds_since_start() - setup;
+      const double eta = done > 0 ? spent * (1 - done) / done : -1;
+      progress.update(done, fmt::format("pass {}/{}{}: {}", pass, planned, pass == planned && passes > 1 ? " (final normals)" : "",
+                                        stage),
+                      eta);
+    };
     const dfnf::PassResult last = dfnf::filter_point_cloud_excluding(
         cloud, outlier, models, params,
         [&](int iteration, const dfnf::Points& points, const dfnf::PassResult& pass) {
           size_t features = 0;
           for (uint8_t f : pass.feature) features += f;
-          const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-          bar.update(iteration, points.size() * iteration / seconds, 0, seconds / iteration * (passes - iteration));
+          progress.clear();  // log lines never run over the progress line
           spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes,
                        pass.r_avg, 100.0 * features / points.size(), pass.moved);
           if (iteration == 1 && params.adaptive && params.move_points)
             spdlog::info("noise along the normals: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", pass.noise,
                          pass.noise / pass.r_avg, params.max_shift * pass.noise);
           if (!pass.stopped.empty()) spdlog::info("filtering stopped: {}", pass.stopped);
-          if (save_iterations) dfnf::write_point_cloud(iteration_path(output, iteration), to_output(points, pass, flags));
+          if (save_iterations)
+            dfnf::write_point_cloud(iteration_path(output, iteration), to_output(points, pass, flags, carried), write_options);
         },
-        &times);
-    bar.finish(last.stopped.empty() ? "done" : "stopped early");
-    dfnf::PointCloud result = to_output(cloud, last, flags);
+        &times, on_progress);
+    progress.finish(fmt::format("done in {:.1f} s", seconds_since_start()));
+    dfnf::PointCloud result = to_output(cloud, last, flags, carried);
     if (const size_t left = dfnf::orient_normals(result.points, result.normals, orient))
       spdlog::warn("--orient {}: {} points were not reached and keep their sign", orient.method, left);
-    dfnf::write_point_cloud(output, result);
+    dfnf::write_point_cloud(output, result, write_options);
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("\nstage            seconds\n");
     std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"

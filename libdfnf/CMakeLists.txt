@@ -5,14 +5,18 @@ add_library(dfnf_geometry STATIC
   core/config_node.cpp
   core/output_path.cpp
   core/point_cloud.cpp
+  core/progress_line.cpp
   core/run_main.cpp
   core/runtime.cpp
   core/sha256.cpp
   core/threads.cpp
   core/triangle_mesh.cpp
+  io/pcd_format.cpp
   io/ply_format.cpp
   io/point_cloud_io.cpp
   io/read_mesh.cpp
+  io/scalar_bytes.cpp
+  io/text_cloud.cpp
   io/text_reader.cpp
   io/triangulate_polygon.cpp
   io/input_file.cpp

@@ -44,7 +44,7 @@ c="$out/clouds/fandisk_0.01"
 for kind in classifier feature nonfeature; do cp "models/default/$kind/loss.png" "$out/loss_$kind.png"; done
 echo
 echo "Results in $out/:"
-echo "  fandisk_dfnf.ply   the filtered cloud (position, normal, score, label per input point, in input order)"
+echo "  fandisk_dfnf.ply   the filtered cloud (position, normal, quality, label per input point, in input order)"
 echo "  filtered.png       noisy input, PCA+update, bilateral, dfnf and the ground truth, side by side"
 echo "  normal_error.png   angle to the ground-truth normal per point, PCA, jet, BF and dfnf"
 echo "  features.png       the classifier's feature points in red"

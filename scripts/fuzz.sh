@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes every reader (XYZ, PLY ascii/binary, OFF, OBJ, the YAML config, the model manifest)
+# Fuzzes every reader (XYZ, PTS, CSV, PCD, PLY ascii/binary, OFF, OBJ, the YAML config, the model manifest)
 # with libFuzzer under ASan and UBSan, SECONDS each (default 60). Seeds: tests/data/fuzz/TARGET;
 # the corpus grows in build-fuzz/corpus/TARGET. An input that crashes is written to
 # build-fuzz/crashes/TARGET/ and the script fails; keep it as a regression in
@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(xyz ply off obj yaml manifest)
+[ ${#targets[@]} -gt 0 ] || targets=(xyz pts csv pcd ply off obj yaml manifest)
 bash scripts/setup.sh >/dev/null
 # clang and its libFuzzer runtime (a separate package in Debian 12, only recommended by clang).
 for pkg in clang libclang-rt-14-dev; do

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Scores dfnf on training meshes drawn afresh (seed 7, not the training data's 1; 1 % noise,
-# 20,000 points): the clouds on which the inference's own parameters (plane voting, the
+# Scores dfnf on training meshes drawn afresh (seed 7, not the training data's 1; 1 % noise
+# unless DFNF_NOISE says otherwise, 20,000 points): the clouds on which the inference's own parameters (plane voting, the
 # position update) are chosen, so that the test split is never tuned on. For each mesh it runs
 # dfnf-infer with --normals-only and with kappa = 6, scores both with dfnf-eval, and prints the
 # surface-GT MSAE single shot / after filtering and the RMSE (x1e-3), per mesh and the mean.
@@ -8,7 +8,8 @@
 # SET: cad (anchor cheese oblong mpi), poly (icosahedron tetrahedron blade dragknob) or
 # smooth (bunny00 armadillo bear cow dino homer knot1). Needs a build (scripts/build.sh; the
 # binaries of $DFNF_BUILD_DIR, default build/).
-# Writes build/tuning/SET/ (the clouds) and build/tuning/SET/runs/ (the results).
+# env DFNF_NOISE: the noise level as a fraction of the diagonal (default 0.01).
+# Writes build/tuning/SET/ (the clouds) and build/tuning/SET/runs-LEVEL/ (the results).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 set_name=${1:?usage: scripts/score_training_meshes.sh cad|poly|smooth [dfnf-infer options...]}
@@ -23,21 +24,28 @@ bin=${DFNF_BUILD_DIR:-build}
 for tool in dfnf-dataset dfnf-infer dfnf-eval; do
   [ -x "$bin/train/$tool" ] || [ -x "$bin/infer/$tool" ] || { echo "$bin/*/$tool missing: run scripts/build.sh" >&2; exit 1; }
 done
+level=${DFNF_NOISE:-0.01}
+# Every set is drawn at all four levels, so that one manifest serves them. 0.01 comes first: a
+# cloud's noise seed follows its level's place in the list, and 0.01 keeps the clouds that the
+# baselines (scripts/tune_baselines.sh) were tuned on.
+levels="0.01,0.005,0.015,0.02"
+case ",$levels," in *",$level,"*) ;; *) echo "DFNF_NOISE=$level: use one of $levels" >&2; exit 2 ;; esac
 data=build/tuning/$set_name
-runs=$data/runs
-mkdir -p "$runs"
-if [ ! -f "$data/manifest.tsv" ]; then
+runs=$data/runs-$level
+mkdir -p "$data"
+if ! grep -q "^[^#].*	0.02	" "$data/manifest.tsv" 2>/dev/null; then
   tr ' ' '\n' <<<"$meshes" > "$data.split.txt"
   sed -e "s#^  split: .*#  split: $data.split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
     configs/dataset.yaml > "$data.dataset.yaml"
-  "$bin/train/dfnf-dataset" --config "$data.dataset.yaml" --levels 0.01 >/dev/null
+  "$bin/train/dfnf-dataset" --config "$data.dataset.yaml" --levels "$levels" >/dev/null
 fi
+mkdir -p "$runs"
 for mesh in $meshes; do
-  noisy=$data/$mesh/noise_0.01.ply
+  noisy=$data/$mesh/noise_$level.ply
   "$bin/infer/dfnf-infer" --input "$noisy" --output "$runs/${mesh}_single.ply" --normals-only "$@" >/dev/null 2>&1
   "$bin/infer/dfnf-infer" --input "$noisy" --output "$runs/${mesh}_filtered.ply" "$@" >/dev/null 2>&1
   for run in single filtered; do
-    "$bin/infer/dfnf-eval" --dataset "$data" --mesh "$mesh" --result "$runs/${mesh}_$run.ply" \
+    "$bin/infer/dfnf-eval" --dataset "$data" --mesh "$mesh" --level "$level" --result "$runs/${mesh}_$run.ply" \
       --json "$runs/${mesh}_$run.json" >/dev/null
   done
 done

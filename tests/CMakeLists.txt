@@ -9,8 +9,11 @@ add_executable(dfnf_geometry_tests
   core/atomic_file_test.cpp
   core/output_path_test.cpp
   core/sha256_test.cpp
+  core/progress_line_test.cpp
   core/run_main_test.cpp
+  io/pcd_format_test.cpp
   io/point_cloud_io_test.cpp
+  io/text_cloud_test.cpp
   io/read_mesh_test.cpp
   io/input_file_test.cpp
   io/triangulate_polygon_test.cpp

@@ -92,7 +92,7 @@ std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const Data
                   " not found; run datasets/get_meshes.sh, or set dataset.meshes_dir");
   for (size_t k = 0; k < config.procedural.count; ++k)
     meshes.push_back({procedural_name(config.procedural.seed, k), "", static_cast<long>(k)});
-  const PlyWriteOptions ply{!config.ascii};
+  const CloudWriteOptions ply{!config.ascii};
   std::vector<ManifestEntry> entries;
   size_t total = 0;
   for (const DatasetMesh& m : meshes) total += levels_of(config, m).size();

@@ -18,8 +18,8 @@ PointCloud labeled_cloud_to_ply(const Points& noisy, const PointLabels& labels) 
   PointCloud cloud;
   cloud.points = noisy;
   cloud.normals = labels.normal;
-  cloud.set_scalar("label", to_float(labels.feature));
-  cloud.set_scalar("balance", to_float(labels.balance));
+  cloud.set_scalar("label", to_float(labels.feature), ScalarType::UInt8);
+  cloud.set_scalar("balance", to_float(labels.balance), ScalarType::UInt8);
   cloud.set_scalar("theta", labels.theta);
   cloud.set_scalar("weight", labels.weight);
   cloud.set_scalar("w1", labels.w1);
@@ -30,18 +30,20 @@ PointCloud labeled_cloud_to_ply(const Points& noisy, const PointLabels& labels) 
     for (size_t i = 0; i < noisy.size(); ++i) values[i] = static_cast<float>(source[i][k % 3]);
     cloud.set_scalar(kNormalNames[k], std::move(values));
   }
-  cloud.set_scalar("nearest", to_float(labels.nearest_clean));
+  cloud.set_scalar("nearest", std::vector<double>(labels.nearest_clean.begin(), labels.nearest_clean.end()),
+                   ScalarType::UInt32);
   return cloud;
 }
 
 void read_labeled_cloud(const std::string& path, Points& noisy, PointLabels& labels) {
   PointCloud cloud = read_point_cloud(path);
   if (!cloud.has_normals()) throw Error(path + ": not a dfnf labeled cloud: no nx, ny, nz properties");
-  auto field = [&](const char* name) -> const std::vector<float>& {
+  auto values_of = [&](const char* name) -> const std::vector<double>& {
     const ScalarField* f = cloud.find_scalar(name);
     if (!f) throw Error(path + ": not a dfnf labeled cloud: property '" + name + "' is missing");
     return f->values;
   };
+  auto field = [&](const char* name) { return to_float(values_of(name)); };
   const size_t n = cloud.size();
   labels = PointLabels();
   for (float v : field("label")) labels.feature.push_back(v > 0.5f);
@@ -53,11 +55,11 @@ void read_labeled_cloud(const std::string& path, Points& noisy, PointLabels& lab
   labels.n1.resize(n);
   labels.n2.resize(n);
   for (int k = 0; k < 6; ++k) {
-    const std::vector<float>& values = field(kNormalNames[k]);
+    const std::vector<float> values = field(kNormalNames[k]);
     Normals& target = k < 3 ? labels.n1 : labels.n2;
     for (size_t i = 0; i < n; ++i) target[i][k % 3] = values[i];
   }
-  for (float v : field("nearest")) labels.nearest_clean.push_back(static_cast<uint32_t>(v));
+  for (double v : values_of("nearest")) labels.nearest_clean.push_back(static_cast<uint32_t>(v));
   labels.normal = std::move(cloud.normals);
   noisy = std::move(cloud.points);
 }

@@ -30,9 +30,10 @@ std::string format_number(double value) {
 
 // Runs `model` over the maps of `centers` in batches; `consume(first, output)` gets each
 // batch's output (B×K) with the frames of that batch.
+// `on_batch(done)` after each batch, with the maps done so far.
 template <class Consume>
 void run_batches(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
-                 Consume consume) {
+                 Consume consume, const std::function<void(size_t)>& on_batch = {}) {
   torch::NoGradGuard no_grad;
   const int m = generator.size();
   const int input = loaded.model->input_size();
@@ -51,6 +52,7 @@ void run_batches(const HeightMapGenerator& generator, const Points& centers, Loa
     }
     const torch::Tensor x = torch::from_blob(data, {static_cast<int64_t>(count), 1, input, input});
     consume(first, loaded.model->forward(x).contiguous(), frames);
+    if (on_batch) on_batch(first + count);
   }
 }
 
@@ -60,7 +62,8 @@ void run_batches(const HeightMapGenerator& generator, const Points& centers, Loa
 // membership 1. A 7-output net (unordered pair plus a membership logit) gives its likelier face
 // first, with that face's probability (≥ ½).
 void predict_normals(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
-                     Normals& dominant, Normals* second = nullptr, std::vector<float>* membership = nullptr) {
+                     Normals& dominant, Normals* second = nullptr, std::vector<float>* membership = nullptr,
+                     const std::function<void(size_t)>& on_batch = {}) {
   dominant.assign(centers.size(), Vec3::Zero());
   if (second) second->assign(centers.size(), Vec3::Zero());
   if (membership) membership->assign(centers.size(), 1.0f);
@@ -85,7 +88,8 @@ void predict_normals(const HeightMapGenerator& generator, const Points& centers,
                   if (second) (*second)[first + b] = other;
                   if (membership) (*membership)[first + b] = p;
                 }
-              });
+              },
+              on_batch);
 }
 
 Points gather(const Points& points, const std::vector<size_t>& rows) {
@@ -140,7 +144,12 @@ Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, 
   return centers;
 }
 
-PassResult estimate_normals(const Points& cloud, ModelSet& models, const InferenceParams& params, StageTimes* times) {
+PassResult estimate_normals(const Points& cloud, ModelSet& models, const InferenceParams& params, StageTimes* times,
+                            const StageCallback& on_stage) {
+  // Shares of the call: the classifier's maps, then the normal nets' maps, then voting.
+  const auto report = [&](const char* stage, double begin, double end, size_t done, size_t total) {
+    if (on_stage) on_stage(stage, begin + (end - begin) * (total ? static_cast<double>(done) / total : 1.0));
+  };
   StageTimes local;
   StageTimes& t = times ? *times : local;
   torch::set_num_threads(resolve_threads(params.threads));
@@ -175,7 +184,8 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
                   pass.scores[first + b] = s[b];
                   pass.feature[first + b] = s[b] > threshold;
                 }
-              });
+              },
+              [&](size_t done) { report("classify", 0.0, 0.45, done, n); });
   t.classify += since(start);
 
   start = Clock::now();
@@ -192,14 +202,16 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   Normals dominant, second;
   std::vector<float> membership;
   predict_normals(feature_maps, gather(pass.centers, feature_rows), models.feature, params.batch_size, dominant, &second,
-                  &membership);
+                  &membership, [&](size_t done) { report("normals", 0.45, 0.9, done, n); });
   for (size_t k = 0; k < feature_rows.size(); ++k) {
     pass.normals[feature_rows[k]] = dominant[k];
     pass.secondary[feature_rows[k]] = second[k];
     pass.membership[feature_rows[k]] = membership[k];
   }
   // The non-feature net, about p itself.
-  predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, dominant);
+  predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, dominant, nullptr,
+                  nullptr, [&](size_t done) { report("normals", 0.45, 0.9, feature_rows.size() + done, n); });
+  report("voting", 0.9, 1.0, 0, 1);
   for (size_t k = 0; k < other_rows.size(); ++k) pass.normals[other_rows[k]] = dominant[k];
   if (params.vote) {
     NormalVotingParams voting = params.voting;
@@ -215,6 +227,7 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
         pass.normals[i] = expected_angle_minimizer(pass.sharp[i], pass.secondary[i], pass.membership[i]);
   }
   t.normals += since(start);
+  report("voting", 0.9, 1.0, 1, 1);
   return pass;
 }
 
@@ -236,7 +249,7 @@ double cap_moves(Points& cloud, const Points& start, const Points& before, doubl
 }  // namespace
 
 PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params, const PassCallback& on_pass,
-                              StageTimes* times) {
+                              StageTimes* times, const ProgressCallback& on_progress) {
   if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
   if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0))
     throw Error("inference: max_shift and stop_shift must be 0 or positive");
@@ -248,9 +261,17 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
   Points before;
   double noise = 0;
   PassResult pass;
+  int planned = params.move_points ? passes + 1 : 1;  // + the normals of the final positions
+  // Within a moving pass the normals take 85 % of its time and the update the rest.
+  const double estimate_share = params.move_points ? 0.85 : 1.0;
+  const auto stage_of = [&](int at, double share) -> StageCallback {
+    if (!on_progress) return {};
+    return [&, at, share](const char* stage, double fraction) { on_progress(at, planned, stage, share * fraction); };
+  };
   for (int iteration = 1; iteration <= passes; ++iteration) {
-    pass = estimate_normals(cloud, models, params, &t);
+    pass = estimate_normals(cloud, models, params, &t, stage_of(iteration, estimate_share));
     if (params.move_points) {
+      if (on_progress) on_progress(iteration, planned, "update", estimate_share);
       const auto begin = Clock::now();
       PositionUpdateParams update = params.update;
       update.threads = params.threads;
@@ -267,12 +288,16 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
         pass.stopped = "the most passes, " + std::to_string(passes) + ", were run";
       t.update += since(begin);
     }
+    if (on_progress) on_progress(iteration, planned, params.move_points ? "update" : "voting", 1.0);
     if (on_pass) on_pass(iteration, cloud, pass);
-    if (!pass.stopped.empty()) break;
+    if (!pass.stopped.empty()) {
+      planned = iteration + 1;
+      break;
+    }
   }
   if (params.move_points) {
     const PassResult ended = pass;
-    pass = estimate_normals(cloud, models, params, &t);
+    pass = estimate_normals(cloud, models, params, &t, stage_of(planned, 1.0));
     pass.noise = ended.noise;
     pass.moved = ended.moved;
     pass.stopped = ended.stopped;
@@ -310,7 +335,8 @@ void project_onto_inliers(Points& cloud, const std::vector<uint8_t>& exclude, co
 }  // namespace
 
 PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t>& exclude, ModelSet& models,
-                                        const InferenceParams& params, const PassCallback& on_pass, StageTimes* times) {
+                                        const InferenceParams& params, const PassCallback& on_pass, StageTimes* times,
+                                        const ProgressCallback& on_progress) {
   if (exclude.size() != cloud.size()) throw Error("inference: one exclusion flag per point is needed");
   std::vector<size_t> rows;
   Points kept;
@@ -319,7 +345,7 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
       rows.push_back(i);
       kept.push_back(cloud[i]);
     }
-  if (rows.size() == cloud.size()) return filter_point_cloud(cloud, models, params, on_pass, times);
+  if (rows.size() == cloud.size()) return filter_point_cloud(cloud, models, params, on_pass, times, on_progress);
   const Points original = cloud;
   auto scatter = [&](const Points& filtered, const PassResult& part) {
     PassResult full;
@@ -359,7 +385,7 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
                                                const PassResult full = scatter(filtered, part);
                                                on_pass(iteration, cloud, full);
                                              },
-                                             times);
+                                             times, on_progress);
   PassResult full = scatter(kept, last);
   if (params.move_points) project_onto_inliers(cloud, exclude, kept, last.sharp, params.update);
   return full;

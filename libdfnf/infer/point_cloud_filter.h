@@ -56,9 +56,13 @@ double feature_threshold(const InferenceParams& params, const ModelSet& models);
 /// a turned towards b by (1 − p) of the angle between them. b = 0 returns a.
 Vec3 expected_angle_minimizer(const Vec3& likelier, const Vec3& other, double p);
 
+/// Progress within one estimate_normals(): the stage ("classify", "normals", "voting") and the
+/// share of the call done, in [0, 1], after every batch of maps.
+using StageCallback = std::function<void(const char* stage, double fraction)>;
+
 /// Steps 1-5 on `cloud`. Throws dfnf::Error for a cloud too small for r_avg or a patch.
 PassResult estimate_normals(const Points& cloud, ModelSet& models, const InferenceParams& params = {},
-                            StageTimes* times = nullptr);
+                            StageTimes* times = nullptr, const StageCallback& on_stage = {});
 
 /// The perturbed centres of step 4: p̃_i for feature points, p_i for the others. `neighbors_radius`
 /// is the patch radius; `scores` are ϖ; `cloud` is not changed.
@@ -74,9 +78,16 @@ Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, 
 ///
 /// Every point moves in every pass: holding near-edge points back in the first pass was measured
 /// and dropped (docs/tuning/filtering_near_edges.md).
+///
+/// `on_progress(pass, passes, stage, fraction)` reports the share of pass `pass` of `passes`
+/// done, after every batch of maps and around each update ("update"). When points move, the
+/// last pass is the normals of the final positions, and `passes` drops to the pass after the
+/// one that ended adaptive filtering early.
 using PassCallback = std::function<void(int iteration, const Points& cloud, const PassResult& pass)>;
+using ProgressCallback = std::function<void(int pass, int passes, const char* stage, double fraction)>;
 PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params = {},
-                              const PassCallback& on_pass = {}, StageTimes* times = nullptr);
+                              const PassCallback& on_pass = {}, StageTimes* times = nullptr,
+                              const ProgressCallback& on_progress = {});
 
 /// filter_point_cloud on the points whose `exclude` flag is 0 (statistical outliers, say), which
 /// alone make up every neighbourhood. Excluded points take the normal of the nearest filtered
@@ -85,6 +96,6 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
 /// `cloud`, the callback's cloud and the result are full size, in input order.
 PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t>& exclude, ModelSet& models,
                                         const InferenceParams& params = {}, const PassCallback& on_pass = {},
-                                        StageTimes* times = nullptr);
+                                        StageTimes* times = nullptr, const ProgressCallback& on_progress = {});
 
 }  // namespace dfnf

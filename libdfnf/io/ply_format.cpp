@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/scalar_bytes.h"
 #include "io/text_reader.h"
 #include "io/triangulate_polygon.h"
 
@@ -16,18 +17,16 @@ namespace dfnf {
 
 namespace {
 
-enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
-
-bool parse_type(std::string_view name, PlyType& type) {
+bool parse_type(std::string_view name, ScalarType& type) {
   static const struct {
     const char* name;
-    PlyType type;
-  } kTypes[] = {{"char", PlyType::Int8},     {"int8", PlyType::Int8},      {"uchar", PlyType::UInt8},
-                {"uint8", PlyType::UInt8},   {"short", PlyType::Int16},    {"int16", PlyType::Int16},
-                {"ushort", PlyType::UInt16}, {"uint16", PlyType::UInt16},  {"int", PlyType::Int32},
-                {"int32", PlyType::Int32},   {"uint", PlyType::UInt32},    {"uint32", PlyType::UInt32},
-                {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64},
-                {"float64", PlyType::Float64}};
+    ScalarType type;
+  } kTypes[] = {{"char", ScalarType::Int8},     {"int8", ScalarType::Int8},      {"uchar", ScalarType::UInt8},
+                {"uint8", ScalarType::UInt8},   {"short", ScalarType::Int16},    {"int16", ScalarType::Int16},
+                {"ushort", ScalarType::UInt16}, {"uint16", ScalarType::UInt16},  {"int", ScalarType::Int32},
+                {"int32", ScalarType::Int32},   {"uint", ScalarType::UInt32},    {"uint32", ScalarType::UInt32},
+                {"float", ScalarType::Float32}, {"float32", ScalarType::Float32}, {"double", ScalarType::Float64},
+                {"float64", ScalarType::Float64}};
   for (const auto& t : kTypes)
     if (name == t.name) {
       type = t.type;
@@ -36,21 +35,11 @@ bool parse_type(std::string_view name, PlyType& type) {
   return false;
 }
 
-size_t type_size(PlyType type) {
-  switch (type) {
-    case PlyType::Int8: case PlyType::UInt8: return 1;
-    case PlyType::Int16: case PlyType::UInt16: return 2;
-    case PlyType::Int32: case PlyType::UInt32: case PlyType::Float32: return 4;
-    case PlyType::Float64: return 8;
-  }
-  return 0;
-}
-
 struct PropertySpec {
   std::string name;
-  PlyType type = PlyType::Float32;
+  ScalarType type = ScalarType::Float32;
   bool is_list = false;
-  PlyType count_type = PlyType::UInt8;
+  ScalarType count_type = ScalarType::UInt8;
 };
 
 struct ElementSpec {
@@ -60,31 +49,6 @@ struct ElementSpec {
 };
 
 enum class Format { Ascii, BinaryLittle, BinaryBig };
-
-template <class T>
-T load(const char* bytes, bool swap) {
-  char buf[sizeof(T)];
-  std::memcpy(buf, bytes, sizeof(T));
-  if (swap)
-    for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(buf[i], buf[sizeof(T) - 1 - i]);
-  T value;
-  std::memcpy(&value, buf, sizeof(T));
-  return value;
-}
-
-double decode(const char* bytes, PlyType type, bool swap) {
-  switch (type) {
-    case PlyType::Int8: return load<int8_t>(bytes, swap);
-    case PlyType::UInt8: return load<uint8_t>(bytes, swap);
-    case PlyType::Int16: return load<int16_t>(bytes, swap);
-    case PlyType::UInt16: return load<uint16_t>(bytes, swap);
-    case PlyType::Int32: return load<int32_t>(bytes, swap);
-    case PlyType::UInt32: return load<uint32_t>(bytes, swap);
-    case PlyType::Float32: return load<float>(bytes, swap);
-    case PlyType::Float64: return load<double>(bytes, swap);
-  }
-  return 0;
-}
 
 // Reads the body of one element in binary.
 void read_binary_element(std::istream& in, const std::string& file, const ElementSpec& spec, bool swap,
@@ -102,18 +66,18 @@ void read_binary_element(std::istream& in, const std::string& file, const Elemen
     for (size_t p = 0; p < spec.properties.size(); ++p) {
       const PropertySpec& prop = spec.properties[p];
       if (!prop.is_list) {
-        if (!in.read(buf, type_size(prop.type))) fail_truncated(r);
-        data.scalar_values[slot[p]][r] = decode(buf, prop.type, swap);
+        if (!in.read(buf, scalar_size(prop.type))) fail_truncated(r);
+        data.scalar_values[slot[p]][r] = decode_scalar(buf, prop.type, swap);
         continue;
       }
-      if (!in.read(buf, type_size(prop.count_type))) fail_truncated(r);
-      const double count = decode(buf, prop.count_type, swap);
+      if (!in.read(buf, scalar_size(prop.count_type))) fail_truncated(r);
+      const double count = decode_scalar(buf, prop.count_type, swap);
       if (count < 0 || count > 1e6)
         throw Error(fmt::format("{}: element '{}' record {}: list length {} is invalid", file, spec.name, r, count));
       auto& values = data.list_values[slot[p]];
       for (long k = 0; k < static_cast<long>(count); ++k) {
-        if (!in.read(buf, type_size(prop.type))) fail_truncated(r);
-        const double value = decode(buf, prop.type, swap);
+        if (!in.read(buf, scalar_size(prop.type))) fail_truncated(r);
+        const double value = decode_scalar(buf, prop.type, swap);
         if (!(std::abs(value) < 9e15))  // also NaN: an index must be an exact integer
           throw Error(fmt::format("{}: element '{}' record {}: list value {} is not an index", file, spec.name, r, value));
         values.push_back(static_cast<long>(value));
@@ -132,7 +96,10 @@ void read_ascii_element(TextReader& text, const ElementSpec& spec, PlyElementDat
     size_t t = 0;
     for (const PropertySpec& prop : spec.properties) {
       if (!prop.is_list) {
-        data.scalar_values[data.scalar_index(prop.name)][r] = text.number(t++, prop.name.c_str(), false);
+        const double value = text.number(t++, prop.name.c_str(), false);
+        // A float property holds a float: "0.9" is the float nearest 0.9, as in a binary file.
+        data.scalar_values[data.scalar_index(prop.name)][r] =
+            prop.type == ScalarType::Float32 ? static_cast<double>(static_cast<float>(value)) : value;
         continue;
       }
       const long count = text.integer(t++, "list length");
@@ -222,7 +189,7 @@ PlyData read_ply(std::istream& in, const std::string& file) {
       throw Error(fmt::format("{}: PLY element '{}' has {} records but no properties", file, spec.name, spec.count));
     size_t least = 0;  // bytes a record needs at the least
     for (const PropertySpec& prop : spec.properties)
-      least += format == Format::Ascii ? 2 : type_size(prop.is_list ? prop.count_type : prop.type);
+      least += format == Format::Ascii ? 2 : scalar_size(prop.is_list ? prop.count_type : prop.type);
     // A truncated file is reported by the record it ends at; a count far beyond the file's size
     // is reported here, before anything is allocated for it.
     if (remaining >= 0 && spec.count > 2 * (static_cast<size_t>(remaining) / std::max<size_t>(least, 1)) + 1024)
@@ -238,6 +205,7 @@ PlyData read_ply(std::istream& in, const std::string& file) {
         data.list_values.emplace_back();
       } else {
         data.scalar_names.push_back(prop.name);
+        data.scalar_types.push_back(prop.type);
         data.scalar_values.emplace_back(spec.count);
       }
     }
@@ -282,8 +250,7 @@ PointCloud ply_to_point_cloud(const PlyData& ply, const std::string& file) {
   for (size_t s = 0; s < vertex->scalar_names.size(); ++s) {
     const int si = static_cast<int>(s);
     if (si == ix || si == iy || si == iz || (normals && (si == inx || si == iny || si == inz))) continue;
-    std::vector<float> values(vertex->scalar_values[s].begin(), vertex->scalar_values[s].end());
-    cloud.scalars.push_back({vertex->scalar_names[s], std::move(values)});
+    cloud.scalars.push_back({vertex->scalar_names[s], vertex->scalar_values[s], vertex->scalar_types[s]});
   }
   return cloud;
 }
@@ -313,17 +280,23 @@ TriangleMesh ply_to_mesh(const PlyData& ply, const std::string& file) {
 
 namespace {
 
-template <class T>
-void put(std::ostream& out, T value) {
-  out.write(reinterpret_cast<const char*>(&value), sizeof(T));  // x86-64 is little-endian
+// {} is the shortest representation that parses back to the same value: exact round trips.
+void format_scalar(fmt::memory_buffer& line, double value, ScalarType type) {
+  const auto out = std::back_inserter(line);
+  if (type == ScalarType::Float32) fmt::format_to(out, " {}", static_cast<float>(value));
+  else if (type == ScalarType::Float64) fmt::format_to(out, " {}", value);
+  else fmt::format_to(out, " {}", static_cast<long long>(integer_value(value, type)));
 }
 
 void write_vertex_header(std::ostream& out, size_t n, bool normals, const std::vector<ScalarField>& scalars,
-                         bool binary) {
-  out << "ply\nformat " << (binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment written by dfnf\n";
-  out << "element vertex " << n << "\nproperty double x\nproperty double y\nproperty double z\n";
-  if (normals) out << "property double nx\nproperty double ny\nproperty double nz\n";
-  for (const auto& field : scalars) out << "property float " << field.name << "\n";
+                         const PlyWriteOptions& options) {
+  const char* coordinate = options.float_coordinates ? "float" : "double";
+  out << "ply\nformat " << (options.binary ? "binary_little_endian" : "ascii") << " 1.0\ncomment written by dfnf\n";
+  out << "element vertex " << n << "\n";
+  for (const char* axis : {"x", "y", "z"}) out << "property " << coordinate << " " << axis << "\n";
+  if (normals)
+    for (const char* axis : {"nx", "ny", "nz"}) out << "property " << coordinate << " " << axis << "\n";
+  for (const auto& field : scalars) out << "property " << scalar_type_name(field.type) << " " << field.name << "\n";
 }
 
 }  // namespace
@@ -335,39 +308,40 @@ void write_ply_point_cloud(std::ostream& out, const PointCloud& cloud, const Ply
   for (const auto& field : cloud.scalars)
     if (field.values.size() != n)
       throw Error(fmt::format("cannot write PLY: scalar '{}' has {} values for {} points", field.name, field.values.size(), n));
-  write_vertex_header(out, n, cloud.has_normals(), cloud.scalars, options.binary);
+  const ScalarType coordinate = options.float_coordinates ? ScalarType::Float32 : ScalarType::Float64;
+  write_vertex_header(out, n, cloud.has_normals(), cloud.scalars, options);
   out << "end_header\n";
   if (options.binary) {
     for (size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k) put<double>(out, cloud.points[i][k]);
+      for (int k = 0; k < 3; ++k) put_scalar(out, cloud.points[i][k], coordinate);
       if (cloud.has_normals())
-        for (int k = 0; k < 3; ++k) put<double>(out, cloud.normals[i][k]);
-      for (const auto& field : cloud.scalars) put<float>(out, field.values[i]);
+        for (int k = 0; k < 3; ++k) put_scalar(out, cloud.normals[i][k], coordinate);
+      for (const auto& field : cloud.scalars) put_scalar(out, field.values[i], field.type);
     }
     return;
   }
   fmt::memory_buffer line;
   for (size_t i = 0; i < n; ++i) {
     line.clear();
-    // {} is the shortest representation that parses back to the same double: exact round trips.
-    fmt::format_to(std::back_inserter(line), "{} {} {}", cloud.points[i].x(), cloud.points[i].y(), cloud.points[i].z());
+    for (int k = 0; k < 3; ++k) format_scalar(line, cloud.points[i][k], coordinate);
     if (cloud.has_normals())
-      fmt::format_to(std::back_inserter(line), " {} {} {}", cloud.normals[i].x(), cloud.normals[i].y(), cloud.normals[i].z());
-    for (const auto& field : cloud.scalars) fmt::format_to(std::back_inserter(line), " {}", field.values[i]);
+      for (int k = 0; k < 3; ++k) format_scalar(line, cloud.normals[i][k], coordinate);
+    for (const auto& field : cloud.scalars) format_scalar(line, field.values[i], field.type);
     line.push_back('\n');
-    out.write(line.data(), static_cast<std::streamsize>(line.size()));
+    out.write(line.data() + 1, static_cast<std::streamsize>(line.size() - 1));  // without the leading space
   }
 }
 
 void write_ply_mesh(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions& options) {
-  write_vertex_header(out, mesh.vertices.size(), false, {}, options.binary);
+  write_vertex_header(out, mesh.vertices.size(), false, {}, options);
   out << "element face " << mesh.faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  const ScalarType coordinate = options.float_coordinates ? ScalarType::Float32 : ScalarType::Float64;
   if (options.binary) {
     for (const Vec3& v : mesh.vertices)
-      for (int k = 0; k < 3; ++k) put<double>(out, v[k]);
+      for (int k = 0; k < 3; ++k) put_scalar(out, v[k], coordinate);
     for (const auto& f : mesh.faces) {
-      put<uint8_t>(out, 3);
-      for (int k = 0; k < 3; ++k) put<int32_t>(out, f[k]);
+      put_scalar(out, 3, ScalarType::UInt8);
+      for (int k = 0; k < 3; ++k) put_scalar(out, f[k], ScalarType::Int32);
     }
     return;
   }

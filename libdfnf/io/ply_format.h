@@ -17,6 +17,7 @@ struct PlyElementData {
   std::string name;
   size_t count = 0;
   std::vector<std::string> scalar_names;
+  std::vector<ScalarType> scalar_types;            ///< [property], as the header declares it
   std::vector<std::vector<double>> scalar_values;  ///< [property][record]
   std::vector<std::string> list_names;
   std::vector<std::vector<size_t>> list_offsets;   ///< [property][record+1] into list_values
@@ -37,17 +38,20 @@ struct PlyData {
 PlyData read_ply(std::istream& in, const std::string& file);
 
 /// The vertex element as a cloud: x,y,z; nx,ny,nz when present; every other vertex scalar
-/// property as a ScalarField. Throws if x, y or z is missing or not finite.
+/// property as a ScalarField of its declared type, in file order. Throws if x, y or z is
+/// missing or not finite.
 PointCloud ply_to_point_cloud(const PlyData& ply, const std::string& file);
 /// Vertices and faces (list vertex_indices or vertex_index), fan-triangulated.
 TriangleMesh ply_to_mesh(const PlyData& ply, const std::string& file);
 
 struct PlyWriteOptions {
-  bool binary = true;  ///< binary_little_endian; false writes ASCII
+  bool binary = true;              ///< binary_little_endian; false writes ASCII
+  bool float_coordinates = false;  ///< x,y,z,nx,ny,nz as float (for PCL's typed loaders), not double
 };
 
-/// Writes x,y,z and nx,ny,nz as double (so that a round trip is exact) and each scalar field
-/// as a float property of the vertex element.
+/// Writes x,y,z and nx,ny,nz as double by default (so that a round trip is exact), then each
+/// scalar field as a vertex property of its own type, in order. An integer field's values are
+/// rounded and clamped into the type's range (NaN writes 0).
 void write_ply_point_cloud(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions& options = {});
 void write_ply_mesh(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions& options = {});
 

@@ -26,11 +26,14 @@ bool TextReader::next_line(bool skip_comments) {
     tokens_.clear();
     const char* s = line_.data();
     const size_t n = line_.size();
+    const auto splits = [&](char c) {
+      return std::isspace(static_cast<unsigned char>(c)) || (!separators_.empty() && separators_.find(c) != std::string::npos);
+    };
     size_t i = 0;
     while (i < n) {
-      while (i < n && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+      while (i < n && splits(s[i])) ++i;
       size_t j = i;
-      while (j < n && !std::isspace(static_cast<unsigned char>(s[j]))) ++j;
+      while (j < n && !splits(s[j])) ++j;
       if (j > i) tokens_.emplace_back(s + i, j - i);
       i = j;
     }

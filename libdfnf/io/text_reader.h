@@ -18,8 +18,12 @@ class TextReader {
   /// Reads from `in`; `file` names it in messages.
   TextReader(std::istream& in, std::string file) : in_(in), file_(std::move(file)) {}
 
+  /// Characters that split tokens besides whitespace (CSV: ",;").
+  void set_separators(std::string separators) { separators_ = std::move(separators); }
+
   /// Advances to the next line that is not blank and, when `skip_comments`, does not start with
-  /// '#'. Splits it on whitespace into tokens(). Returns false at the end of the input.
+  /// '#'. Splits it on whitespace (and the separators) into tokens(). Returns false at the end
+  /// of the input.
   bool next_line(bool skip_comments = true);
 
   const std::vector<std::string_view>& tokens() const { return tokens_; }
@@ -39,6 +43,7 @@ class TextReader {
   std::istream& in_;
   std::string file_;
   std::string line_;
+  std::string separators_;
   std::vector<std::string_view> tokens_;
   long line_number_ = 0;
 };

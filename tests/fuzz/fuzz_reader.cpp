@@ -1,5 +1,5 @@
 // libFuzzer harness for one of dfnf's readers, chosen at compile time by DFNF_FUZZ_TARGET
-// (xyz, ply, off, obj, yaml, manifest). Each input is written to a file with the matching
+// (xyz, pts, csv, pcd, ply, off, obj, yaml, manifest). Each input is written to a file with the matching
 // extension and read as a user's file would be. A dfnf::Error is the expected answer to bad
 // input; any other exception, a crash, a hang or a sanitizer report is a bug.
 //   scripts/fuzz.sh SECONDS   builds every target with clang and runs each for SECONDS.
@@ -29,9 +29,10 @@ std::string input_path() {
 }
 
 void read_as_target(const std::string& path) {
-  if (kTarget == "xyz" || kTarget == "ply") {
+  if (kTarget == "xyz" || kTarget == "pts" || kTarget == "csv" || kTarget == "pcd" || kTarget == "ply") {
     dfnf::read_point_cloud(path);
     if (kTarget == "ply") dfnf::read_mesh(path);
+    if (kTarget == "csv") dfnf::read_point_cloud(path, {"x,y,z,r,g,b"});
   } else if (kTarget == "off" || kTarget == "obj") {
     dfnf::read_mesh(path);
     dfnf::read_point_cloud(path);

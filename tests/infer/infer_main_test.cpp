@@ -100,7 +100,7 @@ TEST_CASE("dfnf-infer: a wrong output extension fails before any work", "[infer]
     const Finished done = run({DFNF_INFER_BINARY, "-m", dir.file("no-models"), "-i", dir.file("w.xyz"), "-o",
                                dir.file(name)}, dir.path.string());
     CHECK(done.code == 1);
-    CHECK(done.log.find(".ply or .xyz") != std::string::npos);
+    CHECK(done.log.find(".ply, .pcd or .xyz") != std::string::npos);
   }
 }
 
@@ -123,5 +123,99 @@ TEST_CASE("dfnf-infer: an exact plane keeps its points and gets the plane's norm
   for (size_t i = 0; i < in.size(); ++i) {
     CHECK((out.points[i] - in.points[i]).norm() < 1e-12);
     CHECK(std::abs(out.normals[i].dot(normal)) > 1 - 1e-9);
+  }
+}
+
+TEST_CASE("dfnf-infer keeps the input's colour and intensity and writes quality and a uchar label", "[infer]") {
+  dfnf::test::TempDir dir;
+  // A scanner-like PLY: a noisy cube with uchar colours and a ushort intensity per point.
+  dfnf::PointCloud scan;
+  std::vector<double> red, green, blue, intensity;
+  for (int a = 0; a < 20; ++a)
+    for (int b = 0; b < 20; ++b)
+      for (int face = 0; face < 6; ++face) {
+        const double u = (a + 0.5) / 20 - 0.5, v = (b + 0.5) / 20 - 0.5, side = face % 2 ? 0.5 : -0.5;
+        const dfnf::Vec3 p = face < 2 ? dfnf::Vec3(side, u, v) : face < 4 ? dfnf::Vec3(u, side, v) : dfnf::Vec3(u, v, side);
+        scan.points.push_back(p + 0.002 * dfnf::Vec3(std::sin(7.0 * a + b), std::cos(3.0 * b + face), std::sin(a * b + 1.0)));
+        red.push_back(40 * face);
+        green.push_back(a * 12);
+        blue.push_back(b * 12);
+        intensity.push_back(1000 * face + 37 * a + b);
+      }
+  scan.set_scalar("red", red, dfnf::ScalarType::UInt8);
+  scan.set_scalar("green", green, dfnf::ScalarType::UInt8);
+  scan.set_scalar("blue", blue, dfnf::ScalarType::UInt8);
+  scan.set_scalar("intensity", intensity, dfnf::ScalarType::UInt16);
+  dfnf::write_point_cloud(dir.file("scan.ply"), scan);
+  const Finished done = run({DFNF_INFER_BINARY, "-m", std::string(DFNF_SOURCE_DIR) + "/models/default", "-i",
+                             dir.file("scan.ply"), "-o", dir.file("out.ply"), "-k", "1", "--precision", "float"},
+                            dir.path.string());
+  INFO(done.log);
+  REQUIRE(done.code == 0);
+  const dfnf::PointCloud out = dfnf::read_point_cloud(dir.file("out.ply"));
+  REQUIRE(out.size() == scan.size());
+  std::vector<std::string> names;
+  for (const auto& field : out.scalars) names.push_back(field.name);
+  CHECK(names == std::vector<std::string>{"red", "green", "blue", "intensity", "quality", "label"});
+  for (const char* name : {"red", "green", "blue", "intensity"}) {
+    CHECK(out.find_scalar(name)->type == scan.find_scalar(name)->type);
+    CHECK(out.find_scalar(name)->values == scan.find_scalar(name)->values);  // in input order, unchanged
+  }
+  CHECK(out.find_scalar("label")->type == dfnf::ScalarType::UInt8);
+  CHECK(out.find_scalar("quality")->type == dfnf::ScalarType::Float32);
+  size_t features = 0;
+  for (double v : out.find_scalar("label")->values) features += v == 1;
+  CHECK(features > 0);  // a cube has edges: the classifier marks some points
+  CHECK(features < out.size() / 2);
+  const std::string bytes = read_all(dir.file("out.ply"));
+  CHECK(bytes.find("property float x\n") != std::string::npos);  // --precision float
+}
+
+TEST_CASE("dfnf-infer reads PTS, CSV and PCD as other tools write them, and orients its normals", "[infer]") {
+  dfnf::test::TempDir dir;
+  // One noisy cube, 20 × 20 points a face, written three ways with colour.
+  std::vector<dfnf::Vec3> points;
+  for (int a = 0; a < 20; ++a)
+    for (int b = 0; b < 20; ++b)
+      for (int face = 0; face < 6; ++face) {
+        const double u = (a + 0.5) / 20 - 0.5, v = (b + 0.5) / 20 - 0.5, side = face % 2 ? 0.5 : -0.5;
+        const dfnf::Vec3 p = face < 2 ? dfnf::Vec3(side, u, v) : face < 4 ? dfnf::Vec3(u, side, v) : dfnf::Vec3(u, v, side);
+        points.push_back(p + 0.002 * dfnf::Vec3(std::sin(7.0 * a + b), std::cos(3.0 * b + face), std::sin(a * b + 1.0)));
+      }
+  {
+    std::ofstream pts(dir.file("scan.pts")), csv(dir.file("scan.csv")), pcd(dir.file("scan.pcd"));
+    pts << points.size() << "\n";  // Leica: a count line, then x y z intensity r g b
+    csv << "//X,Y,Z,R,G,B\n";     // CloudCompare's CSV header
+    pcd << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z intensity\nSIZE 4 4 4 4\n"
+        << "TYPE F F F F\nCOUNT 1 1 1 1\nWIDTH " << points.size() << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS "
+        << points.size() << "\nDATA ascii\n";
+    for (size_t i = 0; i < points.size(); ++i) {
+      const dfnf::Vec3& p = points[i];
+      pts << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << int(i % 2048) - 1024 << " 200 " << i % 256 << " 7\n";
+      csv << p.x() << ',' << p.y() << ',' << p.z() << ",200," << i % 256 << ",7\n";
+      pcd << p.x() << ' ' << p.y() << ' ' << p.z() << ' ' << 0.5 * (i % 100) << '\n';
+    }
+  }
+  for (const char* name : {"scan.pts", "scan.csv", "scan.pcd"}) {
+    INFO(name);
+    const Finished done = run({DFNF_INFER_BINARY, "-m", std::string(DFNF_SOURCE_DIR) + "/models/default", "-i",
+                               dir.file(name), "-o", dir.file("out.ply"), "--normals-only"},
+                              dir.path.string());
+    INFO(done.log);
+    REQUIRE(done.code == 0);
+    const dfnf::PointCloud out = dfnf::read_point_cloud(dir.file("out.ply"));
+    REQUIRE(out.size() == points.size());
+    if (std::string(name) != "scan.pcd") {
+      REQUIRE(out.find_scalar("green"));
+      CHECK(out.find_scalar("green")->type == dfnf::ScalarType::UInt8);
+      CHECK(out.find_scalar("green")->values[300] == 300 % 256);
+    } else {
+      REQUIRE(out.find_scalar("intensity"));
+      CHECK(out.find_scalar("intensity")->values[33] == 16.5);
+    }
+    // Oriented by default: on a cube about the origin, every normal points out, or every one in.
+    size_t outward = 0;
+    for (size_t i = 0; i < out.size(); ++i) outward += out.normals[i].dot(out.points[i]) > 0;
+    CHECK(std::max(outward, out.size() - outward) >= out.size() - out.size() / 100);
   }
 }

@@ -3,6 +3,7 @@
 #include "infer/point_cloud_filter.h"
 
 #include <catch2/catch.hpp>
+#include <set>
 
 #include <filesystem>
 
@@ -89,7 +90,7 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
   PointCloud out;
   out.points = cloud;
   out.normals = last.normals;
-  out.set_scalar("score", last.scores);
+  out.set_scalar("quality", last.scores);
   write_point_cloud(dir.file("out.ply"), out);
   const PointCloud back = read_point_cloud(dir.file("out.ply"));
   CHECK(back.points == cloud);
@@ -131,10 +132,26 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     adaptive.stop_shift = 1e9;  // every pass moves less than this: one pass
     Points once = noisy;
     seen.clear();
-    const PassResult first = filter_point_cloud(once, models, adaptive, [&](int k, const Points&, const PassResult&) {
-      seen.push_back(k);
-    });
+    // Progress: it only grows, passes 1 then 2 (the final normals) once the first pass ends it.
+    std::vector<double> overall;
+    std::vector<int> planned;
+    std::set<std::string> stages;
+    const PassResult first = filter_point_cloud(
+        once, models, adaptive, [&](int k, const Points&, const PassResult&) { seen.push_back(k); }, nullptr,
+        [&](int pass, int passes, const char* stage, double fraction) {
+          overall.push_back(pass - 1 + fraction);
+          planned.push_back(passes);
+          stages.insert(stage);
+          CHECK(fraction >= 0);
+          CHECK(fraction <= 1);
+        });
     CHECK(seen == std::vector<int>{1});
+    REQUIRE(overall.size() > 4);
+    CHECK(std::is_sorted(overall.begin(), overall.end()));
+    CHECK(overall.back() == 2.0);  // the end of pass 2 of 2
+    CHECK(planned.front() == 4);   // 3 passes planned, + the final normals
+    CHECK(planned.back() == 2);
+    CHECK(stages == std::set<std::string>{"classify", "normals", "voting", "update"});
     CHECK_THAT(first.stopped, Contains("pass 1 moved"));
     CHECK(once != noisy);
   }

@@ -26,9 +26,11 @@ TEST_CASE("inputs that crashed a reader under fuzzing now read or fail cleanly",
       } catch (const Error&) {
       }
     };
-    if (ext == ".xyz" || ext == ".ply" || ext == ".off" || ext == ".obj") {
+    if (ext == ".xyz" || ext == ".pts" || ext == ".csv" || ext == ".pcd") {
       CHECK_NOTHROW(clean([&] { read_point_cloud(path); }));
-      if (ext != ".xyz") CHECK_NOTHROW(clean([&] { read_mesh(path); }));
+    } else if (ext == ".ply" || ext == ".off" || ext == ".obj") {
+      CHECK_NOTHROW(clean([&] { read_point_cloud(path); }));
+      CHECK_NOTHROW(clean([&] { read_mesh(path); }));
     } else if (ext == ".yaml") {
       CHECK_NOTHROW(clean([&] { load_dataset_config(path); }));
     } else if (ext == ".json") {

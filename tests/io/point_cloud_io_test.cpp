@@ -15,9 +15,15 @@ PointCloud make_cloud() {
   // Values that are not exact in float or in short decimals: the round trip must keep them.
   cloud.points = {{0.1, -2.0 / 3.0, 1e-17}, {123456789.123456789, 6.02e23, -0.0}, {M_PI, M_E, std::sqrt(2.0)}};
   cloud.normals = {{0, 0, 1}, {1 / std::sqrt(3.0), -1 / std::sqrt(3.0), 1 / std::sqrt(3.0)}, {0.6, 0.8, 0}};
-  cloud.set_scalar("label", {1, 0, 1});
-  cloud.set_scalar("score", {0.123456f, 0.9f, 1e-7f});
-  cloud.set_scalar("error", {3.5f, -0.25f, 1.0f / 3.0f});
+  cloud.set_scalar("label", std::vector<double>{1, 0, 1}, ScalarType::UInt8);
+  cloud.set_scalar("quality", std::vector<float>{0.123456f, 0.9f, 1e-7f});
+  cloud.set_scalar("error", std::vector<float>{3.5f, -0.25f, 1.0f / 3.0f});
+  // A scanner's own attributes, each of its own type: they must come back as they went in.
+  cloud.set_scalar("red", std::vector<double>{255, 0, 17}, ScalarType::UInt8);
+  cloud.set_scalar("intensity", std::vector<double>{65535, 0, 1234}, ScalarType::UInt16);
+  cloud.set_scalar("offset", std::vector<double>{-32768, 5, -7}, ScalarType::Int16);
+  cloud.set_scalar("gps_time", std::vector<double>{1.0 / 3.0, 4.2e8 + 0.123456789, -1e-300}, ScalarType::Float64);
+  cloud.set_scalar("index", std::vector<double>{4294967295.0, 0, 16777217}, ScalarType::UInt32);
   return cloud;
 }
 
@@ -33,9 +39,60 @@ void require_equal(const PointCloud& a, const PointCloud& b, bool scalars) {
   for (size_t s = 0; s < a.scalars.size(); ++s) {
     CHECK(a.scalars[s].name == b.scalars[s].name);
     CHECK(a.scalars[s].values == b.scalars[s].values);
+    CHECK(a.scalars[s].type == b.scalars[s].type);
   }
 }
 }  // namespace
+
+namespace {
+std::string ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string header, line;
+  while (std::getline(in, line) && line != "end_header") header += line + "\n";
+  return header;
+}
+}  // namespace
+
+TEST_CASE("PLY properties keep their types, and integers are rounded and clamped", "[io]") {
+  test::TempDir dir;
+  PointCloud cloud = make_cloud();
+  write_point_cloud(dir.file("c.ply"), cloud);
+  const std::string header = ply_header(dir.file("c.ply"));
+  for (const char* line : {"property double x", "property double nz", "property uchar label", "property float quality",
+                           "property uchar red", "property ushort intensity", "property short offset",
+                           "property double gps_time", "property uint index"})
+    CHECK_THAT(header, Contains(line));
+  cloud.set_scalar("red", std::vector<double>{300, -4, std::nan("")}, ScalarType::UInt8);
+  cloud.set_scalar("offset", std::vector<double>{-1e9, 2.6, -2.6}, ScalarType::Int16);
+  for (const bool binary : {true, false}) {
+    write_point_cloud(dir.file("d.ply"), cloud, {binary});
+    const PointCloud back = read_point_cloud(dir.file("d.ply"));
+    CHECK(back.find_scalar("red")->values == std::vector<double>{255, 0, 0});
+    CHECK(back.find_scalar("offset")->values == std::vector<double>{-32768, 3, -3});
+  }
+}
+
+TEST_CASE("PLY with float coordinates: what PCL's typed loaders read", "[io]") {
+  test::TempDir dir;
+  const PointCloud cloud = make_cloud();
+  for (const bool binary : {true, false}) {
+    CloudWriteOptions options;
+    options.binary = binary;
+    options.precision = CoordinatePrecision::Float;
+    write_point_cloud(dir.file("f.ply"), cloud, options);
+    const std::string header = ply_header(dir.file("f.ply"));
+    CHECK_THAT(header, Contains("property float x\nproperty float y\nproperty float z\n"));
+    CHECK_THAT(header, Contains("property float nx\nproperty float ny\nproperty float nz\n"));
+    const PointCloud back = read_point_cloud(dir.file("f.ply"));
+    REQUIRE(back.size() == cloud.size());
+    for (size_t i = 0; i < cloud.size(); ++i)
+      for (int k = 0; k < 3; ++k) {
+        CHECK(back.points[i][k] == static_cast<double>(static_cast<float>(cloud.points[i][k])));
+        CHECK(back.normals[i][k] == static_cast<double>(static_cast<float>(cloud.normals[i][k])));
+      }
+    CHECK(back.find_scalar("gps_time")->values == cloud.find_scalar("gps_time")->values);  // fields keep theirs
+  }
+}
 
 TEST_CASE("point clouds round-trip exactly through PLY and XYZ", "[io]") {
   test::TempDir dir;
