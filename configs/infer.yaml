@@ -7,12 +7,13 @@ inference:
   iterations: 6             # κ, filtering passes (with adaptive: the most of them)
   move_points: true         # false: normals only
   adaptive: true            # measure the noise σ̂ first; cap moves and stop early by it
-  max_shift: 3.0            # × σ̂, the farthest a point may move in all
+  max_shift: 6.0            # × σ̂, the farthest a point may move in all
   stop_shift: 0.4           # × σ̂, a pass that moves points less (RMS) ends filtering
   perturb: true             # the paper's perturbation of feature points' map centres
   batch_size: 1024          # maps per network call
   vote: true                # plane voting over every point
   hedge: true               # report the hedged normals (false: the sharp ones)
+  no_rival_fallback: true   # with voting: the non-feature net's normal where no second face is near
   threads: 0                # 0 = all cores
 spacing:
   k: 6                      # r_avg: mean distance to the k nearest neighbours
@@ -27,6 +28,7 @@ voting:
   edge_scale: 0.4
   stray_scale: 2.0
   credible_rival: 0.5
+  second_face: 0.7
   exact_noise: 0.01         # × r_avg
 update:
   k: 20                     # neighbours of the Lu 2018 position update

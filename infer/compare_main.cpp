@@ -117,8 +117,10 @@ int main(int argc, char** argv) {
   bool no_perturb = false;
   app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
   app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");
-  bool no_vote = false, sharp_normals = false;
+  bool no_vote = false, sharp_normals = false, no_fallback = false;
   app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
+  app.add_flag("--no-fallback", no_fallback,
+               "vote at every point, also where its ball holds no second face (default there: the non-feature net's normal)");
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   app.add_option("--tables", tables, "tables to write")->delimiter(',')->capture_default_str();
   app.add_option("--label", label_kind, "row label: mesh, points or outliers")->capture_default_str();
@@ -135,6 +137,7 @@ int main(int argc, char** argv) {
   if (app.count("--iterations") > 0) params.inference.adaptive = false;
   params.inference.perturb = !no_perturb;
   params.inference.vote = !no_vote;
+  params.inference.no_rival_fallback = !no_fallback;
   params.inference.hedge = !sharp_normals;
   for (auto* names : {&params.normal_methods, &params.filter_methods})  // --filters "" means none
     names->erase(std::remove(names->begin(), names->end(), std::string()), names->end());

@@ -120,8 +120,10 @@ int main(int argc, char** argv) {
   app.add_flag("--outliers", flag_outliers,
                "flag statistical outliers first (property 'outlier'): they stay out of every neighbourhood, "
                "then move onto the filtered surface; none is dropped");
-  bool no_vote = false, sharp_normals = false;
+  bool no_vote = false, sharp_normals = false, no_fallback = false;
   app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
+  app.add_flag("--no-fallback", no_fallback,
+               "vote at every point, also where its ball holds no second face (default there: the non-feature net's normal)");
   app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   app.add_option("--threshold", params.feature_threshold,
                  "feature score threshold; 0 = the one stored with the classifier (chosen on its validation meshes), "
@@ -135,6 +137,7 @@ int main(int argc, char** argv) {
   params.move_points = !normals_only;
   if (app.count("--iterations") > 0) params.adaptive = false;
   params.vote = !no_vote;
+  params.no_rival_fallback = !no_fallback;
   params.hedge = !sharp_normals;
   dfnf::CloudWriteOptions write_options;
   write_options.precision = precision == "float"    ? dfnf::CoordinatePrecision::Float

@@ -3,7 +3,10 @@
 //
 //   dfnf-render --input noisy.ply --title "noisy input" --input out.ply --title dfnf -o panels.png
 //               [--color shade|features|error] [--dataset DIR --mesh NAME --level 0.01] [--max-error 30]
+//   dfnf-render --input out.ply --color error ... -o coloured.ply
 //
+// -o NAME.ply writes the one input cloud instead, with the colour map as uchar red, green and
+// blue per point, to open in MeshLab or CloudCompare.
 // shade: grey, lit by each cloud's normals (PCA normals, k = 20, when a cloud has none);
 // features: the same, with the `label` = 1 points (dfnf's feature points) in red;
 // error: the angle between each point's normal and its surface-GT normal (the dataset's clean
@@ -56,7 +59,7 @@ std::vector<dfnf::Rgb> colors_for(const dfnf::PointCloud& cloud, const std::stri
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"dfnf-render: point clouds as shaded splats, side by side, as PNG"};
+  CLI::App app{"dfnf-render: point clouds as shaded splats, side by side, as PNG; or one cloud coloured, as PLY"};
   std::vector<std::string> inputs, titles;
   std::string output, mode = "shade", dataset, mesh, meshes_dir;
   double level = 0.01, max_error = 30;
@@ -66,7 +69,8 @@ int main(int argc, char** argv) {
   app.add_flag("--pca-shading", pca_shading, "shade every cloud by its PCA normals (k = 20), ignoring stored normals");
   app.add_option("-i,--input", inputs, "clouds (.ply, .xyz, ...), one panel each")->required();
   app.add_option("-t,--title", titles, "a caption per input (default: the file name)");
-  app.add_option("-o,--output", output, "PNG to write")->required();
+  app.add_option("-o,--output", output, "PNG to write, or PLY: the one input with the colours as red, green, blue")
+      ->required();
   app.add_option("--color", mode, "shade, features or error")->capture_default_str();
   app.add_option("--dataset", dataset, "dataset folder, for --color error");
   app.add_option("--mesh", mesh, "mesh name in the dataset");
@@ -82,7 +86,10 @@ int main(int argc, char** argv) {
   return dfnf::run_main("rendering " + output, [&] {
     std::vector<dfnf::InputPath> input_paths;
     for (const std::string& path : inputs) input_paths.push_back({path, "--input"});
-    dfnf::check_outputs({{output, "--output", {"png"}}}, input_paths);
+    dfnf::check_outputs({{output, "--output", {"png", "ply"}}}, input_paths);
+    const bool coloured_cloud = std::filesystem::path(output).extension() == ".ply";
+    if (coloured_cloud && inputs.size() != 1)
+      throw dfnf::Error(fmt::format("-o {}: a coloured PLY takes one --input, not {}", output, inputs.size()));
     if (!titles.empty() && titles.size() != inputs.size())
       throw dfnf::Error(fmt::format("{} titles for {} inputs: give one --title per --input", titles.size(), inputs.size()));
     std::unique_ptr<dfnf::ResultScorer> scorer;
@@ -94,6 +101,22 @@ int main(int argc, char** argv) {
     }
     std::vector<dfnf::PointCloud> clouds;
     for (const std::string& path : inputs) clouds.push_back(dfnf::read_point_cloud(path));
+    if (coloured_cloud) {
+      dfnf::PointCloud& cloud = clouds.front();
+      std::string suffix;
+      const auto colors = colors_for(cloud, mode, scorer.get(), max_error, suffix);
+      std::vector<double> channel[3];
+      for (const dfnf::Rgb& c : colors) {
+        channel[0].push_back(c.r);
+        channel[1].push_back(c.g);
+        channel[2].push_back(c.b);
+      }
+      const char* names[3] = {"red", "green", "blue"};
+      for (int k = 0; k < 3; ++k) cloud.set_scalar(names[k], std::move(channel[k]), dfnf::ScalarType::UInt8);
+      dfnf::write_point_cloud(output, cloud);
+      std::printf("wrote %s (%zu points coloured by %s%s)\n", output.c_str(), cloud.size(), mode.c_str(), suffix.c_str());
+      return dfnf::kExitOk;
+    }
     const dfnf::View view = dfnf::frame_points(clouds.front().points, dfnf::Vec3(from[0], from[1], from[2]));
     dfnf::RenderParams params;
     params.width = params.height = size;

@@ -8,6 +8,7 @@
 #   no-vote          without plane voting: the networks' normals alone (a pair feature net's
 #                    reported normal is still its expected-angle minimiser)
 #   no-hedge         the sharp normals reported, not the hedged ones
+#   no-fallback      voting at every point, also where its ball holds no second face
 #   no-features      --threshold 1: the non-feature net everywhere
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,12 +16,13 @@ model=${1:-models/default}
 shift || true
 sets=("$@")
 [ ${#sets[@]} -gt 0 ] || sets=(cad smooth)
-variants=${DFNF_ABLATE_VARIANTS:-"default no-vote no-hedge no-features"}
+variants=${DFNF_ABLATE_VARIANTS:-"default no-vote no-hedge no-fallback no-features"}
 flags_of() {
   case "$1" in
     default) echo "" ;;
     no-vote) echo "--no-vote" ;;
     no-hedge) echo "--sharp-normals" ;;
+    no-fallback) echo "--no-fallback" ;;
     no-features) echo "--threshold 1" ;;
     *) echo "ablate_stages.sh: unknown variant '$1'" >&2; exit 2 ;;
   esac

@@ -47,12 +47,13 @@ add_executable(dfnf_geometry_tests
   metrics/scan_reference_test.cpp
   infer/model_manifest_test.cpp
   infer/inference_config_test.cpp
+  render/render_cli_test.cpp
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)
 target_compile_definitions(dfnf_geometry_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  DFNF_DATASET_BINARY="$<TARGET_FILE:dfnf-dataset>")
-add_dependencies(dfnf_geometry_tests dfnf-dataset)
+  DFNF_DATASET_BINARY="$<TARGET_FILE:dfnf-dataset>" DFNF_RENDER_BINARY="$<TARGET_FILE:dfnf-render>")
+add_dependencies(dfnf_geometry_tests dfnf-dataset dfnf-render)
 catch_discover_tests(dfnf_geometry_tests)
 
 if(DFNF_BUILD_LEARNING)

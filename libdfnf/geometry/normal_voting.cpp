@@ -19,6 +19,7 @@ struct Voter {
 struct Vote {
   double score = -1, delta = 0;
   double support = 0;  // Σ spatial × normal agreement: how many neighbours share the normal
+  double plane_score = -1;  // the score without the plane's distance to p: how well the ball holds the plane
   Vec3 normal = Vec3::Zero();
 };
 
@@ -55,6 +56,7 @@ Vote score_candidate(const Vec3& c, const std::vector<Voter>& voters, const Norm
   vote.support = weight_sum;
   double score = 0;
   for (const auto& [w, offset] : terms) score += w * kernels.residual(offset - vote.delta);
+  vote.plane_score = score;
   vote.score = score * kernels.residual(vote.delta);
   return vote;
 }
@@ -109,6 +111,17 @@ double half_plane_distance(const Plane& plane, const Vec3& foot, const Vec3& lin
 }
 
 bool differs_by_30_degrees(const Vec3& a, const Vec3& b) { return std::abs(a.dot(b)) < std::cos(M_PI / 6); }
+
+// Whether the ball holds a second face: a candidate 30° or more from the winner whose plane
+// scores at least `share` × the winner's, wherever the plane lies. The plane's distance to p is
+// left out: it decides which face p is on, not whether the ball holds two. With it, a point of a
+// filtered cloud one r_avg from an edge saw no second face (τ is small there) and took the
+// non-feature net's normal, rounded by the edge in its patch.
+bool has_second_face(const Vote& winner, const std::vector<Vote>& votes, double share) {
+  for (const Vote& vote : votes)
+    if (differs_by_30_degrees(vote.normal, winner.normal) && vote.plane_score > share * winner.plane_score) return true;
+  return false;
+}
 
 struct HedgeScales {
   double edge;   // s: the blur of "which face is nearer", in length units
@@ -179,7 +192,7 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
 }
 
 void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normals& normals, const std::vector<uint8_t>* mask,
-                  const NormalVotingParams& params, Normals* hedged) {
+                  const NormalVotingParams& params, Normals* hedged, const Normals* no_rival_normals) {
   const long n = static_cast<long>(points.size());
   const double radius = params.radius * r_avg, fit_radius = params.fit_radius * r_avg;
   const double noise = estimate_plane_noise(points, normals, tree, r_avg, params);
@@ -217,6 +230,11 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
       for (const Vote& vote : votes)
         if (vote.score > 0 && (!winner || vote.score > winner->score)) winner = &vote;
       if (!winner) continue;
+      if (no_rival_normals && !has_second_face(*winner, votes, params.second_face)) {
+        normals[i] = (*no_rival_normals)[i];
+        if (hedged) (*hedged)[i] = (*no_rival_normals)[i];
+        continue;
+      }
       Plane sharp = refit(*winner, voters, input, kernels);
       const Vec3 hedged_normal = hedging ? decide_face(sharp, *winner, votes, voters, input, kernels, scales) : sharp.normal;
       normals[i] = sharp.normal;

@@ -46,6 +46,7 @@ struct NormalVotingParams {
   double edge_scale = 0.4;       ///< s, × the tangential spacing: the blur of which face is nearer
   double stray_scale = 2.0;      ///< k = this × σ̂/r_avg: a rival's support is discounted by S/(S + k)
   double credible_rival = 0.5;   ///< a rival scoring below this × the winner's vote neither takes p nor passes q = ½
+  double second_face = 0.7;      ///< the fallback's test: a rival whose plane scores this × the winner's is a second face
   double exact_noise = 0.01;     ///< σ̂ below this × r_avg: the points are exact samples, nothing is hedged
   int threads = 0;
 };
@@ -61,11 +62,16 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
 ///   - points, normals: N×3; normals unit, unoriented; `tree` indexes `points`; r_avg > 0;
 ///   - mask: null or N flags;
 ///   - hedged: when given, resized to N×3 and filled with the hedged normals (the input normal
-///     where the mask is 0).
+///     where the mask is 0);
+///   - no_rival_normals: when given (N×3), a point whose ball holds no second face (no
+///     candidate 30° or more from the winner whose plane scores second_face × the winner's)
+///     takes (*no_rival_normals)[i] as both its sharp and its hedged normal: on a smooth or
+///     flat stretch a plane refit has nothing to decide and, on a curved surface, is biased
+///     by the curvature.
 /// Every vote sees the input normals, so the result does not depend on the order or the thread
 /// count. Normals stay unit and unoriented. Throws nothing; the sizes are the caller's to keep.
 void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normals& normals,
                   const std::vector<uint8_t>* mask = nullptr, const NormalVotingParams& params = {},
-                  Normals* hedged = nullptr);
+                  Normals* hedged = nullptr, const Normals* no_rival_normals = nullptr);
 
 }  // namespace dfnf

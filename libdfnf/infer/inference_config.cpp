@@ -32,6 +32,7 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   p.batch_size = batch;
   in.read("vote", p.vote);
   in.read("hedge", p.hedge);
+  in.read("no_rival_fallback", p.no_rival_fallback);
   in.read("threads", p.threads);
   require(p.feature_threshold >= 0, in, "feature_threshold", "0 (the classifier's own) or positive");
   require(p.iterations >= 1, in, "iterations", "at least 1");
@@ -57,7 +58,7 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   vo.read("fit_iterations", v.fit_iterations);
   require(v.fit_iterations >= 0, vo, "fit_iterations", "0 or positive");
   const std::pair<const char*, double*> shares[] = {
-      {"credible_rival", &v.credible_rival}, {"exact_noise", &v.exact_noise}};
+      {"credible_rival", &v.credible_rival}, {"second_face", &v.second_face}, {"exact_noise", &v.exact_noise}};
   for (const auto& [key, value] : shares) {
     vo.read(key, *value);
     require(*value >= 0 && *value <= 1, vo, key, "in [0, 1]");

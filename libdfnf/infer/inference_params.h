@@ -25,12 +25,15 @@ struct InferenceParams {
   /// max_shift·σ̂ from where it started, and filtering stops after a pass whose RMS move is
   /// below stop_shift·σ̂. A clean cloud (σ̂ ≈ 0) passes nearly untouched. false: κ full passes.
   bool adaptive = true;
-  double max_shift = 3.0;           ///< × σ̂, the farthest a point may move in all (adaptive)
+  double max_shift = 6.0;           ///< × σ̂, the farthest a point may move in all (adaptive)
   double stop_shift = 0.4;          ///< × σ̂, a pass that moves points less ends filtering (adaptive)
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
   size_t batch_size = 1024;         ///< maps per network call
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)
   bool hedge = true;                ///< report the hedged normals; false: the sharp ones that drive the update
+  /// With voting: where a point's ball holds no second face, the non-feature net's normal at p,
+  /// feature points included, instead of the plane refit (geometry/normal_voting.h).
+  bool no_rival_fallback = true;
   NormalVotingParams voting;
   PositionUpdateParams update;
   AverageSpacingParams spacing;

@@ -201,23 +201,34 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   pass.membership.assign(n, 1.0f);
   Normals dominant, second;
   std::vector<float> membership;
+  const bool fallback = params.vote && params.no_rival_fallback;
+  const size_t normal_maps = feature_rows.size() + (fallback ? n : other_rows.size());
   predict_normals(feature_maps, gather(pass.centers, feature_rows), models.feature, params.batch_size, dominant, &second,
-                  &membership, [&](size_t done) { report("normals", 0.45, 0.9, done, n); });
+                  &membership, [&](size_t done) { report("normals", 0.45, 0.9, done, normal_maps); });
   for (size_t k = 0; k < feature_rows.size(); ++k) {
     pass.normals[feature_rows[k]] = dominant[k];
     pass.secondary[feature_rows[k]] = second[k];
     pass.membership[feature_rows[k]] = membership[k];
   }
-  // The non-feature net, about p itself.
-  predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, dominant, nullptr,
-                  nullptr, [&](size_t done) { report("normals", 0.45, 0.9, feature_rows.size() + done, n); });
+  // The non-feature net, about p itself. For the voting fallback it runs at every point, the
+  // feature points too: where voting finds no second face in the ball, its normal is the better one.
+  Normals plain;
+  const auto after_feature = [&](size_t done) { report("normals", 0.45, 0.9, feature_rows.size() + done, normal_maps); };
+  if (fallback) {
+    predict_normals(nonfeature_maps, cloud, models.nonfeature, params.batch_size, plain, nullptr, nullptr, after_feature);
+    for (const size_t i : other_rows) pass.normals[i] = plain[i];
+  } else {
+    predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, dominant, nullptr,
+                    nullptr, after_feature);
+    for (size_t k = 0; k < other_rows.size(); ++k) pass.normals[other_rows[k]] = dominant[k];
+  }
   report("voting", 0.9, 1.0, 0, 1);
-  for (size_t k = 0; k < other_rows.size(); ++k) pass.normals[other_rows[k]] = dominant[k];
   if (params.vote) {
     NormalVotingParams voting = params.voting;
     voting.threads = params.threads;
     Normals hedged;
-    vote_normals(cloud, tree, pass.r_avg, pass.normals, nullptr, voting, params.hedge ? &hedged : nullptr);
+    vote_normals(cloud, tree, pass.r_avg, pass.normals, nullptr, voting, params.hedge ? &hedged : nullptr,
+                 fallback ? &plain : nullptr);
     pass.sharp = pass.normals;
     if (params.hedge) pass.normals = std::move(hedged);
   } else {

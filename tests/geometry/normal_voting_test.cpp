@@ -290,3 +290,80 @@ TEST_CASE("next to an edge the sharp normal is the face nearer to the point, not
   CHECK(nearer_face > 0.93 * near_edge);
 }
 
+
+
+// A fallback told apart from any vote: each face normal turned by 20°.
+Normals turned_by_20_degrees(Normals normals) {
+  for (Vec3& n : normals) n = Eigen::AngleAxisd(20 * M_PI / 180, n.unitOrthogonal()) * n;
+  return normals;
+}
+
+// The distance from a point on the cube's surface to its nearest edge.
+double distance_to_edge(const Vec3& p) {
+  const Vec3 a = p.cwiseAbs();
+  double d = 2;
+  for (int axis = 0; axis < 3; ++axis)
+    if (a[axis] < 1 - 1e-9) d = std::min(d, 1 - a[axis]);
+  return d;
+}
+
+TEST_CASE("where no second face is in the ball, voting hands over the fallback normal, next to an edge it still votes",
+          "[geometry]") {
+  const GridCube cube;
+  std::mt19937_64 rng(13);
+  const Points noisy = jittered(cube.points, 0.25 * cube.spacing, rng);
+  const KdTree tree(noisy);
+  const Normals fallback = turned_by_20_degrees(cube.normals);
+  Normals normals = cube.normals, hedged;
+  vote_normals(noisy, tree, cube.spacing, normals, nullptr, {}, &hedged, &fallback);
+  size_t far = 0, far_fallback = 0, near = 0, near_voted = 0;
+  for (size_t i = 0; i < noisy.size(); ++i) {
+    if (cube.on_edge[i]) continue;
+    const Vec3 a = cube.points[i].cwiseAbs();
+    const int at_side = (a.array() > 1 - 1e-9).count();
+    const double to_edge = distance_to_edge(cube.points[i]);
+    REQUIRE(at_side == 1);
+    if (to_edge > 4 * cube.spacing) {  // the vote's ball (2.5 spacings) holds one face only
+      ++far;
+      if (normals[i] == fallback[i] && hedged[i] == fallback[i]) ++far_fallback;
+    } else if (to_edge < 1.5 * cube.spacing) {  // the first row beside an edge
+      ++near;
+      if (angle_deg(normals[i], fallback[i]) > 5) ++near_voted;
+    }
+  }
+  REQUIRE(far > 1000);
+  CHECK(far_fallback == far);
+  REQUIRE(near > 100);
+  // Measured: 133 of 528 vote; the others' rival plane scores under the second-face share
+  // (0.7 of the winner's), which hands them the fallback.
+  CHECK(near_voted > near / 5);
+}
+
+TEST_CASE("on a nearly clean cloud the second face is seen beyond the plane tolerance", "[geometry]") {
+  // A filtered cloud has σ̂ well below r_avg, so τ is about 0.2 r_avg: the other face's plane,
+  // one spacing or more away, scores nothing in the vote. Whether the ball holds a second face
+  // must not depend on that, or the points beside an edge take the fallback.
+  const GridCube cube;
+  std::mt19937_64 rng(17);
+  const Points near_clean = jittered(cube.points, 0.02 * cube.spacing, rng);
+  const KdTree tree(near_clean);
+  const Normals fallback = turned_by_20_degrees(cube.normals);
+  Normals normals = cube.normals, hedged;
+  vote_normals(near_clean, tree, cube.spacing, normals, nullptr, {}, &hedged, &fallback);
+  size_t beside = 0, voted = 0, on_face = 0;
+  for (size_t i = 0; i < near_clean.size(); ++i) {
+    if (cube.on_edge[i]) continue;
+    const double to_edge = distance_to_edge(cube.points[i]);
+    if (to_edge < 0.9 * cube.spacing || to_edge > 1.6 * cube.spacing) continue;  // one to 1.5 spacings from an edge
+    ++beside;
+    if (angle_deg(normals[i], fallback[i]) > 5) ++voted;
+    if (angle_deg(normals[i], cube.normals[i]) < 5) ++on_face;
+  }
+  REQUIRE(beside > 200);
+  INFO(voted << " of " << beside << " voted, " << on_face << " on their own face");
+  // Measured: 184 of 528 vote, all on their own face (the rival face's plane scores 0.4-0.5 of
+  // the winner's one spacing from the edge, below the share of 0.7 that spares smooth shapes).
+  // Testing the vote S instead, with its factor for the plane's distance to p, 0 of 528 voted.
+  CHECK(voted > 0.3 * beside);
+  CHECK(on_face > 0.95 * voted);
+}

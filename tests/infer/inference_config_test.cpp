@@ -20,6 +20,7 @@ TEST_CASE("configs/infer.yaml holds exactly InferenceParams' defaults", "[infer]
   CHECK(file.batch_size == d.batch_size);
   CHECK(file.vote == d.vote);
   CHECK(file.hedge == d.hedge);
+  CHECK(file.no_rival_fallback == d.no_rival_fallback);
   CHECK(file.threads == d.threads);
   CHECK(file.spacing.k == d.spacing.k);
   const NormalVotingParams &v = file.voting, &dv = d.voting;
@@ -33,6 +34,7 @@ TEST_CASE("configs/infer.yaml holds exactly InferenceParams' defaults", "[infer]
   CHECK(v.edge_scale == dv.edge_scale);
   CHECK(v.stray_scale == dv.stray_scale);
   CHECK(v.credible_rival == dv.credible_rival);
+  CHECK(v.second_face == dv.second_face);
   CHECK(v.exact_noise == dv.exact_noise);
   CHECK(file.update.k == d.update.k);
   CHECK(file.update.iterations == d.update.iterations);
@@ -52,6 +54,7 @@ TEST_CASE("an inference config sets what it names and rejects bad keys and value
   CHECK_THROWS_WITH(parse_inference_config("inference: {feature_threshold: -0.5}\n", "t.yaml"), Contains("feature_threshold"));
   CHECK_THROWS_WITH(parse_inference_config("inference: {max_shift: -1}\n", "t.yaml"), Contains("inference.max_shift"));
   CHECK_THROWS_WITH(parse_inference_config("voting: {credible_rival: -1}\n", "t.yaml"), Contains("voting.credible_rival"));
+  CHECK_THROWS_WITH(parse_inference_config("voting: {second_face: -1}\n", "t.yaml"), Contains("voting.second_face"));
   CHECK_THROWS_WITH(parse_inference_config("update: {k: many}\n", "t.yaml"), Contains("update.k"));
   CHECK_THROWS_AS(load_inference_config("no/such/infer.yaml"), Error);
 }
