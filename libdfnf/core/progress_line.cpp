@@ -8,17 +8,13 @@
 
 namespace dfnf {
 
-namespace {
-
-std::string duration(double s) {
+std::string ProgressLine::format_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   const long t = static_cast<long>(s + 0.5);
   if (t >= 3600) return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
   if (t >= 60) return fmt::format("{}m{:02d}s", t / 60, t % 60);
   return fmt::format("{}s", t);
 }
-
-}  // namespace
 
 ProgressLine::ProgressLine(std::string label, double log_interval, std::FILE* stream, int terminal)
     : label_(std::move(label)),
@@ -31,7 +27,7 @@ std::string ProgressLine::format(const std::string& label, double fraction, cons
   fraction = std::clamp(std::isfinite(fraction) ? fraction : 0.0, 0.0, 1.0);
   const int filled = static_cast<int>(kWidth * fraction);
   return fmt::format("{} [{}{}] {:3.0f} %  {}  ETA {}", label, std::string(filled, '#'), std::string(kWidth - filled, '.'),
-                     100 * fraction, detail, duration(eta));
+                     100 * fraction, detail, format_duration(eta));
 }
 
 void ProgressLine::update(double fraction, const std::string& detail, double eta_seconds) {

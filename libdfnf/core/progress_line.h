@@ -23,6 +23,9 @@ class ProgressLine {
   /// Ends the line with `summary` ("done in 23s").
   void finish(const std::string& summary);
 
+  /// "1h02m", "3m20s", "12s"; "?" for a negative or non-finite time.
+  static std::string format_duration(double seconds);
+
   /// The line update() prints, without control characters.
   static std::string format(const std::string& label, double fraction, const std::string& detail, double eta_seconds);
 

@@ -1,5 +1,7 @@
 #include "train/progress_bar.h"
 
+#include "core/progress_line.h"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -11,13 +13,7 @@ namespace dfnf {
 ProgressBar::ProgressBar(std::string label, long total, bool enabled)
     : label_(std::move(label)), total_(total > 0 ? total : 1), interactive_(enabled && ::isatty(STDERR_FILENO)) {}
 
-std::string ProgressBar::format_duration(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const long t = static_cast<long>(s + 0.5);
-  if (t >= 3600) return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
-  if (t >= 60) return fmt::format("{}m{:02d}s", t / 60, t % 60);
-  return fmt::format("{}s", t);
-}
+std::string ProgressBar::format_duration(double s) { return ProgressLine::format_duration(s); }
 
 void ProgressBar::update(long done, double samples_per_s, double loss, double eta_seconds) {
   if (!interactive_) return;
