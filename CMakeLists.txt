@@ -22,6 +22,8 @@ find_package(spdlog REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 # CGAL point-set functions run in parallel only with TBB (docs/platform.md).
 find_package(TBB QUIET)
 if(TBB_FOUND)

@@ -67,7 +67,7 @@ set_source_files_properties(core/run_main.cpp PROPERTIES COMPILE_DEFINITIONS DFN
 target_include_directories(dfnf_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dfnf_geometry
   PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX
-  PRIVATE yaml-cpp CGAL::CGAL ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp CGAL::CGAL nlohmann_json::nlohmann_json OpenSSL::Crypto ${CMAKE_DL_LIBS})
 if(TARGET CGAL::TBB_support)
   target_link_libraries(dfnf_geometry PRIVATE CGAL::TBB_support)
 endif()
@@ -93,7 +93,7 @@ if(DFNF_BUILD_LEARNING)
     train/train_config.cpp
     train/trainer.cpp
   )
-  target_link_libraries(dfnf_learning PUBLIC dfnf_geometry ${TORCH_LIBRARIES} PRIVATE yaml-cpp)
+  target_link_libraries(dfnf_learning PUBLIC dfnf_geometry ${TORCH_LIBRARIES} PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
   target_include_directories(dfnf_learning PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_precompile_headers(dfnf_learning PRIVATE <torch/torch.h>)
 endif()

@@ -10,6 +10,7 @@ PACKAGES=(
   libeigen3-dev libcgal-dev libtbb-dev libgmp-dev libmpfr-dev
   libopenmesh-dev libnanoflann-dev
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev libstb-dev
+  nlohmann-json3-dev libssl-dev      # JSON reports and manifests, SHA-256 checksums
   catch2
   libcgal-demo                        # the real meshes (data.tar.gz)
 )

@@ -50,7 +50,7 @@ add_executable(dfnf_geometry_tests
   render/render_cli_test.cpp
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2)
+target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(dfnf_geometry_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DFNF_DATASET_BINARY="$<TARGET_FILE:dfnf-dataset>" DFNF_RENDER_BINARY="$<TARGET_FILE:dfnf-render>")
 add_dependencies(dfnf_geometry_tests dfnf-dataset dfnf-render)
@@ -81,7 +81,7 @@ if(DFNF_BUILD_LEARNING)
     evaluation/compare_methods_test.cpp
   )
   target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2)
+  target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2 nlohmann_json::nlohmann_json)
   target_compile_definitions(dfnf_learning_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DFNF_DISTRIBUTED_HELPER="$<TARGET_FILE:dfnf_distributed_helper>" DFNF_TRAIN_BINARY="$<TARGET_FILE:dfnf-train>"
     DFNF_INFER_BINARY="$<TARGET_FILE:dfnf-infer>")

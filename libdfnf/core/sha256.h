@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// SHA-256 (FIPS 180-4) of a file, as lowercase hex: the checksums of the shipped models.
+/// SHA-256 (FIPS 180-4, through OpenSSL's EVP) of a file, as lowercase hex: the checksums of
+/// the shipped models.
 #include <string>
 
 namespace dfnf {

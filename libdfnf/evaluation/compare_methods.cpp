@@ -1,11 +1,13 @@
 #include "evaluation/compare_methods.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 
 #include "baselines/describe_baseline.h"
 #include "core/error.h"
+#include "core/rounded.h"
 #include "filter/statistical_outliers.h"
 #include "metrics/surface_distance.h"
 
@@ -163,22 +165,27 @@ CloudComparison compare_methods(const ResultScorer& scorer, const Points& input,
 }
 
 std::string comparison_json(const CloudComparison& c) {
-  std::string json = fmt::format("{{\"mesh\": \"{}\", \"level\": {}, \"points\": {}, \"outliers\": {}, \"input\": {}, \"methods\": [",
-                                 c.mesh, c.level, c.points, c.outliers, report_json(c.input, "input"));
-  for (size_t m = 0; m < c.methods.size(); ++m) {
-    const MethodScore& s = c.methods[m];
-    std::string report = report_json(s.report, s.method);
-    report.pop_back();  // extend the report object
-    report += fmt::format(", \"protocol\": \"{}\", \"configuration\": \"{}\", \"seconds\": {:.3f}, \"iterations\": [",
-                          s.protocol, s.configuration, s.seconds);
-    for (size_t i = 0; i < s.iterations.size(); ++i) {
-      const IterationScore& it = s.iterations[i];
-      report += fmt::format("{}{{\"iteration\": {}, \"msae\": {:.6g}, \"rmse_e3\": {:.6g}, \"chamfer_e5\": {:.6g}}}", i ? ", " : "",
-                            it.iteration, it.msae, it.rmse_e3, it.chamfer_e5);
-    }
-    json += (m ? ", " : "") + report + "]}";
+  nlohmann::ordered_json json = {{"mesh", c.mesh},
+                                 {"level", c.level},
+                                 {"points", c.points},
+                                 {"outliers", c.outliers},
+                                 {"input", nlohmann::ordered_json::parse(report_json(c.input, "input"))},
+                                 {"methods", nlohmann::ordered_json::array()}};
+  for (const MethodScore& s : c.methods) {
+    nlohmann::ordered_json report = nlohmann::ordered_json::parse(report_json(s.report, s.method));
+    report["protocol"] = s.protocol;
+    report["configuration"] = s.configuration;
+    report["seconds"] = rounded(s.seconds, 4);
+    nlohmann::ordered_json iterations = nlohmann::ordered_json::array();
+    for (const IterationScore& it : s.iterations)
+      iterations.push_back({{"iteration", it.iteration},
+                            {"msae", rounded(it.msae, 6)},
+                            {"rmse_e3", rounded(it.rmse_e3, 6)},
+                            {"chamfer_e5", rounded(it.chamfer_e5, 6)}});
+    report["iterations"] = std::move(iterations);
+    json["methods"].push_back(std::move(report));
   }
-  return json + "]}";
+  return json.dump();
 }
 
 }  // namespace dfnf

@@ -5,6 +5,8 @@
 #include <CGAL/mst_orient_normals.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
+#include <iterator>
 #include <sstream>
 #include <tuple>
 
@@ -16,6 +18,19 @@ namespace {
 
 using Kernel = CGAL::Simple_cartesian<double>;
 using Item = std::tuple<Kernel::Point_3, Kernel::Vector_3, size_t>;
+constexpr int kMaxPieces = 64;
+
+// One call of CGAL's MST orientation over `items`; the ones it could not reach (another
+// connected component of the neighbour graph) are moved to the end, from `unoriented` on.
+std::vector<Item>::iterator orient_component(std::vector<Item>& items, std::vector<Item>::iterator first, int k) {
+  std::vector<Item> part(first, items.end());
+  const auto left = CGAL::mst_orient_normals(part, static_cast<unsigned>(k),
+                                             CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Item>())
+                                                 .normal_map(CGAL::Nth_of_tuple_property_map<1, Item>()));
+  const auto reached = std::distance(part.begin(), left);
+  std::copy(part.begin(), part.end(), first);
+  return first + reached;
+}
 
 size_t orient_mst(const Points& points, Normals& normals, int k) {
   if (points.size() <= static_cast<size_t>(k)) throw Error("orient: mst needs more than k = " + std::to_string(k) + " points");
@@ -23,11 +38,16 @@ size_t orient_mst(const Points& points, Normals& normals, int k) {
   for (size_t i = 0; i < points.size(); ++i)
     items[i] = Item(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()),
                     Kernel::Vector_3(normals[i].x(), normals[i].y(), normals[i].z()), i);
-  // mst_orient_normals moves the points it could not orient to the end; the index travels with
-  // each item, so the output order is the input's.
-  const auto unoriented = CGAL::mst_orient_normals(items, static_cast<unsigned>(k),
-                                                   CGAL::parameters::point_map(CGAL::Nth_of_tuple_property_map<0, Item>())
-                                                       .normal_map(CGAL::Nth_of_tuple_property_map<1, Item>()));
+  // A scan in several pieces has a neighbour graph in several components, and one MST reaches
+  // only the seed's: each remaining component gets its own tree, seeded at its highest point.
+  // The index travels with each item, so the output order is the input's.
+  // At most kMaxPieces trees, so that a cloud of scattered specks costs no more than that.
+  auto unoriented = items.begin();
+  for (int piece = 0; piece < kMaxPieces && std::distance(unoriented, items.end()) > k; ++piece) {
+    const auto next = orient_component(items, unoriented, k);
+    if (next == unoriented) break;
+    unoriented = next;
+  }
   for (const Item& item : items) {
     const Kernel::Vector_3& n = std::get<1>(item);
     normals[std::get<2>(item)] = Vec3(n.x(), n.y(), n.z());

@@ -1,7 +1,7 @@
 #include "infer/model_manifest.h"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/rounded.h"
 #include "core/sha256.h"
 
 namespace dfnf {
@@ -75,12 +76,6 @@ ModelRecord read_metrics(const std::string& path, const std::string& kind) {
   return record;
 }
 
-std::string json_list(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", \"" : "\"") + items[i] + "\"";
-  return out + "]";
-}
-
 }  // namespace
 
 ModelManifest describe_model_folder(const std::string& folder) {
@@ -98,66 +93,69 @@ ModelManifest describe_model_folder(const std::string& folder) {
 }
 
 void write_model_manifest(const std::string& folder, const ModelManifest& m) {
-  std::string models;
-  for (size_t i = 0; i < m.models.size(); ++i) {
-    const ModelRecord& r = m.models[i];
-    models += fmt::format("{}\n    {{\"kind\": \"{}\", \"epochs\": {}, \"best_epoch\": {}, \"val_loss\": {:.6g}, \"precision\": {:.4f}, "
-                          "\"recall\": {:.4f}, \"rms_angle_deg\": {:.3f}, \"pair_rms_angle_deg\": {:.3f}, "
-                          "\"membership_accuracy\": {:.4f}, \"threshold\": {:.2f}}}",
-                          i ? "," : "", r.kind, r.epochs, r.best_epoch, r.val_loss, r.precision, r.recall, r.rms_angle_deg,
-                          r.pair_rms_angle_deg, r.membership_accuracy, r.threshold);
-  }
-  std::string files;
-  for (const auto& [path, sum] : m.files) files += fmt::format("{}\n    \"{}\": \"{}\"", files.empty() ? "" : ",", path, sum);
-  std::vector<std::string> levels;
-  for (double l : m.noise_levels) levels.push_back(fmt::format("{:g}", l));
-  std::string level_list = "[";
-  for (size_t i = 0; i < levels.size(); ++i) level_list += (i ? ", " : "") + levels[i];
-  level_list += "]";
-  const std::string text = fmt::format(
-      "{{\n  \"format\": \"dfnf-models\",\n  \"version\": 1,\n  \"commit\": \"{}\",\n  \"config\": \"{}\",\n"
-      "  \"training_meshes\": {},\n  \"validation_meshes\": {},\n  \"noise_levels\": {},\n  \"models\": [{}\n  ],\n"
-      "  \"files\": {{{}\n  }}\n}}\n",
-      m.commit, m.config, json_list(m.training_meshes), json_list(m.validation_meshes), level_list, models, files);
+  nlohmann::ordered_json models = nlohmann::ordered_json::array();
+  for (const ModelRecord& r : m.models)
+    models.push_back({{"kind", r.kind},
+                      {"epochs", r.epochs},
+                      {"best_epoch", r.best_epoch},
+                      {"val_loss", rounded(r.val_loss, 6)},
+                      {"precision", rounded(r.precision, 4)},
+                      {"recall", rounded(r.recall, 4)},
+                      {"rms_angle_deg", rounded(r.rms_angle_deg, 5)},
+                      {"pair_rms_angle_deg", rounded(r.pair_rms_angle_deg, 5)},
+                      {"membership_accuracy", rounded(r.membership_accuracy, 4)},
+                      {"threshold", rounded(r.threshold, 3)}});
+  const nlohmann::ordered_json root = {{"format", "dfnf-models"},
+                                       {"version", 1},
+                                       {"commit", m.commit},
+                                       {"config", m.config},
+                                       {"training_meshes", m.training_meshes},
+                                       {"validation_meshes", m.validation_meshes},
+                                       {"noise_levels", m.noise_levels},
+                                       {"models", models},
+                                       {"files", m.files}};
+  const std::string text = root.dump(2) + "\n";
   write_file_atomically((fs::path(folder) / "manifest.json").string(), [&](std::ostream& out) { out << text; });
 }
 
 ModelManifest read_model_manifest(const std::string& path) {
-  YAML::Node root;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open");
+  nlohmann::json root;
   try {
-    root = YAML::LoadFile(path);  // JSON is YAML
-  } catch (const YAML::BadFile&) {
-    throw Error(path + ": cannot open");
-  } catch (const YAML::Exception& e) {
-    throw Error(fmt::format("{}:{}: not valid JSON: {}", path, e.mark.line + 1, e.msg));
+    root = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(path + ": not valid JSON: " + e.what());
   }
-  auto require = [&](const YAML::Node& node, const std::string& key) {
-    if (!node.IsMap() || !node[key]) throw Error(path + ": missing key '" + key + "'");
-    return node[key];
+  auto require = [&](const nlohmann::json& node, const char* key) -> const nlohmann::json& {
+    if (!node.is_object() || !node.contains(key)) throw Error(path + ": missing key '" + key + "'");
+    return node.at(key);
   };
   try {
-    if (require(root, "format").as<std::string>() != "dfnf-models") throw Error(path + ": 'format' is not dfnf-models");
-    if (require(root, "version").as<int>() != 1) throw Error(path + ": unsupported 'version' (this dfnf reads 1)");
+    if (require(root, "format").get<std::string>() != "dfnf-models") throw Error(path + ": 'format' is not dfnf-models");
+    if (require(root, "version").get<int>() != 1) throw Error(path + ": unsupported 'version' (this dfnf reads 1)");
     ModelManifest m;
-    m.commit = require(root, "commit").as<std::string>();
-    m.config = require(root, "config").as<std::string>();
-    m.training_meshes = require(root, "training_meshes").as<std::vector<std::string>>();
-    m.validation_meshes = require(root, "validation_meshes").as<std::vector<std::string>>();
-    m.noise_levels = require(root, "noise_levels").as<std::vector<double>>();
-    for (const YAML::Node& model : require(root, "models")) {
+    m.commit = require(root, "commit").get<std::string>();
+    m.config = require(root, "config").get<std::string>();
+    m.training_meshes = require(root, "training_meshes").get<std::vector<std::string>>();
+    m.validation_meshes = require(root, "validation_meshes").get<std::vector<std::string>>();
+    m.noise_levels = require(root, "noise_levels").get<std::vector<double>>();
+    const nlohmann::json& models = require(root, "models");
+    if (!models.is_array()) throw Error(path + ": 'models' must be a list");
+    for (const nlohmann::json& model : models) {
       ModelRecord r;
-      r.kind = require(model, "kind").as<std::string>();
-      r.epochs = require(model, "epochs").as<int>();
-      r.best_epoch = require(model, "best_epoch").as<int>();
-      r.val_loss = require(model, "val_loss").as<double>();
+      r.kind = require(model, "kind").get<std::string>();
+      r.epochs = require(model, "epochs").get<int>();
+      r.best_epoch = require(model, "best_epoch").get<int>();
+      r.val_loss = require(model, "val_loss").get<double>();
       m.models.push_back(r);
     }
-    const YAML::Node files = require(root, "files");
-    if (!files.IsMap()) throw Error(path + ": 'files' must map paths to checksums");
-    for (const auto& item : files) m.files[item.first.as<std::string>()] = item.second.as<std::string>();
+    const nlohmann::json& files = require(root, "files");
+    if (!files.is_object()) throw Error(path + ": 'files' must map paths to checksums");
+    for (const auto& item : files.items()) m.files[item.key()] = item.value().get<std::string>();
     return m;
-  } catch (const YAML::Exception& e) {
-    throw Error(fmt::format("{}:{}: wrong type: {}", path, e.mark.line + 1, e.msg));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(path + ": wrong type: " + e.what());
   }
 }
 

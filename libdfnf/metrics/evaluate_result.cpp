@@ -1,12 +1,14 @@
 #include "metrics/evaluate_result.h"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
 #include <vector>
 
 #include "core/error.h"
+#include "core/rounded.h"
 #include "core/threads.h"
 #include "data/labeled_cloud_io.h"
 #include "geometry/kd_tree.h"
@@ -111,17 +113,25 @@ EvaluationReport evaluate_result(const PointCloud& result, const ManifestEntry& 
 
 std::string report_json(const EvaluationReport& r, const std::string& method) {
   auto normals = [](const NormalError& e) {
-    return fmt::format("{{\"msae\": {:.6g}, \"rms_angle_deg\": {:.4g}, \"pgp5\": {:.4f}, \"pgp10\": {:.4f}, \"points\": {}}}",
-                       e.msae, e.rms_angle_deg, e.pgp5, e.pgp10, e.count);
+    return nlohmann::ordered_json{{"msae", rounded(e.msae, 6)},
+                                  {"rms_angle_deg", rounded(e.rms_angle_deg, 4)},
+                                  {"pgp5", rounded(e.pgp5, 4)},
+                                  {"pgp10", rounded(e.pgp10, 4)},
+                                  {"points", e.count}};
   };
-  std::string json = fmt::format("{{\"method\": \"{}\", \"mesh\": \"{}\", \"level\": {}, \"points\": {}, \"rmse_e3\": {:.6g}, "
-                                 "\"chamfer_e5\": {:.6g}",
-                                 method, r.mesh, r.level, r.points, r.rmse_e3, r.chamfer_e5);
-  if (r.has_normals)
-    json += fmt::format(", \"normals_surface_gt\": {}, \"normals_source_gt\": {}, \"normals_surface_gt_feature_points\": {}",
-                        normals(r.surface), normals(r.source), normals(r.surface_feature));
-  if (r.has_labels) json += fmt::format(", \"precision\": {:.4f}, \"recall\": {:.4f}", r.precision, r.recall);
-  return json + "}";
+  nlohmann::ordered_json json = {{"method", method},       {"mesh", r.mesh},
+                                 {"level", r.level},       {"points", r.points},
+                                 {"rmse_e3", rounded(r.rmse_e3, 6)}, {"chamfer_e5", rounded(r.chamfer_e5, 6)}};
+  if (r.has_normals) {
+    json["normals_surface_gt"] = normals(r.surface);
+    json["normals_source_gt"] = normals(r.source);
+    json["normals_surface_gt_feature_points"] = normals(r.surface_feature);
+  }
+  if (r.has_labels) {
+    json["precision"] = rounded(r.precision, 4);
+    json["recall"] = rounded(r.recall, 4);
+  }
+  return json.dump();  // NaN is written as null
 }
 
 std::string report_markdown_header() {

@@ -3,6 +3,7 @@
 #include "evaluation/compare_methods.h"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 
@@ -75,8 +76,14 @@ TEST_CASE("the baselines, the oracle and the floor side by side on a small real 
   CHECK_THAT(rmse, Contains("oracle headroom"));
   CHECK_THAT(rmse, Contains("| PCA (k=100) + Lu 2018 (k=20, 10 it., 1 round) |"));
   CHECK_THAT(iteration_table(rows), Contains("| 2 |"));
-  CHECK_THAT(comparison_json(c), Contains("\"mesh\": \"dragknob\""));
-  CHECK_THAT(comparison_json(c), Contains("\"configuration\": \"PCA (k=100)\""));
+  const nlohmann::json json = nlohmann::json::parse(comparison_json(c));
+  CHECK(json["mesh"] == "dragknob");
+  CHECK(json["input"]["method"] == "input");
+  REQUIRE(json["methods"].size() == c.methods.size());
+  bool pca_listed = false;
+  for (const nlohmann::json& method : json["methods"])
+    pca_listed = pca_listed || (method["configuration"] == "PCA (k=100)" && method["protocol"] == "normals");
+  CHECK(pca_listed);
 
   Points wrong = scorer.noisy();
   wrong.pop_back();

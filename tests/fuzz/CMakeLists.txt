@@ -26,7 +26,8 @@ add_library(dfnf_readers_fuzz STATIC
   ${PROJECT_SOURCE_DIR}/libdfnf/infer/model_manifest.cpp)
 target_include_directories(dfnf_readers_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/libdfnf)
 target_compile_options(dfnf_readers_fuzz PRIVATE ${DFNF_FUZZ_FLAGS})
-target_link_libraries(dfnf_readers_fuzz PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp OpenMP::OpenMP_CXX)
+target_link_libraries(dfnf_readers_fuzz PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto
+  OpenMP::OpenMP_CXX)
 foreach(target xyz pts csv pcd ply off obj yaml manifest)
   add_executable(fuzz_${target} fuzz_reader.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE DFNF_FUZZ_TARGET=${target})

@@ -38,6 +38,26 @@ TEST_CASE("MST orientation makes a sphere's normals consistent, keeping the orde
   CHECK(outward == normals.size());  // seeded at the top, turned to +z: outward everywhere
 }
 
+TEST_CASE("MST orientation orients every piece of a cloud in two pieces", "[geometry]") {
+  Normals first, second;
+  const SurfaceSamples a = scrambled_sphere(first);
+  const SurfaceSamples b = scrambled_sphere(second);
+  Points points = a.points;
+  Normals normals = first;
+  for (size_t i = 0; i < b.points.size(); ++i) {
+    points.push_back(b.points[i] + Vec3(10, 0, -5));  // far apart and lower: the second tree's
+    normals.push_back(second[i]);
+  }
+  const size_t left = orient_normals(points, normals, {"mst", 18});
+  CHECK(left == 0);
+  size_t outward = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3 centre = i < a.points.size() ? Vec3::Zero() : Vec3(10, 0, -5);
+    outward += normals[i].dot(points[i] - centre) > 0;
+  }
+  CHECK(outward == points.size());
+}
+
 TEST_CASE("viewpoint orientation turns every normal toward the viewpoint", "[geometry]") {
   Normals normals;
   const SurfaceSamples s = scrambled_sphere(normals);

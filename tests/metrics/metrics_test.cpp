@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+
+#include <limits>
 
 #include "core/error.h"
 #include "data/manifest.h"
@@ -87,4 +90,25 @@ TEST_CASE("dfnf-eval refuses a result of another mesh or with another point coun
   Points fewer = scorer.noisy();
   fewer.pop_back();
   REQUIRE_THROWS_WITH(scorer.check_result_matches(fewer, "fewer.ply"), Contains("fewer.ply") && Contains("1499 points"));
+}
+
+TEST_CASE("a report's JSON parses back, with names escaped and NaN as null", "[metrics]") {
+  EvaluationReport r;
+  r.mesh = "odd \"name\"\\ here";
+  r.level = 0.01;
+  r.points = 20000;
+  r.rmse_e3 = std::numeric_limits<double>::quiet_NaN();
+  r.chamfer_e5 = 1.2345678;
+  r.has_normals = true;
+  r.surface.msae = 0.11200000000000001;
+  r.has_labels = true;
+  r.recall = 0.5;
+  const nlohmann::json json = nlohmann::json::parse(report_json(r, "dfnf"));
+  CHECK(json["method"] == "dfnf");
+  CHECK(json["mesh"] == r.mesh);
+  CHECK(json["points"] == 20000);
+  CHECK(json["rmse_e3"].is_null());
+  CHECK(json["chamfer_e5"].get<double>() == 1.23457);  // six significant digits
+  CHECK(json["normals_surface_gt"]["msae"].get<double>() == 0.112);
+  CHECK(json["recall"].get<double>() == 0.5);
 }
