@@ -1,7 +1,7 @@
 # Benchmarks: speed and memory targets live here, not in timed unit tests.
 foreach(name height_map_throughput height_map_memory balance_study msae_by_edge_distance pair_labels)
   add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE dfnf_geometry CLI11::CLI11)
+  target_link_libraries(${name} PRIVATE dfnf_evaluation CLI11::CLI11)
 endforeach()
 
 if(DFNF_BUILD_LEARNING)

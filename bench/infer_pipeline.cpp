@@ -15,6 +15,7 @@
 #include "core/threads.h"
 #include "data/dataset_config.h"
 #include "infer/point_cloud_filter.h"
+#include "infer/model_set.h"
 #include "nn/torch_runtime.h"
 
 using namespace dfnf;

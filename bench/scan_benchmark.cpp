@@ -7,7 +7,9 @@
 // scan's density) and dfnf with its defaults. Prints one Markdown row per (scan, level, method).
 //
 //   build/bench/scan_benchmark [--scans a.xyz,b.ply] [--levels 0,0.005,0.01] [--model models/default]
-//                              [--fixed-passes 6]
+//                              [--fixed-passes 6] [--configs a.yaml,b.yaml] [--filters jet-smooth,...]
+// --configs: one dfnf row per inference config (configs/infer.yaml's keys), named by its file
+// stem, in place of the defaults' row; --filters none: no classical rows.
 // Scans default to libcgal-demo's building.ply, hippo2.ply, ball.ply, poste_france.xyz, radar.xyz
 // and point_set_3.xyz (datasets/get_meshes.sh puts them under $DFNF_CACHE/data/points_3).
 #include <CLI/CLI.hpp>
@@ -24,6 +26,7 @@
 #include "core/runtime.h"
 #include "core/triangle_mesh.h"
 #include "data/dataset_config.h"
+#include "infer/inference_config.h"
 #include "infer/model_set.h"
 #include "infer/point_cloud_filter.h"
 #include "io/point_cloud_io.h"
@@ -42,10 +45,12 @@ int main(int argc, char** argv) {
   std::vector<double> levels{0, 0.005, 0.01};
   std::vector<std::string> filters{"jet-smooth", "bilateral", "pca+update"};
   std::string model_dir = "models/default", baselines_path = "configs/baselines.yaml";
+  std::vector<std::string> configs;
   int reference_k = 20, threads = 0, fixed_passes = 0;
   app.add_option("--scans", scans, "scan files (a bare name is looked up in " + points_dir + ")")->delimiter(',');
   app.add_option("--levels", levels, "noise levels, × the bounding-box diagonal (0 = the clean scan)")->delimiter(',');
-  app.add_option("--filters", filters, "classical filters")->delimiter(',');
+  app.add_option("--filters", filters, "classical filters (none: no classical rows)")->delimiter(',');
+  app.add_option("--configs", configs, "inference configs, one dfnf row each (default: the defaults)")->delimiter(',');
   app.add_option("--model", model_dir)->capture_default_str();
   app.add_option("--baselines", baselines_path)->capture_default_str();
   app.add_option("--reference-k", reference_k, "neighbours of the clean scan's PCA normals")->capture_default_str();
@@ -58,8 +63,12 @@ int main(int argc, char** argv) {
     ModelSet models = load_model_set(model_dir);
     BaselineConfig baselines = load_baseline_config(baselines_path);
     baselines.filters.threads = threads;
-    InferenceParams inference;
-    inference.threads = threads;
+    std::vector<std::pair<std::string, InferenceParams>> runs;
+    for (const std::string& config : configs)
+      runs.emplace_back("dfnf " + std::filesystem::path(config).stem().string(), load_inference_config(config));
+    if (runs.empty()) runs.emplace_back("dfnf", InferenceParams{});
+    for (auto& run : runs) run.second.threads = threads;
+    if (filters == std::vector<std::string>{"none"}) filters.clear();
     std::printf("| scan | points | level | method | RMS distance / spacing | Chamfer (1e-5) | seconds |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     for (const std::string& scan : scans) {
@@ -90,9 +99,9 @@ int main(int argc, char** argv) {
           filter_point_cloud(filtered, models, params);
           row(method, filtered, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         };
-        run_dfnf("dfnf", inference);
+        for (const auto& [method, params] : runs) run_dfnf(method, params);
         if (fixed_passes > 0) {
-          InferenceParams fixed = inference;
+          InferenceParams fixed = runs.front().second;
           fixed.adaptive = false;
           fixed.iterations = fixed_passes;
           run_dfnf("dfnf (" + std::to_string(fixed_passes) + " passes)", fixed);

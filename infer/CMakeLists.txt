@@ -11,7 +11,7 @@ if(DFNF_BUILD_LEARNING)
 endif()
 
 add_executable(dfnf-render render_main.cpp)
-target_link_libraries(dfnf-render PRIVATE dfnf_geometry CLI11::CLI11)
+target_link_libraries(dfnf-render PRIVATE dfnf_evaluation CLI11::CLI11)
 
 add_executable(dfnf-eval eval_main.cpp)
-target_link_libraries(dfnf-eval PRIVATE dfnf_geometry CLI11::CLI11)
+target_link_libraries(dfnf-eval PRIVATE dfnf_evaluation CLI11::CLI11)

@@ -28,6 +28,7 @@
 #include "geometry/orient_normals.h"
 #include "infer/inference_config.h"
 #include "infer/point_cloud_filter.h"
+#include "infer/model_set.h"
 #include "io/point_cloud_io.h"
 #include "io/text_cloud.h"
 #include "nn/torch_runtime.h"
@@ -216,7 +217,7 @@ int main(int argc, char** argv) {
           spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes,
                        pass.r_avg, 100.0 * features / points.size(), pass.moved);
           if (iteration == 1 && params.adaptive && params.move_points)
-            spdlog::info("noise along the normals: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", pass.noise,
+            spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", pass.noise,
                          pass.noise / pass.r_avg, params.max_shift * pass.noise);
           if (!pass.stopped.empty()) spdlog::info("filtering stopped: {}", pass.stopped);
           if (save_iterations)

@@ -1,5 +1,5 @@
 // dfnf-info: what this machine gives dfnf: thread counts, the live BLAS, the mesh cache; and
-// the manifest of a shipped model folder (infer/model_manifest.h).
+// the manifest of a shipped model folder (io/model_manifest.h).
 //
 //   dfnf-info [--threads N]
 //   dfnf-info --write-manifest models/default --config configs/cpu.yaml --split datasets/splits/train.txt
@@ -17,9 +17,9 @@
 #include "core/runtime.h"
 #include "core/threads.h"
 #include "data/dataset_config.h"
-#include "infer/model_manifest.h"
+#include "io/model_manifest.h"
 #include "infer/model_set.h"
-#include "train/train_config.h"
+#include "nn/train_config.h"
 #include "nn/torch_runtime.h"
 
 int main(int argc, char** argv) {

@@ -16,12 +16,14 @@ add_executable(dfnf_geometry_tests
   io/text_cloud_test.cpp
   io/read_mesh_test.cpp
   io/input_file_test.cpp
+  io/model_manifest_test.cpp
   io/triangulate_polygon_test.cpp
   io/fuzz_regressions_test.cpp
   io/bad_input_matrix_test.cpp
   geometry/average_spacing_test.cpp
   geometry/cloud_degeneracy_test.cpp
   geometry/pca_frame_test.cpp
+  geometry/surface_noise_test.cpp
   geometry/two_plane_fit_test.cpp
   geometry/normal_voting_test.cpp
   geometry/orient_normals_test.cpp
@@ -45,12 +47,10 @@ add_executable(dfnf_geometry_tests
   filter/statistical_outliers_test.cpp
   metrics/metrics_test.cpp
   metrics/scan_reference_test.cpp
-  infer/model_manifest_test.cpp
-  infer/inference_config_test.cpp
   render/render_cli_test.cpp
 )
 target_include_directories(dfnf_geometry_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_geometry Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_link_libraries(dfnf_geometry_tests PRIVATE dfnf_evaluation Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_compile_definitions(dfnf_geometry_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DFNF_DATASET_BINARY="$<TARGET_FILE:dfnf-dataset>" DFNF_RENDER_BINARY="$<TARGET_FILE:dfnf-render>")
 add_dependencies(dfnf_geometry_tests dfnf-dataset dfnf-render)
@@ -69,12 +69,13 @@ if(DFNF_BUILD_LEARNING)
     nn/torch_runtime_test.cpp
     nn/losses_test.cpp
     nn/model_test.cpp
-    train/train_config_test.cpp
+    nn/train_config_test.cpp
     train/check_resume_config_test.cpp
     train/trainer_test.cpp
     train/distributed_test.cpp
     train/kill_resume_test.cpp
     train/train_main_test.cpp
+    infer/inference_config_test.cpp
     infer/infer_main_test.cpp
     infer/model_set_test.cpp
     infer/point_cloud_filter_test.cpp
@@ -89,6 +90,9 @@ if(DFNF_BUILD_LEARNING)
   add_dependencies(dfnf_learning_tests dfnf_distributed_helper dfnf-train dfnf-infer)
   catch_discover_tests(dfnf_learning_tests)
 endif()
+
+# No layer of libdfnf/ includes one above it (README.md, "Layout").
+add_test(NAME test_layers COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check_layers.sh")
 
 # ctest passes a discovered test's name to Catch as a filter, and a name holding ';' becomes
 # a filter that matches nothing, so that test would pass without running: forbid such names.

@@ -1,5 +1,5 @@
 add_executable(dfnf-dataset build_dataset_main.cpp)
-target_link_libraries(dfnf-dataset PRIVATE dfnf_geometry CLI11::CLI11)
+target_link_libraries(dfnf-dataset PRIVATE dfnf_data CLI11::CLI11)
 
 if(DFNF_BUILD_LEARNING)
   add_executable(dfnf-train train_main.cpp)

@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "infer/model_manifest.h"
-#include "train/checkpoint.h"
+#include "io/model_manifest.h"
+#include "nn/checkpoint.h"
 
 namespace dfnf {
 

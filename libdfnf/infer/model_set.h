@@ -8,7 +8,7 @@
 #include <string>
 
 #include "nn/model.h"
-#include "train/train_config.h"
+#include "nn/train_config.h"
 
 namespace dfnf {
 

@@ -1,4 +1,5 @@
 #include "infer/point_cloud_filter.h"
+#include "infer/model_set.h"
 
 #include <torch/torch.h>
 
@@ -11,6 +12,7 @@
 #include "core/error.h"
 #include "core/threads.h"
 #include "geometry/kd_tree.h"
+#include "geometry/surface_noise.h"
 #include "patch/height_map.h"
 #include "patch/patch_frame_labels.h"
 #include "patch/resize_maps.h"
@@ -257,13 +259,26 @@ double cap_moves(Points& cloud, const Points& start, const Points& before, doubl
   return cloud.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(cloud.size()));
 }
 
+// Where the RMS distance between `cloud` and `start` exceeds `budget`, scales every point's
+// displacement from `start` by the same factor, so that it equals `budget`; returns the RMS
+// distance before, or 0 where it was within the budget.
+double scale_back(Points& cloud, const Points& start, double budget) {
+  double sum = 0;
+  for (size_t i = 0; i < cloud.size(); ++i) sum += (cloud[i] - start[i]).squaredNorm();
+  const double rms = cloud.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(cloud.size()));
+  if (!(rms > budget)) return 0;
+  const double factor = budget / rms;
+  for (size_t i = 0; i < cloud.size(); ++i) cloud[i] = start[i] + (cloud[i] - start[i]) * factor;
+  return rms;
+}
+
 }  // namespace
 
 PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params, const PassCallback& on_pass,
                               StageTimes* times, const ProgressCallback& on_progress) {
   if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
-  if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0))
-    throw Error("inference: max_shift and stop_shift must be 0 or positive");
+  if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
+    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
   StageTimes local;
   StageTimes& t = times ? *times : local;
   const int passes = params.move_points ? params.iterations : 1;
@@ -286,13 +301,18 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
       const auto begin = Clock::now();
       PositionUpdateParams update = params.update;
       update.threads = params.threads;
-      if (adaptive && iteration == 1) noise = estimate_normal_noise(cloud, pass.sharp, update.k, params.threads).sigma;
+      if (adaptive && iteration == 1) noise = estimate_surface_noise(cloud, {SurfaceNoiseParams{}.k, params.threads});
       before = cloud;
       update_positions(cloud, pass.sharp, update);
       pass.moved = adaptive ? cap_moves(cloud, start, before, params.max_shift * noise)
                             : cap_moves(cloud, before, before, std::numeric_limits<double>::infinity());
       pass.noise = noise;
-      if (adaptive && pass.moved <= params.stop_shift * noise)
+      const double travelled = adaptive && params.total_shift > 0 ? scale_back(cloud, start, params.total_shift * noise) : 0;
+      if (travelled > 0)
+        pass.stopped = "pass " + std::to_string(iteration) + " took the points " + format_number(travelled) +
+                       " (RMS) from the input, past " + format_number(params.total_shift) + " × the noise " +
+                       format_number(noise);
+      else if (adaptive && pass.moved <= params.stop_shift * noise)
         pass.stopped = "pass " + std::to_string(iteration) + " moved the points by " + format_number(pass.moved) +
                        " (RMS), under " + format_number(params.stop_shift) + " × the noise " + format_number(noise);
       else if (adaptive && iteration == passes)

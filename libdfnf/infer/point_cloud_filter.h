@@ -21,9 +21,10 @@
 
 #include "core/types.h"
 #include "infer/inference_params.h"
-#include "infer/model_set.h"
 
 namespace dfnf {
+
+struct ModelSet;  // infer/model_set.h, which loads them (and needs LibTorch)
 
 struct PassResult {
   Normals normals;             ///< N×3 unit: the reported normals (hedged near edges when params.hedge)

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/canvas.h"
+#include "render/canvas.h"
 
 namespace dfnf {
 

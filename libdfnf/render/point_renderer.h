@@ -1,12 +1,12 @@
 #pragma once
 /// \file
 /// Headless pictures of point clouds: each point is a shaded disc (splat) seen by a fixed
-/// orthographic camera, with a z-buffer, drawn on a core/canvas.h raster. Normals are
+/// orthographic camera, with a z-buffer, drawn on a render/canvas.h raster. Normals are
 /// unoriented, so shading is two-sided: brightness = ambient + diffuse·|n·l| + a little
 /// specular. Every panel of a figure shares one View, so the panels line up.
 #include <vector>
 
-#include "core/canvas.h"
+#include "render/canvas.h"
 #include "core/types.h"
 
 namespace dfnf {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/canvas.h"
+#include "render/canvas.h"
 
 namespace dfnf {
 

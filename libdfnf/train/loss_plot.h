@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "train/checkpoint.h"
+#include "nn/checkpoint.h"
 
 namespace dfnf {
 

@@ -17,8 +17,8 @@
 #include <string>
 
 #include "data/patch_dataset.h"
-#include "train/checkpoint.h"
-#include "train/train_config.h"
+#include "nn/checkpoint.h"
+#include "nn/train_config.h"
 
 namespace dfnf {
 

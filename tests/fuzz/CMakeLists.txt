@@ -23,7 +23,7 @@ add_library(dfnf_readers_fuzz STATIC
   ${PROJECT_SOURCE_DIR}/libdfnf/io/text_reader.cpp
   ${PROJECT_SOURCE_DIR}/libdfnf/io/triangulate_polygon.cpp
   ${PROJECT_SOURCE_DIR}/libdfnf/data/dataset_config.cpp
-  ${PROJECT_SOURCE_DIR}/libdfnf/infer/model_manifest.cpp)
+  ${PROJECT_SOURCE_DIR}/libdfnf/io/model_manifest.cpp)
 target_include_directories(dfnf_readers_fuzz PUBLIC ${PROJECT_SOURCE_DIR}/libdfnf)
 target_compile_options(dfnf_readers_fuzz PRIVATE ${DFNF_FUZZ_FLAGS})
 target_link_libraries(dfnf_readers_fuzz PUBLIC Eigen3::Eigen fmt::fmt yaml-cpp nlohmann_json::nlohmann_json OpenSSL::Crypto

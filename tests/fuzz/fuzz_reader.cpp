@@ -12,7 +12,7 @@
 
 #include "core/error.h"
 #include "data/dataset_config.h"
-#include "infer/model_manifest.h"
+#include "io/model_manifest.h"
 #include "io/point_cloud_io.h"
 #include "io/read_mesh.h"
 

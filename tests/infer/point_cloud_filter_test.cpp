@@ -1,6 +1,7 @@
 #include <torch/torch.h>  // before Catch: glog's CHECK must not replace Catch's
 
 #include "infer/point_cloud_filter.h"
+#include "infer/model_set.h"
 
 #include <catch2/catch.hpp>
 #include <set>
@@ -154,6 +155,22 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     CHECK(stages == std::set<std::string>{"classify", "normals", "voting", "update"});
     CHECK_THAT(first.stopped, Contains("pass 1 moved"));
     CHECK(once != noisy);
+    // A budget on the RMS distance from the input: the pass that crosses it is scaled back onto
+    // it, and ends filtering, saying so.
+    adaptive.stop_shift = 0;
+    adaptive.max_shift = 100;
+    adaptive.total_shift = 0.3;
+    Points budgeted = noisy;
+    seen.clear();
+    const PassResult held = filter_point_cloud(budgeted, models, adaptive,
+                                               [&](int k, const Points&, const PassResult&) { seen.push_back(k); });
+    double sum = 0;
+    for (size_t i = 0; i < noisy.size(); ++i) sum += (budgeted[i] - noisy[i]).squaredNorm();
+    CHECK(std::sqrt(sum / noisy.size()) == Approx(adaptive.total_shift * held.noise).epsilon(1e-6));
+    CHECK(seen == std::vector<int>{1});  // 1 % noise moves the points past 0.3 σ̂ in one pass
+    CHECK_THAT(held.stopped, Contains("from the input, past 0.3"));
+    adaptive.total_shift = -1;
+    REQUIRE_THROWS_WITH(filter_point_cloud(budgeted, models, adaptive), Contains("total_shift"));
   }
   // Excluded points (outliers) stay in order and only join the filtered surface at the end; the
   // rest is filtered without them.

@@ -5,7 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.h"
-#include "train/train_config.h"
+#include "nn/train_config.h"
 
 using namespace dfnf;
 using Catch::Matchers::Contains;

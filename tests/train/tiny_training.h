@@ -2,7 +2,7 @@
 // The tiny training set-up shared by the trainer tests and the distributed helper.
 #include <string>
 
-#include "train/train_config.h"
+#include "nn/train_config.h"
 
 namespace dfnf::test {
 

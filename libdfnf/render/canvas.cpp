@@ -1,4 +1,4 @@
-#include "core/canvas.h"
+#include "render/canvas.h"
 
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STBI_WRITE_NO_STDIO

@@ -1,4 +1,4 @@
-#include "train/checkpoint.h"
+#include "nn/checkpoint.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 #include <fmt/format.h>

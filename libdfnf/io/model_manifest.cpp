@@ -1,4 +1,4 @@
-#include "infer/model_manifest.h"
+#include "io/model_manifest.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

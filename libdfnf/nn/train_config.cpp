@@ -1,4 +1,4 @@
-#include "train/train_config.h"
+#include "nn/train_config.h"
 
 #include <fmt/format.h>
 

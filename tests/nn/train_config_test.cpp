@@ -1,6 +1,6 @@
 #include <torch/torch.h>  // before Catch: glog's CHECK must not replace Catch's
 
-#include "train/train_config.h"
+#include "nn/train_config.h"
 
 #include <catch2/catch.hpp>
 

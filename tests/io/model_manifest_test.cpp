@@ -1,4 +1,4 @@
-#include "infer/model_manifest.h"
+#include "io/model_manifest.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,0 +1,70 @@
+#include "geometry/surface_noise.h"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "core/error.h"
+#include "filter/position_update.h"
+#include "fixtures.h"
+#include "ground_truth/sample_mesh.h"
+
+using namespace dfnf;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// `count` uniform samples of the unit sphere, moved radially by N(0, σ²); their exact normals.
+Points sphere_samples(size_t count, double sigma, Normals* normals = nullptr) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> gauss(0, 1);
+  Points points(count);
+  if (normals) normals->resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    const Vec3 direction = Vec3(gauss(rng), gauss(rng), gauss(rng)).normalized();
+    points[i] = direction * (1 + sigma * gauss(rng));
+    if (normals) (*normals)[i] = direction;
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_CASE("the surface noise is σ on a noisy plane and on a noisy sphere", "[geometry]") {
+  Points plane = sample_mesh_by_area(test::make_square(), {5000, 1}).points;
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> gauss(0, 0.004);
+  for (Vec3& p : plane) p.z() = gauss(rng);
+  CHECK(estimate_surface_noise(plane) == Approx(0.004).epsilon(0.1));
+  CHECK(estimate_surface_noise(sphere_samples(5000, 0.004)) == Approx(0.004).epsilon(0.1));
+}
+
+TEST_CASE("curvature is not read as noise, where the offsets along the normals read it", "[geometry]") {
+  Normals normals;
+  const Points sphere = sphere_samples(5000, 0.0, &normals);
+  const double along_normals = estimate_normal_noise(sphere, normals).sigma;  // the sag of a neighbourhood
+  REQUIRE(along_normals > 1e-3);
+  CHECK(estimate_surface_noise(sphere) < 0.02 * along_normals);
+  // A cylinder's height function is quadratic in the frame too; its creases at the caps are a
+  // minority that the median ignores.
+  const Points cylinder = sample_mesh_by_area(test::make_cylinder(256), {8000, 2}).points;
+  CHECK(estimate_surface_noise(cylinder) < 1e-4);
+}
+
+TEST_CASE("the surface noise is the same with any thread count", "[geometry]") {
+  const Points sphere = sphere_samples(3000, 0.01);
+  SurfaceNoiseParams one, two;
+  one.threads = 1;
+  two.threads = 2;
+  CHECK(estimate_surface_noise(sphere, one) == estimate_surface_noise(sphere, two));
+}
+
+TEST_CASE("the surface noise rejects too few neighbours or points, and skips degenerate ones", "[geometry]") {
+  SurfaceNoiseParams small;
+  small.k = 6;
+  REQUIRE_THROWS_WITH(estimate_surface_noise(sphere_samples(100, 0), small), Contains("k = 6"));
+  REQUIRE_THROWS_WITH(estimate_surface_noise(sphere_samples(20, 0)), Contains("20 points"));
+  Points line(50);
+  for (size_t i = 0; i < line.size(); ++i) line[i] = Vec3(0.1 * i, 0, 0);
+  CHECK(estimate_surface_noise(line) == 0);
+}
