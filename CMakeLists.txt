@@ -39,6 +39,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_subdirectory(libdfnf)
 add_subdirectory(train)
 add_subdirectory(infer)
+include(cmake/install.cmake)
 
 if(DFNF_BUILD_TESTS)
   enable_testing()

@@ -43,7 +43,8 @@ add_library(dfnf_core STATIC
   patch/resize_maps.cpp
 )
 set_source_files_properties(core/run_main.cpp PROPERTIES COMPILE_DEFINITIONS DFNF_VERSION="${PROJECT_VERSION}")
-target_include_directories(dfnf_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_include_directories(dfnf_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/dfnf>)
 target_link_libraries(dfnf_core
   PUBLIC Eigen3::Eigen fmt::fmt spdlog::spdlog OpenMP::OpenMP_CXX
   PRIVATE yaml-cpp CGAL::CGAL nlohmann_json::nlohmann_json OpenSSL::Crypto ${CMAKE_DL_LIBS})

@@ -91,6 +91,9 @@ if(DFNF_BUILD_LEARNING)
   catch_discover_tests(dfnf_learning_tests)
 endif()
 
+# A program outside the tree builds against the installed CMake package and runs.
+add_test(NAME test_cmake_package COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.sh" "${PROJECT_BINARY_DIR}")
+
 # No layer of libdfnf/ includes one above it (README.md, "Layout").
 add_test(NAME test_layers COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/check_layers.sh")
 
