@@ -12,11 +12,7 @@ COPY scripts/setup.sh scripts/setup.sh
 RUN bash scripts/setup.sh && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN bash scripts/build.sh -DDFNF_BUILD_TESTS=ON -DDFNF_BUILD_BENCH=OFF \
- && mkdir -p /opt/dfnf/bin /opt/dfnf/share/dfnf/models \
- && cp build/infer/dfnf-infer build/infer/dfnf-eval build/infer/dfnf-compare build/infer/dfnf-render \
-       build/infer/dfnf-info build/train/dfnf-dataset build/train/dfnf-train /opt/dfnf/bin/ \
- && cp -r models/default configs /opt/dfnf/share/dfnf/ \
- && mv /opt/dfnf/share/dfnf/default /opt/dfnf/share/dfnf/models/default \
+ && cmake --install build --prefix /opt/dfnf \
  && bash docker/runtime_packages.sh /opt/dfnf/bin/* > /opt/dfnf/runtime-packages.txt
 
 FROM debian:bookworm-slim AS runtime
