@@ -24,6 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(CGAL 5.5 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+find_package(Freetype REQUIRED)
 # CGAL point-set functions run in parallel only with TBB (docs/platform.md).
 find_package(TBB QUIET)
 if(TBB_FOUND)

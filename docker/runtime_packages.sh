@@ -2,7 +2,8 @@
 # Prints, one per line, the Debian packages that own the shared libraries the given binaries
 # load directly (their ELF NEEDED entries, resolved by ldd, owned per dpkg -S): what the
 # runtime stage of docker/Dockerfile installs; apt brings their own dependencies. OpenBLAS is
-# added by name, since libtorch reaches it through the libblas.so.3 alternative.
+# added by name, since libtorch reaches it through the libblas.so.3 alternative, and so is
+# the font the pictures use (render/font.h).
 #   docker/runtime_packages.sh BINARY...
 set -euo pipefail
 [ $# -gt 0 ] || { echo "usage: docker/runtime_packages.sh BINARY..." >&2; exit 2; }
@@ -16,4 +17,5 @@ set -euo pipefail
     done
   done | awk -F: '{ print $1 }'
   echo libopenblas0-openmp
+  echo fonts-dejavu-core
 } | grep -v -E '^(libc6|libgcc-s1|libstdc\+\+6)$' | sort -u

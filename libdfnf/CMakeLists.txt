@@ -77,10 +77,11 @@ add_library(dfnf_evaluation STATIC
   baselines/normal_baselines.cpp
   baselines/position_baselines.cpp
   render/canvas.cpp
+  render/font.cpp
   render/color_map.cpp
   render/point_renderer.cpp
 )
-target_link_libraries(dfnf_evaluation PUBLIC dfnf_data PRIVATE yaml-cpp CGAL::CGAL nlohmann_json::nlohmann_json)
+target_link_libraries(dfnf_evaluation PUBLIC dfnf_data PRIVATE yaml-cpp CGAL::CGAL nlohmann_json::nlohmann_json Freetype::Freetype)
 
 foreach(layer dfnf_core dfnf_data dfnf_evaluation)
   if(TARGET CGAL::TBB_support)

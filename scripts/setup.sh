@@ -11,6 +11,7 @@ PACKAGES=(
   libopenmesh-dev libnanoflann-dev
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev libstb-dev
   nlohmann-json3-dev libssl-dev      # JSON reports and manifests, SHA-256 checksums
+  libfreetype-dev fonts-dejavu-core  # the text in the pictures
   catch2
   libcgal-demo                        # the real meshes (data.tar.gz)
 )

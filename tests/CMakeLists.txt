@@ -27,6 +27,7 @@ add_executable(dfnf_geometry_tests
   geometry/two_plane_fit_test.cpp
   geometry/normal_voting_test.cpp
   geometry/orient_normals_test.cpp
+  render/canvas_test.cpp
   render/point_renderer_test.cpp
   baselines/baselines_test.cpp
   baselines/baseline_config_test.cpp

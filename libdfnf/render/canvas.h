@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// A small RGB raster for the pictures dfnf writes (loss curves, renders): lines, filled
-/// rectangles, discs, and text in a built-in 5×7 pixel font, saved as PNG (stb_image_write)
+/// rectangles, discs, and text from a real font (FreeType), saved as PNG (stb_image_write)
 /// atomically.
 #include <cstdint>
 #include <string>
@@ -27,8 +27,9 @@ class Canvas {
   void line(double x0, double y0, double x1, double y1, Rgb color, int thickness = 1);
   void fill_rect(int x0, int y0, int x1, int y1, Rgb color);
   void disc(double cx, double cy, double radius, Rgb color, float alpha = 1.0f);
-  /// Text with its top-left corner at (x, y); `scale` multiplies the 5×7 glyphs. Characters
-  /// without a glyph draw as blanks. Returns the width drawn, in pixels.
+  /// UTF-8 text with its top-left corner at (x, y), drawn anti-aliased from a real font
+  /// (render/font.h) at 11 × `scale` pixels. Returns the width drawn, in pixels. Throws
+  /// dfnf::Error when no font can be opened or the text is not UTF-8.
   int text(int x, int y, const std::string& s, Rgb color, int scale = 1);
   static int text_width(const std::string& s, int scale = 1);
 

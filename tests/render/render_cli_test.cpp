@@ -45,4 +45,16 @@ TEST_CASE("dfnf-render -o x.ply colours the cloud per point for MeshLab and Clou
     CHECK_FALSE(std::ifstream(dir.file("x.jpg")).good());
     CHECK_FALSE(std::ifstream(dir.file("two.ply")).good());
   }
+  SECTION("a missing font is one clear line naming the file, and no picture is written") {
+    CHECK(run("-i " + dir.file("in.ply") + " -o " + dir.file("x.png"), dir.file("log")) == 0);  // the default font
+    const std::string command = "DFNF_FONT=" + dir.file("no-font.ttf") + " " + std::string(DFNF_RENDER_BINARY) + " -i " +
+                                dir.file("in.ply") + " -o " + dir.file("y.png") + " > '" + dir.file("log") + "' 2>&1";
+    const int status = std::system(command.c_str());
+    CHECK((WIFEXITED(status) ? WEXITSTATUS(status) : -1) == 1);
+    std::ifstream log(dir.file("log"));
+    const std::string text((std::istreambuf_iterator<char>(log)), {});
+    CHECK(text.find("no-font.ttf") != std::string::npos);
+    CHECK(text.find("fonts-dejavu-core") != std::string::npos);
+    CHECK_FALSE(std::ifstream(dir.file("y.png")).good());
+  }
 }
