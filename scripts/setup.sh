@@ -8,7 +8,7 @@ PACKAGES=(
   libtorch-dev libgloo-dev            # learning layer, c10d/Gloo headers
   libopenblas0-openmp                 # optimized BLAS behind libblas.so.3 (docs/platform.md)
   libeigen3-dev libcgal-dev libtbb-dev libgmp-dev libmpfr-dev
-  libopenmesh-dev libnanoflann-dev
+  libnanoflann-dev
   libyaml-cpp-dev libspdlog-dev libfmt-dev libcli11-dev libstb-dev
   nlohmann-json3-dev libssl-dev      # JSON reports and manifests, SHA-256 checksums
   libfreetype-dev fonts-dejavu-core  # the text in the pictures
