@@ -32,8 +32,8 @@ void draw_color_bar(Canvas& canvas, int x, int y, int width, int height, const s
   canvas.line(x, y, x, y + height, ink);
   canvas.line(x + width, y, x + width, y + height, ink);
   canvas.text(x + width + 6, y, high, ink, 2);
-  canvas.text(x + width + 6, y + height - 14, low, ink, 2);
-  canvas.text(x, y - 22, title, ink, 2);
+  canvas.text(x + width + 6, y + height - 22, low, ink, 2);
+  canvas.text(x, y - 30, title, ink, 2);
 }
 
 Canvas side_by_side(const std::vector<Canvas>& panels, const std::vector<std::string>& captions, int caption_scale) {
