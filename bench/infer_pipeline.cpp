@@ -14,8 +14,8 @@
 #include "core/runtime.h"
 #include "core/threads.h"
 #include "data/dataset_config.h"
-#include "infer/point_cloud_filter.h"
 #include "infer/model_set.h"
+#include "infer/point_cloud_filter.h"
 #include "nn/torch_runtime.h"
 
 using namespace dfnf;

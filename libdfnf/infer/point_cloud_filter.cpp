@@ -1,5 +1,4 @@
 #include "infer/point_cloud_filter.h"
-#include "infer/model_set.h"
 
 #include <torch/torch.h>
 
@@ -13,6 +12,7 @@
 #include "core/threads.h"
 #include "geometry/kd_tree.h"
 #include "geometry/surface_noise.h"
+#include "infer/model_set.h"
 #include "patch/height_map.h"
 #include "patch/patch_frame_labels.h"
 #include "patch/resize_maps.h"
@@ -246,26 +246,29 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
 
 namespace {
 
+// The RMS distance between corresponding points of `a` and `b`.
+double rms_distance(const Points& a, const Points& b) {
+  double sum = 0;
+  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]).squaredNorm();
+  return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size()));
+}
+
 // Pulls every point of `cloud` back to within `cap` of where it started; returns the RMS
 // distance between `cloud` and `before`.
 double cap_moves(Points& cloud, const Points& start, const Points& before, double cap) {
-  double sum = 0;
   for (size_t i = 0; i < cloud.size(); ++i) {
     const Vec3 d = cloud[i] - start[i];
     const double length = d.norm();
     if (length > cap) cloud[i] = start[i] + d * (cap / length);
-    sum += (cloud[i] - before[i]).squaredNorm();
   }
-  return cloud.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(cloud.size()));
+  return rms_distance(cloud, before);
 }
 
 // Where the RMS distance between `cloud` and `start` exceeds `budget`, scales every point's
 // displacement from `start` by the same factor, so that it equals `budget`; returns the RMS
 // distance before, or 0 where it was within the budget.
 double scale_back(Points& cloud, const Points& start, double budget) {
-  double sum = 0;
-  for (size_t i = 0; i < cloud.size(); ++i) sum += (cloud[i] - start[i]).squaredNorm();
-  const double rms = cloud.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(cloud.size()));
+  const double rms = rms_distance(cloud, start);
   if (!(rms > budget)) return 0;
   const double factor = budget / rms;
   for (size_t i = 0; i < cloud.size(); ++i) cloud[i] = start[i] + (cloud[i] - start[i]) * factor;

@@ -1,7 +1,6 @@
 #include <torch/torch.h>  // before Catch: glog's CHECK must not replace Catch's
 
 #include "infer/point_cloud_filter.h"
-#include "infer/model_set.h"
 
 #include <catch2/catch.hpp>
 #include <set>
@@ -13,6 +12,7 @@
 #include "evaluation/compare_methods.h"
 #include "fixtures.h"
 #include "ground_truth/sample_mesh.h"
+#include "infer/model_set.h"
 #include "io/point_cloud_io.h"
 #include "train/tiny_training.h"
 #include "train/trainer.h"
