@@ -18,6 +18,7 @@ inference:
   threads: 0                # 0 = all cores
 spacing:
   k: 6                      # r_avg: mean distance to the k nearest neighbours
+  band: 4.0                 # ... over the points whose own spacing is within this factor of the median
 voting:
   radius: 2.5               # R_v, × r_avg
   fit_radius: 5.0           # R_f, × r_avg

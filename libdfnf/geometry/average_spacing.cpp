@@ -1,6 +1,8 @@
 #include "geometry/average_spacing.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@ namespace dfnf {
 double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params) {
   const long n = static_cast<long>(points.size());
   if (params.k < 1) throw Error("average spacing: k must be at least 1");
+  if (!(params.band >= 1)) throw Error("average spacing: band must be at least 1");
   if (n <= params.k)
     throw Error("the cloud has " + std::to_string(n) + " points; computing r_avg needs more than k = " +
                 std::to_string(params.k));
@@ -35,10 +38,23 @@ double compute_average_spacing(const Points& points, const KdTree& tree, const A
       per_point[i] = count ? sum / count : 0.0;
     }
   }
+  // The band about the median that counts (see the header); where over half the points coincide
+  // with 6 others the median is 0, and every point counts.
+  std::vector<double> sorted = per_point;
+  const auto middle = sorted.begin() + n / 2;
+  std::nth_element(sorted.begin(), middle, sorted.end());
+  const double median = *middle;
+  const double low = median > 0 ? median / params.band : 0;
+  const double high = median > 0 ? median * params.band : std::numeric_limits<double>::infinity();
   // Summed in index order so that the result does not depend on the thread count.
   double total = 0;
-  for (double d : per_point) total += d;
-  const double r_avg = total / static_cast<double>(n);
+  long counted = 0;
+  for (double d : per_point)
+    if (d >= low && d <= high) {
+      total += d;
+      ++counted;
+    }
+  const double r_avg = counted ? total / static_cast<double>(counted) : 0;
   if (!(r_avg > 0)) throw Error("all points of the cloud coincide; r_avg is 0");
   return r_avg;
 }

@@ -3,10 +3,17 @@
 /// r_avg, the cloud's average spacing, used to scale every radius in dfnf (patch radius
 /// 5·r_avg, feature band 2·r_avg, σ_f = 2·r_avg, perturbation ε = ϖ·r_avg).
 ///
-/// Definition (the same everywhere): the mean, over all points, of the mean Euclidean distance
-/// from the point to its k nearest other points. k = 6 by default: the number of neighbours of
-/// a point on a regular surface sampling, and the value CGAL's compute_average_spacing uses in
-/// its examples.
+/// Definition (the same everywhere): each point's spacing d_i is the mean Euclidean distance
+/// from it to its k nearest other points; r_avg is the mean of the d_i that lie within a factor
+/// `band` of their median. k = 6 by default: the number of neighbours of a point on a regular
+/// surface sampling, and the value CGAL's compute_average_spacing uses in its examples.
+///
+/// The band keeps a minority of points far denser or sparser than the rest (a small dense
+/// object beside the scan, scattered outliers) from setting the scale of every radius: 100
+/// near-coincident points far from a 5,000-point cloud lowered a plain mean by 2 % and turned
+/// the main object's normals by a median 2.6° (90th percentile 12°). On the training clouds
+/// at 0.5–2 % noise no point or at most one lies outside a band of 4, so there r_avg is the
+/// plain mean.
 #include "core/types.h"
 
 namespace dfnf {
@@ -16,10 +23,12 @@ class KdTree;
 struct AverageSpacingParams {
   int k = 6;        ///< neighbours per point, excluding the point itself
   int threads = 0;  ///< 0 = all cores
+  double band = 4;  ///< d_i counts when within [median / band, median × band] (≥ 1)
 };
 
 /// Inputs: `points` N×3 and a kd-tree over them. Returns r_avg > 0.
-/// Throws dfnf::Error if N ≤ k (too few points to have k neighbours) or if all points coincide.
+/// Throws dfnf::Error if N ≤ k (too few points to have k neighbours), if all points coincide,
+/// or if k < 1 or band < 1.
 double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params = {});
 /// The same, building its own kd-tree (for callers that need no tree afterwards).
 double compute_average_spacing(const Points& points, const AverageSpacingParams& params = {});

@@ -46,6 +46,8 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   const ConfigNode sp = root.section("spacing");
   sp.read("k", p.spacing.k);
   require(p.spacing.k >= 1, sp, "k", "at least 1");
+  sp.read("band", p.spacing.band);
+  require(p.spacing.band >= 1, sp, "band", "at least 1");
 
   NormalVotingParams& v = p.voting;
   const ConfigNode vo = root.section("voting");

@@ -5,7 +5,7 @@
 ///
 ///     inference:  feature_threshold, iterations, move_points, perturb, batch_size,
 ///                 adaptive, max_shift, stop_shift, total_shift, vote, hedge, threads
-///     spacing:    k                                   (geometry/average_spacing.h)
+///     spacing:    k, band                             (geometry/average_spacing.h)
 ///     voting:     radius, fit_radius, ..., exact_noise (geometry/normal_voting.h)
 ///     update:     k, iterations, normal_sigma, sheet_scale, min_sheet
 ///                                                     (filter/position_update.h)

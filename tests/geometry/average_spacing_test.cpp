@@ -27,3 +27,22 @@ TEST_CASE("r_avg needs more points than neighbours", "[geometry][errors]") {
   const KdTree tree(few);
   REQUIRE_THROWS_WITH(compute_average_spacing(few, tree), Contains("3 points"));
 }
+
+TEST_CASE("r_avg ignores a small far cluster much denser than the cloud, and scattered outliers", "[geometry]") {
+  Points grid;
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 60; ++j) grid.emplace_back(i, j, 0);
+  const double alone = compute_average_spacing(grid);
+  Points with_cluster = grid;
+  for (int i = 0; i < 100; ++i) with_cluster.emplace_back(1000 + 1e-3 * (i % 10), 1e-3 * (i / 10), 0);
+  CHECK(compute_average_spacing(with_cluster) == Approx(alone).epsilon(1e-12));
+  AverageSpacingParams plain_mean;
+  plain_mean.band = 1e300;
+  CHECK(compute_average_spacing(with_cluster, plain_mean) < 0.975 * alone);  // 100 of 3,700 points near 0
+  Points with_outliers = grid;
+  for (int i = 0; i < 20; ++i) with_outliers.emplace_back(0, 0, 100 * (i + 1));
+  CHECK(compute_average_spacing(with_outliers) == Approx(alone).epsilon(1e-12));
+  AverageSpacingParams no_band;
+  no_band.band = 0.5;
+  REQUIRE_THROWS_WITH(compute_average_spacing(grid, no_band), Contains("band"));
+}

@@ -24,6 +24,7 @@ TEST_CASE("configs/infer.yaml holds exactly InferenceParams' defaults", "[infer]
   CHECK(file.no_rival_fallback == d.no_rival_fallback);
   CHECK(file.threads == d.threads);
   CHECK(file.spacing.k == d.spacing.k);
+  CHECK(file.spacing.band == d.spacing.band);
   const NormalVotingParams &v = file.voting, &dv = d.voting;
   CHECK(v.radius == dv.radius);
   CHECK(v.fit_radius == dv.fit_radius);
