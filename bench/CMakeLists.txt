@@ -1,5 +1,6 @@
 # Benchmarks: speed and memory targets live here, not in timed unit tests.
-foreach(name height_map_throughput height_map_memory balance_study msae_by_edge_distance pair_labels)
+foreach(name height_map_throughput height_map_memory balance_study msae_by_edge_distance pair_labels
+    noise_estimate)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE dfnf_evaluation CLI11::CLI11)
 endforeach()

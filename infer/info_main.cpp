@@ -5,6 +5,7 @@
 //   dfnf-info --write-manifest models/default --config configs/cpu.yaml --split datasets/splits/train.txt
 //             --levels 0.005,0.01,0.015,0.02 --commit $(git rev-parse --short HEAD)
 //   dfnf-info --check models/default
+//   dfnf-info --cloud scan.ply        the cloud's size, spacing and noise, as dfnf-infer sees them
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -17,8 +18,11 @@
 #include "core/runtime.h"
 #include "core/threads.h"
 #include "data/dataset_config.h"
+#include "geometry/average_spacing.h"
+#include "geometry/surface_noise.h"
 #include "io/model_manifest.h"
 #include "infer/model_set.h"
+#include "io/point_cloud_io.h"
 #include "nn/train_config.h"
 #include "nn/torch_runtime.h"
 
@@ -27,10 +31,11 @@ int main(int argc, char** argv) {
   CLI::App app{"dfnf-info: the runtime dfnf sees"};
   int threads = 0;
   app.add_option("-j,--threads", threads, "threads, 0 = all cores")->capture_default_str()->check(dfnf::non_negative());
-  std::string write_dir, check_dir, config, split, commit = "unknown";
+  std::string write_dir, check_dir, cloud_path, config, split, commit = "unknown";
   std::vector<double> levels;
   app.add_option("--write-manifest", write_dir, "write DIR/manifest.json for a trained model folder");
   app.add_option("--check", check_dir, "verify DIR/manifest.json and load the models");
+  app.add_option("--cloud", cloud_path, "print a cloud's point count, extent, spacing r_avg and noise σ̂");
   app.add_option("--config", config, "the training config (for --write-manifest)");
   app.add_option("--split", split, "the training split list (for --write-manifest)");
   app.add_option("--levels", levels, "the training noise levels (for --write-manifest)")
@@ -60,6 +65,19 @@ int main(int argc, char** argv) {
       if (!dfnf::verify_model_folder(check_dir)) throw dfnf::Error(check_dir + "/manifest.json: missing");
       dfnf::load_model_set(check_dir);
       std::printf("%s: every checksum matches and the three models load\n", check_dir.c_str());
+      return dfnf::kExitOk;
+    }
+    if (!cloud_path.empty()) {
+      const dfnf::PointCloud cloud = dfnf::read_point_cloud(cloud_path);
+      Eigen::AlignedBox3d box;
+      for (const dfnf::Vec3& p : cloud.points) box.extend(p);
+      const double spacing = dfnf::compute_average_spacing(cloud.points, {6, threads});
+      dfnf::SurfaceNoiseParams noise_params;
+      noise_params.threads = threads;
+      const double noise = dfnf::estimate_surface_noise(cloud.points, noise_params);
+      std::printf("%s\npoints: %zu\ndiagonal: %.6g\nspacing (r_avg): %.6g\nnoise (sigma): %.6g = %.3f r_avg = %.4f %% of the diagonal\n",
+                  cloud_path.c_str(), cloud.points.size(), box.diagonal().norm(), spacing, noise, noise / spacing,
+                  100 * noise / box.diagonal().norm());
       return dfnf::kExitOk;
     }
     const dfnf::TorchRuntimeInfo info = dfnf::configure_torch_runtime(threads);

@@ -9,6 +9,7 @@
 # smooth (bunny00 armadillo bear cow dino homer knot1). Needs a build (scripts/build.sh; the
 # binaries of $DFNF_BUILD_DIR, default build/).
 # env DFNF_NOISE: the noise level as a fraction of the diagonal (default 0.01).
+# env DFNF_FILTERED_ONLY=1: skip the --normals-only runs (their MSAE column then reads nan).
 # Writes build/tuning/SET/ (the clouds) and build/tuning/SET/runs-LEVEL/ (the results).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,9 +43,15 @@ fi
 mkdir -p "$runs"
 for mesh in $meshes; do
   noisy=$data/$mesh/noise_$level.ply
-  "$bin/infer/dfnf-infer" --input "$noisy" --output "$runs/${mesh}_single.ply" --normals-only "$@" >/dev/null 2>&1
+  kinds="single filtered"
+  if [ "${DFNF_FILTERED_ONLY:-0}" = 1 ]; then
+    kinds=filtered
+    rm -f "$runs/${mesh}_single.json"
+  else
+    "$bin/infer/dfnf-infer" --input "$noisy" --output "$runs/${mesh}_single.ply" --normals-only "$@" >/dev/null 2>&1
+  fi
   "$bin/infer/dfnf-infer" --input "$noisy" --output "$runs/${mesh}_filtered.ply" "$@" >/dev/null 2>&1
-  for run in single filtered; do
+  for run in $kinds; do
     "$bin/infer/dfnf-eval" --dataset "$data" --mesh "$mesh" --level "$level" --result "$runs/${mesh}_$run.ply" \
       --json "$runs/${mesh}_$run.json" >/dev/null
   done
@@ -54,9 +61,12 @@ import json, sys
 runs, meshes = sys.argv[1], sys.argv[2:]
 total = [0.0, 0.0, 0.0]
 for mesh in meshes:
-    single = json.load(open(f"{runs}/{mesh}_single.json"))
     filtered = json.load(open(f"{runs}/{mesh}_filtered.json"))
-    row = (single["normals_surface_gt"]["msae"], filtered["normals_surface_gt"]["msae"], filtered["rmse_e3"])
+    try:
+        single = json.load(open(f"{runs}/{mesh}_single.json"))["normals_surface_gt"]["msae"]
+    except FileNotFoundError:
+        single = float("nan")
+    row = (single, filtered["normals_surface_gt"]["msae"], filtered["rmse_e3"])
     total = [t + r for t, r in zip(total, row)]
     print("%-12s single %.4f  after %.4f  RMSE %.3f" % ((mesh,) + row))
 print("%-12s single %.4f  after %.4f  RMSE %.3f" % (("mean",) + tuple(t / len(meshes) for t in total)))

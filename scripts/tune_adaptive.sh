@@ -7,6 +7,7 @@
 # env DFNF_ADAPTIVE_GRID: "MAX:STOP[:TOTAL] ..." (default "fixed 6:0.4 6:0.4:1 6:0.4:1.5
 #     6:0.4:2"); "fixed" = κ = 6 passes, not adaptive; TOTAL left out keeps configs/infer.yaml's.
 # env DFNF_NOISE_LEVELS: the levels, fractions of the diagonal (default "0.005 0.01 0.02").
+# env DFNF_FILTERED_ONLY=1: only the filtered runs (the single-shot MSAE does not depend on these knobs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:-models/default}

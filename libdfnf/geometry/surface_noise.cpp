@@ -17,28 +17,39 @@ namespace {
 
 constexpr int kQuadricTerms = 6;
 
-// The residual scale s_i of a quadric height fit to `neighbors` (see the header), or a negative
-// value where the neighbourhood is degenerate.
-double quadric_residual(const Points& points, const std::vector<Neighbor>& neighbors) {
-  const size_t m = neighbors.size();
+struct Frame {
+  Vec3 origin;
+  Mat3 axes;     // columns: the eigenvectors of the spread, ascending (the first is the normal)
+  double scale;  // the neighbourhood's extent, so that the normal equations stay well conditioned
+};
+
+// The PCA frame of `points[neighbors]` about their centroid; false where they are collinear or
+// repeated (no surface to fit).
+bool principal_frame(const Points& points, const std::vector<Neighbor>& neighbors, Frame& frame) {
+  const double m = static_cast<double>(neighbors.size());
   Vec3 centroid = Vec3::Zero();
   for (const Neighbor& nb : neighbors) centroid += points[nb.first];
-  centroid /= static_cast<double>(m);
+  centroid /= m;
   Mat3 covariance = Mat3::Zero();
   for (const Neighbor& nb : neighbors) {
     const Vec3 d = points[nb.first] - centroid;
     covariance += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Mat3> eigen(covariance);
-  const Vec3 spread = eigen.eigenvalues();  // ascending
-  if (!(spread(1) > 1e-12 * spread(2))) return -1;  // collinear or repeated: no surface to fit
-  const Mat3 axes = eigen.eigenvectors();
-  // Scaled by the neighbourhood's extent, so that the normal equations stay well conditioned.
-  const double scale = std::sqrt(spread(2) / static_cast<double>(m));
+  const Vec3 spread = eigen.eigenvalues();
+  if (!(spread(1) > 1e-12 * spread(2))) return false;
+  frame = {centroid, eigen.eigenvectors(), std::sqrt(spread(2) / m)};
+  return true;
+}
+
+// s_p of the quadric height fit (see the header) to `points[neighbors]` in `frame`, or a negative
+// value where the fit is degenerate.
+double quadric_residual(const Points& points, const std::vector<Neighbor>& neighbors, const Frame& frame) {
+  const size_t m = neighbors.size();
   Eigen::MatrixXd design(m, kQuadricTerms);
   Eigen::VectorXd height(m);
   for (size_t j = 0; j < m; ++j) {
-    const Vec3 local = axes.transpose() * (points[neighbors[j].first] - centroid) / scale;
+    const Vec3 local = frame.axes.transpose() * (points[neighbors[j].first] - frame.origin) / frame.scale;
     const double x = local(2), y = local(1);  // the two largest spreads span the surface
     design.row(static_cast<Eigen::Index>(j)) << x * x, x * y, y * y, x, y, 1.0;
     height(static_cast<Eigen::Index>(j)) = local(0);
@@ -46,7 +57,62 @@ double quadric_residual(const Points& points, const std::vector<Neighbor>& neigh
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(design);
   if (qr.rank() < kQuadricTerms) return -1;
   const Eigen::VectorXd residual = design * qr.solve(height) - height;
-  return scale * std::sqrt(residual.squaredNorm() / static_cast<double>(m - kQuadricTerms));
+  return frame.scale * std::sqrt(residual.squaredNorm() / static_cast<double>(m - kQuadricTerms));
+}
+
+// Keeps the `m` entries of `ball` nearest to `p` in the tangent plane of `frame`.
+void keep_cylinder(const Points& points, const Vec3& p, const Frame& frame, size_t m, std::vector<Neighbor>& ball) {
+  const Vec3 normal = frame.axes.col(0);
+  for (Neighbor& nb : ball) {
+    const Vec3 d = points[nb.first] - p;
+    const double along = d.dot(normal);
+    nb.second = d.squaredNorm() - along * along;  // squared tangential distance
+  }
+  if (ball.size() <= m) return;
+  std::nth_element(ball.begin(), ball.begin() + static_cast<std::ptrdiff_t>(m - 1), ball.end(),
+                   [](const Neighbor& a, const Neighbor& b) {
+                     return a.second < b.second || (a.second == b.second && a.first < b.first);
+                   });
+  ball.resize(m);
+}
+
+double median_sigma(std::vector<double>& samples, int k) {
+  samples.erase(std::remove_if(samples.begin(), samples.end(), [](double s) { return !(s >= 0); }), samples.end());
+  if (samples.empty()) return 0;
+  const auto middle = samples.begin() + static_cast<std::ptrdiff_t>(samples.size() / 2);
+  std::nth_element(samples.begin(), middle, samples.end());
+  // s_p² is σ²·χ²_ν/ν, ν = m − 6, whose median is about σ²(1 − 2/(9ν))³ (Wilson–Hilferty).
+  const double dof = static_cast<double>(k + 1 - kQuadricTerms);
+  return *middle / std::pow(1 - 2 / (9 * dof), 1.5);
+}
+
+// One pass over the sampled points: the k-nearest fit when `height` ≤ 0, else the cylinder of
+// that half-height.
+double noise_pass(const Points& points, const KdTree& tree, const std::vector<size_t>& sampled,
+                  const SurfaceNoiseParams& params, double height) {
+  const size_t m = static_cast<size_t>(params.k) + 1;
+  const long n = static_cast<long>(sampled.size());
+  std::vector<double> samples(sampled.size(), -1.0);
+#pragma omp parallel num_threads(resolve_threads(params.threads))
+  {
+    std::vector<Neighbor> found;
+    Frame frame;
+#pragma omp for schedule(dynamic, 256)
+    for (long i = 0; i < n; ++i) {
+      const Vec3& p = points[sampled[static_cast<size_t>(i)]];
+      tree.knn_search(p, m, found);
+      if (height > 0) {
+        const double rho2 = found.back().second;
+        tree.radius_search(p, std::sqrt(rho2 + height * height) * (1 + 1e-12), found);
+        if (!principal_frame(points, found, frame)) continue;
+        keep_cylinder(points, p, frame, m, found);
+      } else if (!principal_frame(points, found, frame)) {
+        continue;
+      }
+      samples[static_cast<size_t>(i)] = quadric_residual(points, found, frame);
+    }
+  }
+  return median_sigma(samples, params.k);
 }
 
 }  // namespace
@@ -54,28 +120,19 @@ double quadric_residual(const Points& points, const std::vector<Neighbor>& neigh
 double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params) {
   if (params.k < kQuadricTerms + 1)
     throw Error("surface noise: k = " + std::to_string(params.k) + " neighbours cannot fit a quadric; 7 or more");
+  if (params.refinements < 0 || !(params.height_span > 0) || params.max_samples == 0)
+    throw Error("surface noise: refinements must be 0 or more, height_span above 0 and max_samples at least 1");
   if (points.size() <= static_cast<size_t>(params.k))
     throw Error("surface noise: the cloud has " + std::to_string(points.size()) + " points; k = " +
                 std::to_string(params.k) + " neighbours need more");
   const KdTree tree(points);
-  const long n = static_cast<long>(points.size());
-  std::vector<double> samples(points.size(), -1.0);
-#pragma omp parallel num_threads(resolve_threads(params.threads))
-  {
-    std::vector<Neighbor> found;
-#pragma omp for schedule(dynamic, 256)
-    for (long i = 0; i < n; ++i) {
-      tree.knn_search(points[i], static_cast<size_t>(params.k) + 1, found);
-      samples[i] = quadric_residual(points, found);
-    }
-  }
-  samples.erase(std::remove_if(samples.begin(), samples.end(), [](double s) { return !(s >= 0); }), samples.end());
-  if (samples.empty()) return 0;
-  const auto middle = samples.begin() + static_cast<std::ptrdiff_t>(samples.size() / 2);
-  std::nth_element(samples.begin(), middle, samples.end());
-  // s_i² is σ²·χ²_ν/ν, ν = m − 6, whose median is about σ²(1 − 2/(9ν))³ (Wilson–Hilferty).
-  const double dof = static_cast<double>(params.k + 1 - kQuadricTerms);
-  return *middle / std::pow(1 - 2 / (9 * dof), 1.5);
+  const size_t stride = (points.size() + params.max_samples - 1) / params.max_samples;
+  std::vector<size_t> sampled;
+  for (size_t i = 0; i < points.size(); i += stride) sampled.push_back(i);
+  double sigma = noise_pass(points, tree, sampled, params, 0);
+  for (int pass = 0; pass < params.refinements && sigma > 0; ++pass)
+    sigma = noise_pass(points, tree, sampled, params, params.height_span * sigma);
+  return sigma;
 }
 
 }  // namespace dfnf

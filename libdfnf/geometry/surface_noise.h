@@ -1,31 +1,43 @@
 #pragma once
 /// \file
-/// The noise of a point cloud about its own surface, measured so that curvature does not count
-/// as noise: each point's k nearest neighbours (itself included) are fitted, in their PCA frame,
-/// with a quadric height function z = a x² + b xy + c y² + d x + e y + f (a 2-jet, as CGAL's
-/// jet fitting does), and the fit's residual is the point's noise sample:
+/// The noise of a point cloud about its own surface, measured so that neither curvature nor the
+/// neighbourhood's shape biases it. Each sampled point p gets one noise sample s_p, the residual
+/// scale of a quadric height fit z = a x² + b xy + c y² + d x + e y + f (a 2-jet, as CGAL's jet
+/// fitting does) to m = k + 1 points around it:
 ///
-///   s_i = √(Σ r_j² / (m − 6)),  m = k + 1 points, 6 parameters,
+///   s_p = √(Σ r_j² / (m − 6)),
 ///
-/// which is unbiased for the variance of Gaussian noise along the normal on any surface that a
-/// quadric describes across the neighbourhood. σ̂ is the median of s_i over the points, so the
-/// minority whose neighbourhood spans a crease (where no quadric fits) does not raise it.
+/// unbiased for the variance of Gaussian noise along the normal on any surface that a quadric
+/// describes across the neighbourhood. σ̂ is the median of s_p (so the minority of fits that span
+/// a crease does not raise it), corrected for the median of a χ² (Wilson–Hilferty).
+///
+/// Which m points: a ball of p's k nearest neighbours leaves out the neighbours that the noise
+/// carried furthest along the normal, so where σ nears the spacing it reads low (0.57 σ at
+/// σ = 2 r_avg on a sphere). So the estimate is refined `refinements` times: each pass takes the
+/// ball about p of radius √(ρ² + (height_span·σ̂)²), ρ being p's k-th neighbour distance and σ̂
+/// the previous pass's estimate, fits its PCA frame, and keeps the m points nearest to p *in
+/// that frame's tangent plane*: a cylinder, which cuts no height within height_span·σ̂.
 ///   - exact samples of a plane, a sphere or a cylinder: σ̂ ≈ 0 (up to the cubic term);
-///   - Gaussian noise of σ along the normal of a smooth surface: σ̂ → σ (slightly less where σ
-///     approaches the spacing, since the frame then tilts into the noise).
+///   - Gaussian noise of σ = 2 r_avg on a sphere: σ̂ = 0.94 σ (0.57 σ with no refinement);
+///   - the seed-7 training clouds at 0.5–2 % noise (docs/tuning/noise_estimate.md): 0.87–1.11 σ
+///     on every mesh but cheese, whose clean samples alone read as much as its noise (anchor at
+///     2 %: 1.07 σ, against 0.49 σ with no refinement).
 /// The normals are not needed, so a net's error does not enter either.
 #include "core/types.h"
 
 namespace dfnf {
 
 struct SurfaceNoiseParams {
-  int k = 20;       ///< neighbours per fit (at least 7: six parameters and one residual)
-  int threads = 0;  ///< 0 = all cores; the result does not depend on it
+  int k = 20;              ///< neighbours per fit (at least 7: six parameters and one residual)
+  int refinements = 2;     ///< cylinder passes after the k-nearest pass (0 = the k-nearest fit alone)
+  double height_span = 3;  ///< the cylinder's half-height, × the previous σ̂
+  size_t max_samples = 20000;  ///< points sampled (every ⌈N / this⌉-th); all of a smaller cloud
+  int threads = 0;         ///< 0 = all cores; the result does not depend on it
 };
 
 /// σ̂ of `points` (N×3) as above, in the points' units. A point whose neighbourhood is
 /// degenerate for the fit (collinear, or repeated points) gives no sample; 0 if none does.
-/// Throws dfnf::Error if N ≤ k or k < 7.
+/// Throws dfnf::Error if N ≤ k, k < 7, refinements < 0, height_span ≤ 0 or max_samples = 0.
 double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params = {});
 
 }  // namespace dfnf

@@ -304,7 +304,11 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
       const auto begin = Clock::now();
       PositionUpdateParams update = params.update;
       update.threads = params.threads;
-      if (adaptive && iteration == 1) noise = estimate_surface_noise(cloud, {SurfaceNoiseParams{}.k, params.threads});
+      if (adaptive && iteration == 1) {
+        SurfaceNoiseParams noise_params;
+        noise_params.threads = params.threads;
+        noise = estimate_surface_noise(cloud, noise_params);
+      }
       before = cloud;
       update_positions(cloud, pass.sharp, update);
       pass.moved = adaptive ? cap_moves(cloud, start, before, params.max_shift * noise)

@@ -39,6 +39,15 @@ TEST_CASE("the surface noise is σ on a noisy plane and on a noisy sphere", "[ge
   CHECK(estimate_surface_noise(sphere_samples(5000, 0.004)) == Approx(0.004).epsilon(0.1));
 }
 
+TEST_CASE("the surface noise is σ where the noise reaches twice the spacing, which the k nearest miss", "[geometry]") {
+  const double sigma = 0.05;  // the sphere's 20,000 samples are r_avg ≈ 0.0245 apart
+  const Points sphere = sphere_samples(20000, sigma);
+  CHECK(estimate_surface_noise(sphere) == Approx(sigma).epsilon(0.08));  // 0.942 σ
+  SurfaceNoiseParams nearest_only;
+  nearest_only.refinements = 0;
+  CHECK(estimate_surface_noise(sphere, nearest_only) < 0.7 * sigma);  // 0.57 σ
+}
+
 TEST_CASE("curvature is not read as noise, where the offsets along the normals read it", "[geometry]") {
   Normals normals;
   const Points sphere = sphere_samples(5000, 0.0, &normals);
@@ -64,6 +73,9 @@ TEST_CASE("the surface noise rejects too few neighbours or points, and skips deg
   small.k = 6;
   REQUIRE_THROWS_WITH(estimate_surface_noise(sphere_samples(100, 0), small), Contains("k = 6"));
   REQUIRE_THROWS_WITH(estimate_surface_noise(sphere_samples(20, 0)), Contains("20 points"));
+  SurfaceNoiseParams no_height;
+  no_height.height_span = 0;
+  REQUIRE_THROWS_WITH(estimate_surface_noise(sphere_samples(100, 0), no_height), Contains("height_span"));
   Points line(50);
   for (size_t i = 0; i < line.size(); ++i) line[i] = Vec3(0.1 * i, 0, 0);
   CHECK(estimate_surface_noise(line) == 0);
