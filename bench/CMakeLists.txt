@@ -1,6 +1,5 @@
 # Benchmarks: speed and memory targets live here, not in timed unit tests.
-foreach(name height_map_throughput height_map_memory balance_study msae_by_edge_distance pair_labels
-    noise_estimate)
+foreach(name height_map_throughput height_map_memory)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE dfnf_evaluation CLI11::CLI11)
 endforeach()
@@ -9,10 +8,6 @@ if(DFNF_BUILD_LEARNING)
   add_executable(network_throughput network_throughput.cpp)
   target_link_libraries(network_throughput PRIVATE dfnf_learning CLI11::CLI11)
   target_precompile_headers(network_throughput REUSE_FROM dfnf_learning)
-
-  add_executable(validation_breakdown validation_breakdown.cpp)
-  target_link_libraries(validation_breakdown PRIVATE dfnf_learning CLI11::CLI11)
-  target_precompile_headers(validation_breakdown REUSE_FROM dfnf_learning)
 
   add_executable(scan_benchmark scan_benchmark.cpp)
   target_link_libraries(scan_benchmark PRIVATE dfnf_learning CLI11::CLI11)

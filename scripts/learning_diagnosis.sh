@@ -55,7 +55,7 @@ echo "# The feature net's diagnosis"
 echo
 echo "Made by \`scripts/learning_diagnosis.sh $epochs\`: each variant changes one thing of configs/cpu.yaml's"
 echo "feature net and trains it for $epochs epochs of 36,000 patches; validation on dragknob, cow and"
-echo "the procedural shapes cad1-0000 to cad1-0009 (the pair RMS over all of them: \`build/bench/validation_breakdown\`"
+echo "the procedural shapes cad1-0000 to cad1-0009 (the pair RMS over all of them: \`build/analysis/validation_breakdown\`"
 echo "splits it by mesh and noise level)."
 echo
 echo "| variant | train loss, epoch 1 → $epochs | pair RMS angle, epoch 1 → best (deg) | membership | sharp normal (deg) | PCA normal (deg) |"

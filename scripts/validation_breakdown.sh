@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The shipped classifier's and feature net's validation figures per held-out mesh and noise
-# level (build/bench/validation_breakdown), as Markdown:
+# level (build/analysis/validation_breakdown), as Markdown:
 #   scripts/validation_breakdown.sh [MODEL_DIR] > docs/tuning/validation_breakdown.md
 # Needs the dataset of scripts/train_default.sh and a build with benchmarks (scripts/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:-models/default}
-bin=build/bench/validation_breakdown
+bin=build/analysis/validation_breakdown
 [ -x "$bin" ] || { echo "validation_breakdown.sh: $bin missing: run scripts/build.sh" >&2; exit 1; }
 echo "# Validation per mesh and noise level"
 echo

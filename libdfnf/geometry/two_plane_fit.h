@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// A two-face fit about a point near a sharp edge, from a pair of normals (n1, n2). It is the
-/// membership ceiling of bench/validation_breakdown: what the nearer face gives when each
+/// membership ceiling of analysis/validation_breakdown: what the nearer face gives when each
 /// plane is fitted to the neighbours truly on it. The fit is 2-means on planes: the patch
 /// neighbours are split first by their own current normals (nearer n1 or n2), then the rounds
 /// alternate between refitting each plane by weighted PCA (weight exp(−‖q − p‖²/h²)) and

@@ -12,7 +12,7 @@ std::vector<double> distances_to_mesh(const Points& points, const TriangleMesh& 
 
 /// The unit normal of the mesh triangle nearest to each point (CGAL AABB tree), N: the exact
 /// surface's normal where the point projects onto it, the reference a perfect estimator of the
-/// true surface would give (see bench/msae_by_edge_distance, --exact-surface).
+/// true surface would give (see analysis/msae_by_edge_distance, --exact-surface).
 Normals nearest_face_normals(const Points& points, const TriangleMesh& mesh, int threads = 0);
 
 /// √(mean d²) / D × 10³: the paper's RMSE with the bounding-box diagonal D scaled to 1.

@@ -3,7 +3,7 @@
 // kind of validation patches the trainer makes (--patches of them, drawn from that
 // mesh's feature points at that level) and prints one Markdown row.
 //
-//   build/bench/validation_breakdown --model build/runs/cpu/feature/best.pt
+//   build/analysis/validation_breakdown --model build/runs/cpu/feature/best.pt
 //                              [--meshes dragknob,cow,cad1-0000] [--patches 500] [--manifest M]
 // Meshes default to the model's own validation meshes, the manifest (--manifest) to its own.
 #include <CLI/CLI.hpp>

@@ -9,7 +9,7 @@
 // other face's, it lies between the two faces (a hedge), or it is off both. A last line gives the
 // share of points off the mesh by more than 0.4 r_avg and their share of the squared distance.
 //
-//   build/bench/msae_by_edge_distance -d build/demo/dataset --mesh fandisk --level 0.01
+//   build/analysis/msae_by_edge_distance -d build/demo/dataset --mesh fandisk --level 0.01
 //   (continued) -i build/demo/clouds/fandisk_0.01_jet_normals.ply -i build/demo/clouds/fandisk_0.01_dfnf_normals.ply
 // --exact-surface replaces each input's normals by the normal of the mesh triangle nearest to each
 // point: what a perfect estimator of the true surface scores against the sample-based surface GT.

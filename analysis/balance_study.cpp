@@ -3,7 +3,7 @@
 // LabelParams::balance_threshold quotes this). "Right" = the dominant normal is the normal of
 // the face the point lies on; points within 0.2 of a corner are left out.
 //
-//   build/bench/balance_study
+//   build/analysis/balance_study
 #include <algorithm>
 #include <cstdio>
 

@@ -2,7 +2,7 @@
 // feature points whose surface-GT normal is more than 5° and more than 20° from both members
 // of their pair, and the median angle θ of the pair, per cloud of a manifest.
 //
-//   build/bench/pair_labels --manifest build/datasets/train/manifest.tsv [--meshes dragknob,cow] [--level 0.01]
+//   build/analysis/pair_labels --manifest build/datasets/train/manifest.tsv [--meshes dragknob,cow] [--level 0.01]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>

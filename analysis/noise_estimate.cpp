@@ -2,7 +2,7 @@
 // manifest, the σ that dfnf-dataset added (per axis), r_avg, and σ̂ from the k-nearest quadric
 // fit alone and after the cylinder refinements, each also as a ratio to σ.
 //
-//   build/bench/noise_estimate --manifest build/tuning/cad/manifest.tsv [--meshes anchor,mpi] [--levels 0.005,0.02]
+//   build/analysis/noise_estimate --manifest build/tuning/cad/manifest.tsv [--meshes anchor,mpi] [--levels 0.005,0.02]
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
