@@ -112,6 +112,8 @@ TempDir::~TempDir() {
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
   out << text;
+  out.close();
+  if (!out) throw std::runtime_error("test fixture: cannot write " + path);
 }
 
 std::string real_mesh_path(const std::string& name) {

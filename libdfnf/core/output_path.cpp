@@ -28,15 +28,18 @@ struct Identity {
 
 Identity identify(const std::string& path) {
   Identity id;
+  std::error_code ec;
+  id.canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  if (ec) id.canonical = fs::absolute(path).lexically_normal();
+  if (id.canonical.filename().empty()) id.canonical = id.canonical.parent_path();  // `dir/x/..` is `dir`
+  // A path through folders that do not exist yet (`new/../w.ply`) names, once they are made,
+  // the file its canonical form names: stat that one too.
   struct stat st {};
-  if (::stat(path.c_str(), &st) == 0) {
+  if (::stat(path.c_str(), &st) == 0 || ::stat(id.canonical.c_str(), &st) == 0) {
     id.exists = true;
     id.device = st.st_dev;
     id.inode = st.st_ino;
   }
-  std::error_code ec;
-  id.canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
-  if (ec) id.canonical = fs::absolute(path).lexically_normal();
   return id;
 }
 

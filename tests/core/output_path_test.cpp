@@ -57,6 +57,7 @@ TEST_CASE("same_file: one file by different spellings", "[core]") {
   // Neither exists yet: the same canonical folder plus name.
   CHECK(same_file(dir.file("new.ply"), dir.file("sub/../new.ply")));
   CHECK_FALSE(same_file(dir.file("new.ply"), dir.file("sub/new.ply")));
+  CHECK(same_file(dir.file("new"), dir.file("new/nosuch/..")));  // no trailing separator counts
   in_folder(dir.path, [&] { CHECK(same_file("w.ply", dir.file("./w.ply"))); });
 }
 
@@ -65,7 +66,9 @@ TEST_CASE("check_outputs refuses an output that is an input, whatever the spelli
   test::write_text(dir.file("w.ply"), "the user's cloud");
   fs::create_symlink(dir.path / "w.ply", dir.path / "link.ply");
   fs::create_hard_link(dir.path / "w.ply", dir.path / "hard.ply");
-  for (const std::string& out : {dir.file("w.ply"), dir.file("./w.ply"), dir.file("link.ply"), dir.file("hard.ply")})
+  // nosuch/ does not exist: dfnf would create it and write through it onto w.ply.
+  for (const std::string& out : {dir.file("w.ply"), dir.file("./w.ply"), dir.file("link.ply"), dir.file("hard.ply"),
+                                 dir.file("nosuch/../w.ply"), dir.file("nosuch/deeper/../../w.ply")})
     REQUIRE_THROWS_WITH(check_outputs({{out, "--output", kCloud}}, {{dir.file("w.ply"), "--input"}}),
                         Contains(out) && Contains("destroy the input"));
   in_folder(dir.path, [] {
@@ -84,10 +87,13 @@ TEST_CASE("check_outputs refuses two outputs of one run in one file", "[core][er
 
 TEST_CASE("check_outputs refuses a folder output that holds an input", "[core][errors]") {
   test::TempDir dir;
+  fs::create_directory(dir.path / "data");
   test::write_text(dir.file("data/config.yaml"), "x");
   REQUIRE_THROWS_WITH(check_outputs({{dir.file("data"), "--output", {}, true}}, {{dir.file("data/config.yaml"), "--config"}}),
                       Contains("lies in this folder"));
   REQUIRE_THROWS_WITH(check_outputs({{dir.file("."), "--output", {}, true}}, {{dir.file("data"), "--meshes"}}),
+                      Contains("lies in this folder"));
+  REQUIRE_THROWS_WITH(check_outputs({{dir.file("data/nosuch/.."), "--output", {}, true}}, {{dir.file("data/config.yaml"), "--config"}}),
                       Contains("lies in this folder"));
   CHECK_NOTHROW(check_outputs({{dir.file("out"), "--output", {}, true}}, {{dir.file("data/config.yaml"), "--config"}}));
   // A folder that may hold inputs (dfnf-train --resume) is checked only for what it writes.
@@ -126,3 +132,4 @@ TEST_CASE("the writability probe never touches a user's file", "[core]") {
   for (const auto& entry : fs::directory_iterator(dir.path)) files += entry.is_regular_file();
   CHECK(files == 4);  // the three of the user's and out.ply: no probe or temporary left
 }
+
