@@ -8,8 +8,8 @@ inference:
   move_points: true         # false: normals only
   adaptive: true            # measure the noise σ̂ first; cap moves and stop early by it
   max_shift: 6.0            # × σ̂, the farthest a point may move in all
-  stop_shift: 0.4           # × σ̂, a pass that moves points less (RMS) ends filtering
-  total_shift: 0            # × σ̂, the RMS distance from the input that ends filtering; 0 = none
+  stop_shift: 0.25          # × σ̂, a pass that moves points less (RMS) ends filtering
+  total_shift: 1.0          # × σ̂, the RMS distance from the input that ends filtering; 0 = none
   perturb: true             # the paper's perturbation of feature points' map centres
   batch_size: 1024          # maps per network call
   vote: true                # plane voting over every point

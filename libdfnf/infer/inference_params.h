@@ -22,15 +22,16 @@ struct InferenceParams {
   bool move_points = true;          ///< false: normals only, one pass, positions untouched
   /// Noise-adaptive filtering: σ̂ is measured on the input, about quadric fits so that curvature
   /// is not read as noise (geometry/surface_noise.h); no point moves further than
-  /// max_shift·σ̂ from where it started, and filtering stops after a pass whose RMS move is
-  /// below stop_shift·σ̂. A clean cloud (σ̂ ≈ 0) passes nearly untouched. false: κ full passes.
+  /// max_shift·σ̂ from where it started, filtering stops after a pass whose RMS move is below
+  /// stop_shift·σ̂ or once the points are total_shift·σ̂ (RMS) from the input. A clean cloud
+  /// (σ̂ ≈ 0) passes nearly untouched. false: κ full passes.
   bool adaptive = true;
   double max_shift = 6.0;           ///< × σ̂, the farthest a point may move in all (adaptive)
-  double stop_shift = 0.4;          ///< × σ̂, a pass that moves points less ends filtering (adaptive)
+  double stop_shift = 0.25;         ///< × σ̂, a pass that moves points less ends filtering (adaptive)
   /// × σ̂, the RMS distance from the input at which filtering ends (adaptive): removing noise of
   /// σ along the normals moves the points by about σ (RMS), and moving them further erodes the
   /// surface. The pass that crosses it is scaled back onto it. 0 = no such budget.
-  double total_shift = 0;
+  double total_shift = 1.0;
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
   size_t batch_size = 1024;         ///< maps per network call
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)

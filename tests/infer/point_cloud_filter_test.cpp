@@ -118,6 +118,7 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     adaptive.adaptive = true;
     adaptive.iterations = 3;
     adaptive.max_shift = 1.0;
+    adaptive.total_shift = 0;  // the budget is tested below
     Points capped = noisy;
     std::vector<int> seen;
     const PassResult pass = filter_point_cloud(capped, models, adaptive, [&](int k, const Points&, const PassResult& p) {
