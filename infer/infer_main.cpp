@@ -67,6 +67,10 @@ std::string iteration_path(const std::string& output, int iteration) {
 
 int main(int argc, char** argv) {
   dfnf::tune_allocator();
+  if (const std::string why = dfnf::address_space_shortfall("dfnf-infer"); !why.empty()) {
+    std::fprintf(stderr, "%s\n", why.c_str());
+    return dfnf::kExitError;
+  }
   CLI::App app{"dfnf-infer: feature-preserving normal estimation and point cloud filtering"};
   std::string model_dir = dfnf::default_model_folder(), input, output;
   // --config is read before the other options are declared, so that those given on the
@@ -83,7 +87,7 @@ int main(int argc, char** argv) {
       params = dfnf::load_inference_config(config_path);
     } catch (const dfnf::Error& e) {
       std::fprintf(stderr, "dfnf-infer: %s\n", e.what());
-      return 2;
+      return dfnf::kExitError;  // a config file is input: exit 1, as for every binary
     }
   }
   bool normals_only = false, save_iterations = false;

@@ -7,6 +7,8 @@
 //   dfnf-info --check models/default
 //   dfnf-info --cloud scan.ply        the cloud's size, spacing and noise, as dfnf-infer sees them
 #include <CLI/CLI.hpp>
+
+#include <cstdio>
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -28,6 +30,10 @@
 
 int main(int argc, char** argv) {
   dfnf::tune_allocator();
+  if (const std::string why = dfnf::address_space_shortfall("dfnf-info"); !why.empty()) {
+    std::fprintf(stderr, "%s\n", why.c_str());
+    return dfnf::kExitError;
+  }
   CLI::App app{"dfnf-info: the runtime dfnf sees"};
   int threads = 0;
   app.add_option("-j,--threads", threads, "threads, 0 = all cores")->capture_default_str()->check(dfnf::non_negative());

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/input_file.h"
 
 namespace dfnf {
 
@@ -94,11 +95,7 @@ ConfigNode ConfigNode::parse(const std::string& text, const std::string& origin)
 }
 
 ConfigNode ConfigNode::load(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(read_text_file(path, "config file"), path);
 }
 
 const std::string& ConfigNode::origin() const { return state_->origin; }

@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <climits>
 #include <cstdlib>
@@ -44,5 +45,15 @@ std::string describe_live_blas() {
 }
 
 bool live_blas_is_reference() { return describe_live_blas().rfind("reference", 0) == 0; }
+
+std::string address_space_shortfall(const std::string& program, unsigned long long min_kib) {
+  struct rlimit limit {};
+  if (getrlimit(RLIMIT_AS, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY) return "";
+  const unsigned long long kib = static_cast<unsigned long long>(limit.rlim_cur) / 1024;
+  if (kib >= min_kib) return "";
+  return program + ": the address-space limit (ulimit -v) is " + std::to_string(kib) + " KiB; LibTorch and OpenBLAS need " +
+         std::to_string(min_kib) + " KiB or more, below which OpenBLAS can hang. Raise it, or bound resident memory " +
+         "instead (a cgroup: docker run --memory, systemd-run -p MemoryMax=)";
+}
 
 }  // namespace dfnf

@@ -18,4 +18,14 @@ std::string describe_live_blas();
 /// True when the live BLAS is the slow reference implementation.
 bool live_blas_is_reference();
 
+/// The smallest address-space limit (`ulimit -v`) under which a binary that links LibTorch
+/// fails cleanly: below it, OpenBLAS's thread buffers (128 MiB each) can fail to map, and
+/// OpenBLAS then retries for ever at 100 % CPU (measured: a 5,000-point dfnf-infer run hangs
+/// at 950,000 KiB and reports "not enough memory" at 1,000,000 KiB; docs/reliability.md).
+constexpr unsigned long long kMinAddressSpaceKiB = 1000000;
+
+/// "" when the process may map at least `min_kib` KiB (no RLIMIT_AS, or one at least that
+/// high); otherwise a message for `program` naming the limit and what to do instead.
+std::string address_space_shortfall(const std::string& program, unsigned long long min_kib = kMinAddressSpaceKiB);
+
 }  // namespace dfnf

@@ -99,6 +99,10 @@ std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const Data
   CreatedFolders created;
   try {
     created.make(config.output);
+    // An earlier dataset in this folder is about to be overwritten cloud by cloud: its manifest
+    // and config go first, so that a run that fails half-way leaves no manifest describing
+    // clouds it replaced (both are outputs of this run, written again at the end).
+    for (const char* own : {"manifest.tsv", "dataset.yaml"}) fs::remove(fs::path(config.output) / own);
     for (const DatasetMesh& m : meshes) {
       const std::string& name = m.name;
       const fs::path folder = fs::path(config.output) / name;

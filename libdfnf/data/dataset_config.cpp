@@ -3,10 +3,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <utility>
 
 #include "core/config_node.h"
 #include "core/error.h"
+#include "io/input_file.h"
 
 namespace dfnf {
 
@@ -79,8 +81,7 @@ std::string default_meshes_dir() {
 }
 
 std::vector<std::string> read_split(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open split list");
+  std::istringstream in(read_text_file(path, "split list"));
   std::vector<std::string> names;
   std::string line;
   while (std::getline(in, line)) {

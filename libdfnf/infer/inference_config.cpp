@@ -5,6 +5,7 @@
 
 #include "core/config_node.h"
 #include "core/error.h"
+#include "io/input_file.h"
 
 namespace dfnf {
 
@@ -84,11 +85,7 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
 }
 
 InferenceParams load_inference_config(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open inference config");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_inference_config(text.str(), path);
+  return parse_inference_config(read_text_file(path, "config file"), path);
 }
 
 }  // namespace dfnf

@@ -16,7 +16,10 @@ LoadedModel load_model(const std::string& path) {
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path);
+  } catch (const std::bad_alloc&) {
+    throw;  // not the model's fault: run_main reports it as "not enough memory"
   } catch (const std::exception& e) {
+    if (std::string(e.what()).find("bad_alloc") != std::string::npos) throw std::bad_alloc();
     throw Error(path + ": not a readable dfnf model (" + std::string(e.what()).substr(0, 160) + ")");
   }
   c10::IValue config;

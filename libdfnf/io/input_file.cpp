@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
 
 #include "core/error.h"
 
@@ -15,6 +16,9 @@ std::ifstream open_input_file(const std::string& path, const std::string& what, 
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (std::filesystem::is_directory(status)) throw Error(path + ": is a folder, not a " + what);
+  // A folder on the way that cannot be entered is "Permission denied", not a missing file.
+  if (ec && ec != std::errc::no_such_file_or_directory && ec != std::errc::not_a_directory)
+    throw Error(path + ": cannot open " + what + ": " + ec.message());
   if (!std::filesystem::exists(status)) throw Error(path + ": cannot open " + what + ": no such file");
   errno = 0;
   std::ifstream in(path, std::ios::binary);
@@ -45,13 +49,33 @@ std::ifstream open_input_file(const std::string& path, const std::string& what, 
   return in;
 }
 
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0 && !ec) return "";
+  std::ifstream in = open_input_file(path, what, InputKind::Text);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw Error(path + ": cannot read " + what + ": " + std::strerror(errno));
+  return text;
+}
+
 void check_coordinate_range(const Points& points, const std::string& path) {
+  if (points.empty()) return;
   double largest = 0;
-  for (const Vec3& p : points) largest = std::max(largest, p.cwiseAbs().maxCoeff());
+  Vec3 low = points.front(), high = points.front();
+  for (const Vec3& p : points) {
+    largest = std::max(largest, p.cwiseAbs().maxCoeff());
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
   if (largest > kMaxCoordinate)
-    throw Error(fmt::format("{}: coordinates up to {:g} are too large for doubles (distances overflow above {:g}); "
-                            "rescale the cloud",
+    throw Error(fmt::format("{}: coordinates up to {:g} are too large (above {:g}, the squares of squared distances "
+                            "overflow); rescale the cloud",
                             path, largest, kMaxCoordinate));
+  const double extent = (high - low).norm();
+  if (extent > 0 && extent < kMinExtent)
+    throw Error(fmt::format("{}: the points span only {:g} (below {:g}, the squares of squared distances underflow); "
+                            "rescale the cloud",
+                            path, extent, kMinExtent));
 }
 
 }  // namespace dfnf

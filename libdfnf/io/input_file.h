@@ -23,12 +23,20 @@ enum class InputKind {
 /// it first (gunzip)", "is a binary file, not a text WHAT".
 std::ifstream open_input_file(const std::string& path, const std::string& what, InputKind kind = InputKind::Text);
 
-/// Throws dfnf::Error "PATH: coordinates up to X are too large for doubles ..." when a
-/// coordinate's magnitude exceeds kMaxCoordinate, above which squared distances overflow to
-/// infinity (and every later step would see coinciding or infinitely far points).
+/// The whole of a text file a user gave (a config, a split list), after a UTF-8 BOM, with the
+/// errors of open_input_file() except that an empty file gives "".
+std::string read_text_file(const std::string& path, const std::string& what);
+
+/// Throws dfnf::Error naming PATH when the cloud's numbers leave the range in which dfnf's
+/// geometry is exact to rounding: "coordinates up to X are too large" when a coordinate's
+/// magnitude exceeds kMaxCoordinate, and "spans only X" when the bounding box's diagonal is
+/// positive but below kMinExtent. Covariances and plane fits multiply squared distances, so
+/// their fourth powers must neither overflow nor underflow: a cloud scaled by 1e±100 gives
+/// the same normals as at scale 1, while scales of 1e110 to 1e140 or 1e-120 to 1e-160 turned
+/// its normals by a median 1–7°.
 void check_coordinate_range(const Points& points, const std::string& path);
 
-/// |x| above this overflows x² + y² + z² for differences of two points (1e308 / 3 / 4 ≈ 1e153).
-constexpr double kMaxCoordinate = 1e150;
+constexpr double kMaxCoordinate = 1e100;
+constexpr double kMinExtent = 1e-100;
 
 }  // namespace dfnf

@@ -7,6 +7,7 @@
 
 #include "core/config_node.h"
 #include "core/error.h"
+#include "io/input_file.h"
 
 namespace dfnf {
 
@@ -136,11 +137,7 @@ std::vector<TrainConfig> parse_train_configs(const std::string& yaml, const std:
 }
 
 std::vector<TrainConfig> load_train_configs(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open config file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_train_configs(text.str(), path);
+  return parse_train_configs(read_text_file(path, "config file"), path);
 }
 
 std::string train_config_to_yaml(const TrainConfig& c) {

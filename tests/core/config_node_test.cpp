@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
 #include "core/error.h"
 #include "data/dataset_config.h"
 #include "fixtures.h"
@@ -64,4 +66,18 @@ TEST_CASE("a repeated key is an error naming the key and both lines", "[core][co
   REQUIRE_THROWS_WITH(ConfigNode::parse("run: {}\nrun: {epochs: 3}\n", "dup.yaml"), Contains("'run'") && Contains("line 2"));
   // The same key in different sections is no repeat.
   CHECK_NOTHROW(ConfigNode::parse("a: {n: 1}\nb: {n: 2}\n", "ok.yaml"));
+}
+
+TEST_CASE("a config file that is a folder, missing or empty says so; a BOM is skipped", "[core][config][errors]") {
+  test::TempDir dir;
+  std::filesystem::create_directory(dir.path / "cfg");
+  REQUIRE_THROWS_WITH(ConfigNode::load(dir.file("cfg")), Contains("cfg") && Contains("is a folder"));
+  REQUIRE_THROWS_WITH(ConfigNode::load(dir.file("none.yaml")), Contains("none.yaml") && Contains("no such file"));
+  test::write_text(dir.file("empty.yaml"), "");
+  CHECK_FALSE(ConfigNode::load(dir.file("empty.yaml")).has("a"));
+  test::write_text(dir.file("bom.yaml"), "\xEF\xBB\xBF" "a:\n  n: 3\n");
+  int n = 0;
+  ConfigNode::load(dir.file("bom.yaml")).section("a").read("n", n);
+  CHECK(n == 3);
+  REQUIRE_THROWS_WITH(read_split(dir.file("cfg")), Contains("is a folder"));
 }

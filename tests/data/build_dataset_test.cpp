@@ -168,6 +168,17 @@ TEST_CASE("a run that fails halfway removes the folders it made, and only those"
     CHECK_FALSE(std::filesystem::exists(dir.file("out/tetrahedron")));
     CHECK_FALSE(std::filesystem::exists(dir.file("out/manifest.tsv")));
   }
+  SECTION("a failed run over an earlier dataset leaves no manifest describing replaced clouds") {
+    test::write_text(dir.file("split.txt"), "tetrahedron\n");
+    config.ground_truth.sampling.num_points = 800;
+    REQUIRE(build_dataset(config).front().points == 800);
+    REQUIRE(std::filesystem::exists(dir.file("out/manifest.tsv")));
+    test::write_text(dir.file("split.txt"), "tetrahedron\nbroken\n");
+    config.ground_truth.sampling.num_points = 500;
+    REQUIRE_THROWS_WITH(build_dataset(config), Contains("broken.off"));
+    CHECK_FALSE(std::filesystem::exists(dir.file("out/manifest.tsv")));
+    CHECK_FALSE(std::filesystem::exists(dir.file("out/dataset.yaml")));
+  }
 }
 
 TEST_CASE("dfnf-dataset: a size or count out of range is a usage error, not 20,000 points", "[data][errors]") {

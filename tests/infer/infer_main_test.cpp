@@ -93,6 +93,26 @@ TEST_CASE("dfnf-infer: a usage error exits 2, --version and --help exit 0", "[in
   CHECK(help.log.find("Exit codes") != std::string::npos);
 }
 
+TEST_CASE("dfnf-infer: a bad --config file exits 1 and names the file, whatever is wrong with it", "[infer][errors]") {
+  dfnf::test::TempDir dir;
+  dfnf::test::write_text(dir.file("w.xyz"), "0 0 0\n1 0 0\n0 1 0\n");
+  std::filesystem::create_directory(dir.path / "folder.yaml");
+  dfnf::test::write_text(dir.file("typo.yaml"), "inference:\n  iteratoins: 2\n");
+  dfnf::test::write_text(dir.file("twice.yaml"), "inference:\n  iterations: 2\n  iterations: 3\n");
+  const std::vector<std::pair<std::string, std::string>> cases{{dir.file("folder.yaml"), "is a folder"},
+                                                               {dir.file("missing.yaml"), "no such file"},
+                                                               {dir.file("typo.yaml"), "iteratoins"},
+                                                               {dir.file("twice.yaml"), "iterations"}};
+  for (const auto& [config, reason] : cases) {
+    const Finished done = run({DFNF_INFER_BINARY, "-m", dir.file("no-models"), "-i", dir.file("w.xyz"), "-o",
+                               dir.file("out.ply"), "--config", config}, dir.path.string());
+    CHECK(done.code == 1);
+    CHECK(done.log.find(config) != std::string::npos);
+    CHECK(done.log.find(reason) != std::string::npos);
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("out.ply")));
+}
+
 TEST_CASE("dfnf-infer: a wrong output extension fails before any work", "[infer][errors]") {
   dfnf::test::TempDir dir;
   dfnf::test::write_text(dir.file("w.xyz"), "0 0 0\n1 0 0\n0 1 0\n");

@@ -97,9 +97,13 @@ TEST_CASE("bad input matrix: readers", "[io][errors]") {
     std::filesystem::copy_file(dir.file("bin.ply"), dir.file("bin.xyz"));
     REQUIRE_THROWS_WITH(read_point_cloud(dir.file("bin.xyz")), Contains("bin.xyz") && Contains("binary file"));
   }
-  SECTION("coordinates too large for doubles") {
+  SECTION("coordinates too large for the geometry") {
     test::write_text(dir.file("huge.xyz"), "0 0 0\n1e300 0 0\n0 1e300 0\n");
-    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("huge.xyz")), Contains("huge.xyz") && Contains("too large for doubles"));
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("huge.xyz")), Contains("huge.xyz") && Contains("too large"));
+  }
+  SECTION("a cloud scaled far below the geometry's range") {
+    test::write_text(dir.file("tiny.xyz"), "0 0 0\n1e-130 0 0\n0 1e-130 0\n");
+    REQUIRE_THROWS_WITH(read_point_cloud(dir.file("tiny.xyz")), Contains("tiny.xyz") && Contains("span only"));
   }
   SECTION("coordinates offset by 1e6 read back exactly") {
     test::write_text(dir.file("g.xyz"), "1000000.125 2000000.25 3.5\n1000001.125 2000000.25 3.5\n");

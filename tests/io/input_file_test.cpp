@@ -47,8 +47,14 @@ TEST_CASE("open_input_file names the cause of a failure", "[io][errors]") {
   }
 }
 
-TEST_CASE("coordinates too large for doubles are an error naming the file", "[io][errors]") {
-  CHECK_NOTHROW(check_coordinate_range({Vec3(1e100, 0, 0)}, "a.xyz"));
-  REQUIRE_THROWS_WITH(check_coordinate_range({Vec3(0, 0, 0), Vec3(0, -1e300, 0)}, "a.xyz"),
-                      Contains("a.xyz") && Contains("too large for doubles"));
+TEST_CASE("coordinates too large or a cloud too small for the geometry are an error naming the file", "[io][errors]") {
+  CHECK_NOTHROW(check_coordinate_range({Vec3(1e100, 0, 0), Vec3(0, 1e100, 0)}, "a.xyz"));
+  CHECK_NOTHROW(check_coordinate_range({Vec3(1e-100, 0, 0), Vec3(0, 1e-100, 0)}, "a.xyz"));
+  CHECK_NOTHROW(check_coordinate_range({Vec3(5, 5, 5), Vec3(5, 5, 5)}, "a.xyz"));  // coinciding: said later
+  REQUIRE_THROWS_WITH(check_coordinate_range({Vec3(0, 0, 0), Vec3(0, -1e120, 0)}, "a.xyz"),
+                      Contains("a.xyz") && Contains("too large"));
+  REQUIRE_THROWS_WITH(check_coordinate_range({Vec3(0, 0, 0), Vec3(0, -1e300, 0)}, "a.xyz"), Contains("too large"));
+  CHECK_NOTHROW(check_coordinate_range({Vec3(1, 1, 1), Vec3(1, 1, 1 + 1e-15)}, "a.xyz"));
+  REQUIRE_THROWS_WITH(check_coordinate_range({Vec3(0, 0, 0), Vec3(1e-130, 0, 0)}, "a.xyz"),
+                      Contains("a.xyz") && Contains("span only"));
 }
