@@ -93,7 +93,9 @@ void check_shape(const OutputPath& out) {
     if (fs::exists(path, ec) && !fs::is_directory(path, ec)) fail(out, "this is a file; give a folder");
     return;
   }
-  if (fs::is_directory(path, ec)) fail(out, "this is a folder; give a file name such as " + (path / "out").string());
+  if (fs::is_directory(path, ec))
+    fail(out, "this is a folder; give a file name such as " +
+                  (path / ("out" + (out.extensions.empty() ? std::string() : "." + out.extensions.front()))).string());
   const std::string name = path.filename().string();
   if (name.empty() || name == "." || name == "..") fail(out, "no file name; give one such as out.ply");
   const long limit = name_max(folder);

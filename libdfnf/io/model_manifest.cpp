@@ -124,7 +124,7 @@ ModelManifest read_model_manifest(const std::string& path) {
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also out_of_range: a number beyond a double
     throw Error(path + ": not valid JSON: " + e.what());
   }
   auto require = [&](const nlohmann::json& node, const char* key) -> const nlohmann::json& {

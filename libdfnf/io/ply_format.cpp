@@ -72,7 +72,7 @@ void read_binary_element(std::istream& in, const std::string& file, const Elemen
       }
       if (!in.read(buf, scalar_size(prop.count_type))) fail_truncated(r);
       const double count = decode_scalar(buf, prop.count_type, swap);
-      if (count < 0 || count > 1e6)
+      if (!(count >= 0 && count <= 1e6))  // also NaN
         throw Error(fmt::format("{}: element '{}' record {}: list length {} is invalid", file, spec.name, r, count));
       auto& values = data.list_values[slot[p]];
       for (long k = 0; k < static_cast<long>(count); ++k) {
@@ -178,6 +178,7 @@ PlyData read_ply(std::istream& in, const std::string& file) {
 
   // Header counts are not trusted for allocation: each element must fit in what follows.
   std::streamoff remaining = -1;
+  if (in.eof()) in.clear();  // a header that ends the file without a newline: nothing follows
   if (const std::streampos here = in.tellg(); here != std::streampos(-1)) {
     in.seekg(0, std::ios::end);
     remaining = in.tellg() - here;
@@ -192,7 +193,10 @@ PlyData read_ply(std::istream& in, const std::string& file) {
       least += format == Format::Ascii ? 2 : scalar_size(prop.is_list ? prop.count_type : prop.type);
     // A truncated file is reported by the record it ends at; a count far beyond the file's size
     // is reported here, before anything is allocated for it.
-    if (remaining >= 0 && spec.count > 2 * (static_cast<size_t>(remaining) / std::max<size_t>(least, 1)) + 1024)
+    // A stream whose size is unknown still cannot hold more records than memory could.
+    constexpr size_t kMostRecords = size_t{1} << 32;
+    if ((remaining >= 0 && spec.count > 2 * (static_cast<size_t>(remaining) / std::max<size_t>(least, 1)) + 1024) ||
+        spec.count > kMostRecords)
       throw Error(fmt::format("{}: PLY header declares {} '{}' records, but only {} bytes follow", file, spec.count,
                               spec.name, remaining));
     PlyElementData data;

@@ -107,7 +107,7 @@ TEST_CASE("check_outputs: wrong extensions, folders and long names fail first, n
   CHECK_NOTHROW(check_outputs({{dir.file("x.PLY"), "--output", kCloud}}));
 
   fs::create_directory(dir.path / "folder.ply");
-  REQUIRE_THROWS_WITH(check_outputs({{dir.file("folder.ply"), "--output", kCloud}}), Contains("folder.ply") && Contains("is a folder"));
+  REQUIRE_THROWS_WITH(check_outputs({{dir.file("folder.ply"), "--output", kCloud}}), Contains("folder.ply") && Contains("is a folder") && Contains("folder.ply/out.ply"));
   test::write_text(dir.file("plain"), "x");
   REQUIRE_THROWS_WITH(check_outputs({{dir.file("plain/out.ply"), "--output", kCloud}}), Contains("plain") && Contains("is a file"));
   REQUIRE_THROWS_WITH(check_outputs({{dir.file("plain"), "--output", {}, true}}), Contains("is a file"));
