@@ -9,15 +9,17 @@
 #   results/smooth.md    the smooth test meshes, the same tables without classification;
 #   results/density.md   fandisk at 10K, 50K and 100K points (1 % noise);
 #   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers;
-#   results/outliers_step.md  the same with dfnf's outlier step (dfnf-infer --outliers).
-# About 35 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/).
+#   results/outliers_step.md  the same with dfnf's outlier step (dfnf-infer --outliers);
+#   results/scans.md     real scans (libcgal-demo's data/points_3): harm on the clean scan, and
+#                        the noise removed at 0.5 % and 1 % against the classical filters.
+# About 40 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/).
 #   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:-models/default}
 bash scripts/setup.sh
 bash datasets/get_meshes.sh >/dev/null
-bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=OFF
+bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=ON   # bench/: the scan benchmark
 build=${DFNF_BUILD_DIR:-build}
 bin=$build/infer/dfnf-compare
 mkdir -p results/raw build/datasets
@@ -62,4 +64,17 @@ done
   --title "Outliers, with dfnf's statistical outlier step (dfnf-infer --outliers)" \
   --note "$(note "dfnf-compare --outliers 0,0.03,0.06,0.09 --outlier-step")" -o results/outliers_step.md \
   --jsonl results/raw/outliers_step.jsonl
-echo "wrote results/cad.md results/smooth.md results/density.md results/outliers.md results/outliers_step.md"
+# Real scans (bench/scan_benchmark): the clean scan is its own reference; harm, then 0.5 % and
+# 1 % noise against the classical filters.
+scans=kitten.xyz,oni.ply,hippo1.ply,hippo2.ply,ball.ply
+{
+  echo "# Real scans: harm on the clean scan, and noise removed at 0.5 % and 1 %"
+  echo
+  echo "$(note "scan_benchmark --scans $scans --levels 0,0.005,0.01")"
+  echo "RMS distance to the clean scan's surface ÷ its spacing (level 0: the harm of filtering the clean scan);"
+  echo "Chamfer ×1e-5. The classical filters run as configs/baselines.yaml sets them ([docs/evaluation.md](../docs/evaluation.md#real-scans))."
+  echo
+  "$build/bench/scan_benchmark" --scans "$scans" --levels 0,0.005,0.01 --model "$model" 2>/dev/null
+} > results/scans.md.tmp
+mv results/scans.md.tmp results/scans.md
+echo "wrote results/cad.md results/smooth.md results/density.md results/outliers.md results/outliers_step.md results/scans.md"

@@ -68,7 +68,7 @@ TEST_CASE("a repeated key is an error naming the key and both lines", "[core][co
   CHECK_NOTHROW(ConfigNode::parse("a: {n: 1}\nb: {n: 2}\n", "ok.yaml"));
 }
 
-TEST_CASE("a config file that is a folder, missing or empty says so; a BOM is skipped", "[core][config][errors]") {
+TEST_CASE("a config file that is a folder, missing or empty says so, and a BOM is skipped", "[core][config][errors]") {
   test::TempDir dir;
   std::filesystem::create_directory(dir.path / "cfg");
   REQUIRE_THROWS_WITH(ConfigNode::load(dir.file("cfg")), Contains("cfg") && Contains("is a folder"));
