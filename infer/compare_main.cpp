@@ -77,10 +77,7 @@ std::string tables_markdown(const std::vector<dfnf::CloudComparison>& rows, cons
 
 int main(int argc, char** argv) {
   dfnf::tune_allocator();
-  if (const std::string why = dfnf::address_space_shortfall("dfnf-compare"); !why.empty()) {
-    std::fprintf(stderr, "%s\n", why.c_str());
-    return dfnf::kExitError;
-  }
+  if (dfnf::refuse_low_address_space("dfnf-compare")) return dfnf::kExitError;
   CLI::App app{"dfnf-compare: dfnf against classical normal estimators and filters, as Markdown tables"};
   std::vector<std::string> datasets;
   std::string model_dir = dfnf::default_model_folder(), baselines_path = "configs/baselines.yaml", output, jsonl, meshes_dir, title = "dfnf against classical baselines",

@@ -67,10 +67,7 @@ std::string iteration_path(const std::string& output, int iteration) {
 
 int main(int argc, char** argv) {
   dfnf::tune_allocator();
-  if (const std::string why = dfnf::address_space_shortfall("dfnf-infer"); !why.empty()) {
-    std::fprintf(stderr, "%s\n", why.c_str());
-    return dfnf::kExitError;
-  }
+  if (dfnf::refuse_low_address_space("dfnf-infer")) return dfnf::kExitError;
   CLI::App app{"dfnf-infer: feature-preserving normal estimation and point cloud filtering"};
   std::string model_dir = dfnf::default_model_folder(), input, output;
   // --config is read before the other options are declared, so that those given on the

@@ -30,10 +30,7 @@
 
 int main(int argc, char** argv) {
   dfnf::tune_allocator();
-  if (const std::string why = dfnf::address_space_shortfall("dfnf-info"); !why.empty()) {
-    std::fprintf(stderr, "%s\n", why.c_str());
-    return dfnf::kExitError;
-  }
+  if (dfnf::refuse_low_address_space("dfnf-info")) return dfnf::kExitError;
   CLI::App app{"dfnf-info: the runtime dfnf sees"};
   int threads = 0;
   app.add_option("-j,--threads", threads, "threads, 0 = all cores")->capture_default_str()->check(dfnf::non_negative());

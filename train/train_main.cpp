@@ -7,8 +7,6 @@
 // RANK, WORLD_SIZE, as with torchrun; see scripts/train_distributed.sh). Ctrl-C saves a
 // checkpoint and exits; --resume continues from it.
 #include <CLI/CLI.hpp>
-
-#include <cstdio>
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -36,10 +34,7 @@ extern "C" void on_signal(int) {
 
 int main(int argc, char** argv) {
   dfnf::tune_allocator();
-  if (const std::string why = dfnf::address_space_shortfall("dfnf-train"); !why.empty()) {
-    std::fprintf(stderr, "%s\n", why.c_str());
-    return dfnf::kExitError;
-  }
+  if (dfnf::refuse_low_address_space("dfnf-train")) return dfnf::kExitError;
   CLI::App app{"dfnf-train: train the dfnf networks from a YAML config"};
   std::string config_path = "configs/cpu.yaml", output;
   std::vector<std::string> models;

@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -54,6 +55,12 @@ std::string address_space_shortfall(const std::string& program, unsigned long lo
   return program + ": the address-space limit (ulimit -v) is " + std::to_string(kib) + " KiB; LibTorch and OpenBLAS need " +
          std::to_string(min_kib) + " KiB or more, below which OpenBLAS can hang. Raise it, or bound resident memory " +
          "instead (a cgroup: docker run --memory, systemd-run -p MemoryMax=)";
+}
+
+bool refuse_low_address_space(const std::string& program) {
+  const std::string why = address_space_shortfall(program);
+  if (!why.empty()) std::fprintf(stderr, "%s\n", why.c_str());
+  return !why.empty();
 }
 
 }  // namespace dfnf

@@ -28,4 +28,8 @@ constexpr unsigned long long kMinAddressSpaceKiB = 1000000;
 /// high); otherwise a message for `program` naming the limit and what to do instead.
 std::string address_space_shortfall(const std::string& program, unsigned long long min_kib = kMinAddressSpaceKiB);
 
+/// For the binaries that link LibTorch, first thing in main(): prints address_space_shortfall()
+/// to stderr and returns true when the limit is too low (the caller then exits 1).
+bool refuse_low_address_space(const std::string& program);
+
 }  // namespace dfnf
