@@ -15,7 +15,7 @@ namespace {
 
 // σ̂ and ρ (see NormalNoise) from a table of k neighbours per point.
 NormalNoise noise_from_neighbors(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
-                                 size_t k, int threads) {
+                                 size_t k, int threads, const std::vector<uint8_t>* typical = nullptr) {
   const long n = static_cast<long>(points.size());
   std::vector<double> offsets(points.size()), spacings(points.size());
 #pragma omp parallel num_threads(threads)
@@ -36,13 +36,21 @@ NormalNoise noise_from_neighbors(const Points& points, const Normals& normals, c
   }
   // Summed in index order: a reduction(+) would add per-thread partial sums, whose rounding
   // depends on the thread count, and -j 1 and -j 2 would give different bytes.
+  // Only the typical points count, when flagged (a far cluster's offsets would lower σ̂).
   double spacing_sum = 0;
-  for (double s : spacings) spacing_sum += s;
+  size_t kept = 0;
+  for (size_t i = 0; i < spacings.size(); ++i)
+    if (!typical || (*typical)[i]) {
+      spacing_sum += spacings[i];
+      offsets[kept++] = offsets[i];
+    }
+  if (kept == 0) return {};
+  offsets.resize(kept);
   // A pair's offset along n_i is N(0, 2σ²) on one sheet, whose median |·| is 0.954σ; the median
   // over the neighbours ignores a far sheet that holds fewer than half of them.
-  auto middle = offsets.begin() + offsets.size() / 2;
+  auto middle = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
   std::nth_element(offsets.begin(), middle, offsets.end());
-  return {*middle / 0.954, spacing_sum / static_cast<double>(n)};
+  return {*middle / 0.954, spacing_sum / static_cast<double>(kept)};
 }
 
 // The k nearest neighbours of every point, itself excluded; a point with fewer gets itself in
@@ -71,10 +79,11 @@ std::vector<uint32_t> neighbor_table(const Points& points, size_t k, int threads
 // of a thin part, whose normals are parallel and so pass the normal weight).
 // σ_d = max(sheet_scale·σ̂, min_sheet·ρ) (see the header).
 void apply_sheet_weights(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
-                         std::vector<float>& weights, size_t k, const PositionUpdateParams& params, int threads) {
+                         std::vector<float>& weights, size_t k, const PositionUpdateParams& params, int threads,
+                         const std::vector<uint8_t>* typical) {
   if (params.sheet_scale <= 0) return;
   const long n = static_cast<long>(points.size());
-  const NormalNoise measured = noise_from_neighbors(points, normals, neighbors, k, threads);
+  const NormalNoise measured = noise_from_neighbors(points, normals, neighbors, k, threads, typical);
   const double noise = measured.sigma, spacing = measured.spacing;
   const double sigma = std::max(params.sheet_scale * noise, params.min_sheet * spacing);
   const double inv = 1 / (2 * sigma * sigma);
@@ -112,7 +121,8 @@ NormalNoise estimate_normal_noise(const Points& points, const Normals& normals, 
   return noise_from_neighbors(points, normals, neighbor_table(points, kk, resolved), kk, resolved);
 }
 
-void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params) {
+void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params,
+                      const std::vector<uint8_t>* typical) {
   const long n = static_cast<long>(points.size());
   if (normals.size() != points.size())
     throw Error("position update: " + std::to_string(normals.size()) + " normals for " + std::to_string(n) + " points");
@@ -135,7 +145,9 @@ void update_positions(Points& points, const Normals& normals, const PositionUpda
       }
       weights[i * k + slot] = static_cast<float>(w);
     }
-  apply_sheet_weights(points, normals, neighbors, weights, k, params, threads);
+  if (typical && typical->size() != points.size())
+    throw Error("position update: " + std::to_string(typical->size()) + " typical flags for " + std::to_string(n) + " points");
+  apply_sheet_weights(points, normals, neighbors, weights, k, params, threads, typical);
   Points next(points.size());
   for (int iteration = 0; iteration < params.iterations; ++iteration) {
 #pragma omp parallel for schedule(static) num_threads(threads)

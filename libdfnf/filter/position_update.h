@@ -17,6 +17,9 @@
 ///     call, so a filtered cloud gets a tighter σ_d than a noisy one.
 ///
 /// The measurements behind the defaults: docs/tuning/position_update.md.
+#include <cstdint>
+#include <vector>
+
 #include "core/types.h"
 
 namespace dfnf {
@@ -43,7 +46,10 @@ struct NormalNoise {
 NormalNoise estimate_normal_noise(const Points& points, const Normals& normals, int k = 20, int threads = 0);
 
 /// Moves `points` (N×3) in place; `normals` N×3 unit (unoriented). The index of every point
-/// is kept. Throws dfnf::Error if the sizes differ or N ≤ k.
-void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params = {});
+/// is kept. `typical`, when given (N flags, from compute_average_spacing), limits the medians
+/// and means of the sheet weights' σ̂ and ρ to the flagged points, so that a far cluster sets
+/// neither. Throws dfnf::Error if the sizes differ or N ≤ k.
+void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params = {},
+                      const std::vector<uint8_t>* typical = nullptr);
 
 }  // namespace dfnf

@@ -12,7 +12,8 @@
 
 namespace dfnf {
 
-double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params) {
+double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params,
+                               std::vector<uint8_t>* typical) {
   const long n = static_cast<long>(points.size());
   if (params.k < 1) throw Error("average spacing: k must be at least 1");
   if (!(params.band >= 1)) throw Error("average spacing: band must be at least 1");
@@ -49,10 +50,12 @@ double compute_average_spacing(const Points& points, const KdTree& tree, const A
   // Summed in index order so that the result does not depend on the thread count.
   double total = 0;
   long counted = 0;
-  for (double d : per_point)
-    if (d >= low && d <= high) {
-      total += d;
+  if (typical) typical->assign(per_point.size(), 0);
+  for (size_t i = 0; i < per_point.size(); ++i)
+    if (per_point[i] >= low && per_point[i] <= high) {
+      total += per_point[i];
       ++counted;
+      if (typical) (*typical)[i] = 1;
     }
   const double r_avg = counted ? total / static_cast<double>(counted) : 0;
   if (!(r_avg > 0)) throw Error("all points of the cloud coincide; r_avg is 0");

@@ -14,6 +14,9 @@
 /// the main object's normals by a median 2.6° (90th percentile 12°). On the training clouds
 /// at 0.5–2 % noise no point or at most one lies outside a band of 4, so there r_avg is the
 /// plain mean.
+#include <cstdint>
+#include <vector>
+
 #include "core/types.h"
 
 namespace dfnf {
@@ -26,10 +29,14 @@ struct AverageSpacingParams {
   double band = 4;  ///< d_i counts when within [median / band, median × band] (≥ 1)
 };
 
-/// Inputs: `points` N×3 and a kd-tree over them. Returns r_avg > 0.
+/// Inputs: `points` N×3 and a kd-tree over them. Returns r_avg > 0. When `typical` is given it
+/// is resized to N and flags the points whose d_i counted (within the band): the noise scales
+/// (estimate_plane_noise, estimate_surface_noise) take their medians over these points alone, so
+/// that the same minority sets none of dfnf's scales.
 /// Throws dfnf::Error if N ≤ k (too few points to have k neighbours), if all points coincide,
 /// or if k < 1 or band < 1.
-double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params = {});
+double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params = {},
+                               std::vector<uint8_t>* typical = nullptr);
 /// The same, building its own kd-tree (for callers that need no tree afterwards).
 double compute_average_spacing(const Points& points, const AverageSpacingParams& params = {});
 

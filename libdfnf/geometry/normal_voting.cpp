@@ -165,7 +165,7 @@ Vec3 decide_face(Plane& sharp, const Vote& winner, const std::vector<Vote>& vote
 }  // namespace
 
 double estimate_plane_noise(const Points& points, const Normals& normals, const KdTree& tree, double r_avg,
-                            const NormalVotingParams& params) {
+                            const NormalVotingParams& params, const std::vector<uint8_t>* typical) {
   if (points.empty()) return 0.0;
   const long n = static_cast<long>(points.size());
   const double radius = params.radius * r_avg, inv_h2 = 1 / (radius * radius);
@@ -186,16 +186,23 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
       distances[i] = total > 0 ? std::abs(normals[i].dot(centroid / total)) : 0.0;
     }
   }
-  auto middle = distances.begin() + distances.size() / 2;
+  if (typical) {
+    size_t kept = 0;
+    for (size_t i = 0; i < distances.size(); ++i)
+      if ((*typical)[i]) distances[kept++] = distances[i];
+    distances.resize(kept);
+    if (distances.empty()) return 0.0;
+  }
+  auto middle = distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2);
   std::nth_element(distances.begin(), middle, distances.end());
   return 1.4826 * *middle;
 }
 
-void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normals& normals, const std::vector<uint8_t>* mask,
+void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normals& normals, const std::vector<uint8_t>* typical,
                   const NormalVotingParams& params, Normals* hedged, const Normals* no_rival_normals) {
   const long n = static_cast<long>(points.size());
   const double radius = params.radius * r_avg, fit_radius = params.fit_radius * r_avg;
-  const double noise = estimate_plane_noise(points, normals, tree, r_avg, params);
+  const double noise = estimate_plane_noise(points, normals, tree, r_avg, params, typical);
   const double tau = std::max(params.min_tolerance * r_avg, params.tolerance_scale * noise);
   // The spacing within the surface: r_avg less the noise across it (a pair's squared distance
   // gains 2σ² from it), not below r_avg/2. The nearest clean sample is blurred on this scale.
@@ -215,7 +222,6 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
     std::vector<Vote> votes;
 #pragma omp for schedule(dynamic, 64)
     for (long i = 0; i < n; ++i) {
-      if (mask && !(*mask)[i]) continue;
       tree.radius_search(points[i], std::max(radius, fit_radius), ball);
       voters.clear();
       for (const Neighbor& nb : ball)

@@ -28,6 +28,7 @@
 /// A cloud with σ̂ below exact_noise × r_avg is not hedged.
 ///
 /// The grids behind every default: docs/tuning/normal_voting.md.
+#include <cstdint>
 #include <vector>
 
 #include "core/types.h"
@@ -53,16 +54,17 @@ struct NormalVotingParams {
 
 /// The noise scale σ̂ of `points` (N×3) about their unit `normals` (N×3): 1.4826 × the median
 /// over points of the distance, along p's normal, from p to the weighted centroid of its
-/// R_v-ball. `tree` indexes `points`; r_avg > 0. Returns 0 for an empty cloud; throws nothing.
+/// R_v-ball. `tree` indexes `points`; r_avg > 0. `typical`, when given (N flags, from
+/// compute_average_spacing), limits the median to the flagged points, so that a far dense
+/// cluster's near-zero distances do not lower it. Returns 0 for an empty cloud or when no point
+/// is flagged; throws nothing.
 double estimate_plane_noise(const Points& points, const Normals& normals, const KdTree& tree, double r_avg,
-                            const NormalVotingParams& params = {});
+                            const NormalVotingParams& params = {}, const std::vector<uint8_t>* typical = nullptr);
 
-/// Replaces normals[i] (the sharp normal) by the voted, refitted normal for every i with
-/// mask[i] (every point when `mask` is null).
+/// Replaces every normals[i] (the sharp normal) by the voted, refitted normal.
 ///   - points, normals: N×3; normals unit, unoriented; `tree` indexes `points`; r_avg > 0;
-///   - mask: null or N flags;
-///   - hedged: when given, resized to N×3 and filled with the hedged normals (the input normal
-///     where the mask is 0);
+///   - typical: null or N flags, the points whose median sets σ̂ (see estimate_plane_noise);
+///   - hedged: when given, resized to N×3 and filled with the hedged normals;
 ///   - no_rival_normals: when given (N×3), a point whose ball holds no second face (no
 ///     candidate 30° or more from the winner whose plane scores second_face × the winner's)
 ///     takes (*no_rival_normals)[i] as both its sharp and its hedged normal: on a smooth or
@@ -71,7 +73,7 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
 /// Every vote sees the input normals, so the result does not depend on the order or the thread
 /// count. Normals stay unit and unoriented. Throws nothing; the sizes are the caller's to keep.
 void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normals& normals,
-                  const std::vector<uint8_t>* mask = nullptr, const NormalVotingParams& params = {},
+                  const std::vector<uint8_t>* typical = nullptr, const NormalVotingParams& params = {},
                   Normals* hedged = nullptr, const Normals* no_rival_normals = nullptr);
 
 }  // namespace dfnf

@@ -117,7 +117,8 @@ double noise_pass(const Points& points, const KdTree& tree, const std::vector<si
 
 }  // namespace
 
-double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params) {
+double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params,
+                              const std::vector<uint8_t>* typical) {
   if (params.k < kQuadricTerms + 1)
     throw Error("surface noise: k = " + std::to_string(params.k) + " neighbours cannot fit a quadric; 7 or more");
   if (params.refinements < 0 || !(params.height_span > 0) || params.max_samples == 0)
@@ -128,7 +129,8 @@ double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& pa
   const KdTree tree(points);
   const size_t stride = (points.size() + params.max_samples - 1) / params.max_samples;
   std::vector<size_t> sampled;
-  for (size_t i = 0; i < points.size(); i += stride) sampled.push_back(i);
+  for (size_t i = 0; i < points.size(); i += stride)
+    if (!typical || (*typical)[i]) sampled.push_back(i);
   double sigma = noise_pass(points, tree, sampled, params, 0);
   for (int pass = 0; pass < params.refinements && sigma > 0; ++pass)
     sigma = noise_pass(points, tree, sampled, params, params.height_span * sigma);

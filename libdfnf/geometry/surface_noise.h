@@ -23,6 +23,9 @@
 ///     on every mesh but cheese, whose clean samples alone read as much as its noise (anchor at
 ///     2 %: 1.07 σ, against 0.49 σ with no refinement).
 /// The normals are not needed, so a net's error does not enter either.
+#include <cstdint>
+#include <vector>
+
 #include "core/types.h"
 
 namespace dfnf {
@@ -37,7 +40,11 @@ struct SurfaceNoiseParams {
 
 /// σ̂ of `points` (N×3) as above, in the points' units. A point whose neighbourhood is
 /// degenerate for the fit (collinear, or repeated points) gives no sample; 0 if none does.
+/// `typical`, when given (N flags, from compute_average_spacing), limits the samples to the
+/// flagged points, so that a far cluster much denser or sparser than the cloud does not move
+/// the median.
 /// Throws dfnf::Error if N ≤ k, k < 7, refinements < 0, height_span ≤ 0 or max_samples = 0.
-double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params = {});
+double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params = {},
+                              const std::vector<uint8_t>* typical = nullptr);
 
 }  // namespace dfnf

@@ -160,7 +160,7 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   const KdTree tree(cloud);
   AverageSpacingParams spacing = params.spacing;
   spacing.threads = params.threads;
-  pass.r_avg = compute_average_spacing(cloud, tree, spacing);
+  pass.r_avg = compute_average_spacing(cloud, tree, spacing, &pass.typical);
   // Each model sees maps made the way it was trained (the frame centre may differ; the radius
   // is the same for all three, checked by load_model_set).
   auto maps_for = [&](const LoadedModel& model) {
@@ -229,7 +229,7 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
     NormalVotingParams voting = params.voting;
     voting.threads = params.threads;
     Normals hedged;
-    vote_normals(cloud, tree, pass.r_avg, pass.normals, nullptr, voting, params.hedge ? &hedged : nullptr,
+    vote_normals(cloud, tree, pass.r_avg, pass.normals, &pass.typical, voting, params.hedge ? &hedged : nullptr,
                  fallback ? &plain : nullptr);
     pass.sharp = pass.normals;
     if (params.hedge) pass.normals = std::move(hedged);
@@ -246,29 +246,35 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
 
 namespace {
 
-// The RMS distance between corresponding points of `a` and `b`.
-double rms_distance(const Points& a, const Points& b) {
+// The RMS distance between corresponding points of `a` and `b`, over the `typical` ones (a far
+// cluster, which barely moves, would lower it).
+double rms_distance(const Points& a, const Points& b, const std::vector<uint8_t>& typical) {
   double sum = 0;
-  for (size_t i = 0; i < a.size(); ++i) sum += (a[i] - b[i]).squaredNorm();
-  return a.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(a.size()));
+  size_t counted = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (typical[i]) {
+      sum += (a[i] - b[i]).squaredNorm();
+      ++counted;
+    }
+  return counted ? std::sqrt(sum / static_cast<double>(counted)) : 0.0;
 }
 
 // Pulls every point of `cloud` back to within `cap` of where it started; returns the RMS
 // distance between `cloud` and `before`.
-double cap_moves(Points& cloud, const Points& start, const Points& before, double cap) {
+double cap_moves(Points& cloud, const Points& start, const Points& before, double cap, const std::vector<uint8_t>& typical) {
   for (size_t i = 0; i < cloud.size(); ++i) {
     const Vec3 d = cloud[i] - start[i];
     const double length = d.norm();
     if (length > cap) cloud[i] = start[i] + d * (cap / length);
   }
-  return rms_distance(cloud, before);
+  return rms_distance(cloud, before, typical);
 }
 
 // Where the RMS distance between `cloud` and `start` exceeds `budget`, scales every point's
 // displacement from `start` by the same factor, so that it equals `budget`; returns the RMS
 // distance before, or 0 where it was within the budget.
-double scale_back(Points& cloud, const Points& start, double budget) {
-  const double rms = rms_distance(cloud, start);
+double scale_back(Points& cloud, const Points& start, double budget, const std::vector<uint8_t>& typical) {
+  const double rms = rms_distance(cloud, start, typical);
   if (!(rms > budget)) return 0;
   const double factor = budget / rms;
   for (size_t i = 0; i < cloud.size(); ++i) cloud[i] = start[i] + (cloud[i] - start[i]) * factor;
@@ -307,14 +313,14 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
       if (adaptive && iteration == 1) {
         SurfaceNoiseParams noise_params;
         noise_params.threads = params.threads;
-        noise = estimate_surface_noise(cloud, noise_params);
+        noise = estimate_surface_noise(cloud, noise_params, &pass.typical);
       }
       before = cloud;
-      update_positions(cloud, pass.sharp, update);
-      pass.moved = adaptive ? cap_moves(cloud, start, before, params.max_shift * noise)
-                            : cap_moves(cloud, before, before, std::numeric_limits<double>::infinity());
+      update_positions(cloud, pass.sharp, update, &pass.typical);
+      pass.moved = adaptive ? cap_moves(cloud, start, before, params.max_shift * noise, pass.typical)
+                            : cap_moves(cloud, before, before, std::numeric_limits<double>::infinity(), pass.typical);
       pass.noise = noise;
-      const double travelled = adaptive && params.total_shift > 0 ? scale_back(cloud, start, params.total_shift * noise) : 0;
+      const double travelled = adaptive && params.total_shift > 0 ? scale_back(cloud, start, params.total_shift * noise, pass.typical) : 0;
       if (travelled > 0)
         pass.stopped = "pass " + std::to_string(iteration) + " took the points " + format_number(travelled) +
                        " (RMS) from the input, past " + format_number(params.total_shift) + " × the noise " +
@@ -398,7 +404,9 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
     full.scores.assign(cloud.size(), 0.0f);
     full.feature.assign(cloud.size(), 0);
     full.centers = original;
+    full.typical.assign(cloud.size(), 0);
     for (size_t k = 0; k < rows.size(); ++k) {
+      full.typical[rows[k]] = part.typical[k];
       cloud[rows[k]] = filtered[k];
       full.normals[rows[k]] = part.normals[k];
       full.sharp[rows[k]] = part.sharp[k];

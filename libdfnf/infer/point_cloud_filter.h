@@ -37,9 +37,10 @@ struct PassResult {
   std::vector<uint8_t> feature;  ///< N, ϖ > threshold
   Points centers;              ///< N, the map centre used (p̃ for feature points, else p)
   double r_avg = 0;
+  std::vector<uint8_t> typical;  ///< N: the points whose spacing set r_avg (compute_average_spacing)
   // Set by filter_point_cloud when points move:
   double noise = 0;            ///< σ̂ of the input (adaptive filtering; 0 otherwise)
-  double moved = 0;            ///< RMS distance the points moved in this pass's update
+  double moved = 0;            ///< RMS distance the typical points moved in this pass's update
   std::string stopped;         ///< on the pass that ended adaptive filtering: why it stopped
 };
 
@@ -74,8 +75,8 @@ Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, 
 /// the normals the pass estimated before it moved the points. When points move, the result is
 /// one more estimate_normals on the final positions, so that its normals belong to them.
 /// With params.adaptive, moves are capped at max_shift·σ̂ from the input and filtering stops
-/// early after a pass that moved the points by less than stop_shift·σ̂ (RMS); the pass that
-/// ended it carries the reason in `stopped`.
+/// early after a pass that moved the points by less than stop_shift·σ̂ (RMS over the typical
+/// points, PassResult::typical); the pass that ended it carries the reason in `stopped`.
 ///
 /// Every point moves in every pass: holding near-edge points back in the first pass was measured
 /// and dropped (docs/tuning/filtering_near_edges.md).

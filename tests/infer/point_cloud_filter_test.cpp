@@ -11,9 +11,11 @@
 #include "data/labeled_cloud_io.h"
 #include "evaluation/compare_methods.h"
 #include "fixtures.h"
+#include "geometry/surface_noise.h"
 #include "ground_truth/sample_mesh.h"
 #include "infer/model_set.h"
 #include "io/point_cloud_io.h"
+#include "noise/gaussian_noise.h"
 #include "train/tiny_training.h"
 #include "train/trainer.h"
 
@@ -273,4 +275,35 @@ TEST_CASE("the reported normal of a face pair minimises the expected squared ang
   CHECK(expected_loss(M_PI / 8) < expected_loss(M_PI / 8 + 0.01));
   CHECK(expected_loss(M_PI / 8) < expected_loss(M_PI / 8 - 0.01));
   CHECK((expected_angle_minimizer(a, Vec3::Zero(), 0.6) - a).norm() < 1e-12);
+}
+
+TEST_CASE("a small dense cluster far from the cloud leaves the cloud's normals and noise scale alone", "[infer][slow]") {
+  // The shipped models on a noisy cube; 100 near-coincident points ten diagonals away must not
+  // change r_avg, the voting's σ̂, the filter's σ̂ or any normal of the cube.
+  ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
+  const Points cube = add_gaussian_noise(sample_mesh_by_area(test::make_cube(), {4000, 11}).points, 0.01 * std::sqrt(3.0), 5);
+  Points with_cluster = cube;
+  for (int i = 0; i < 100; ++i) with_cluster.emplace_back(17.3 + 1e-4 * (i % 10), 1e-4 * (i / 10), 0.0);
+  InferenceParams params;
+  params.threads = 1;
+  const PassResult alone = estimate_normals(cube, models, params);
+  const PassResult beside = estimate_normals(with_cluster, models, params);
+  CHECK(beside.r_avg == Approx(alone.r_avg).epsilon(1e-12));
+  REQUIRE(beside.typical.size() == with_cluster.size());
+  for (size_t i = cube.size(); i < with_cluster.size(); ++i) CHECK_FALSE(beside.typical[i]);
+  double worst = 0;
+  for (size_t i = 0; i < cube.size(); ++i)
+    worst = std::max(worst, std::acos(std::min(1.0, std::abs(alone.normals[i].dot(beside.normals[i])))));
+  CHECK(worst * 180 / M_PI < 1e-3);
+  const double noise_alone = estimate_surface_noise(cube, {}, &alone.typical);
+  CHECK(estimate_surface_noise(with_cluster, {}, &beside.typical) == Approx(noise_alone).epsilon(1e-9));
+  CHECK(estimate_surface_noise(with_cluster) < 0.999 * noise_alone);  // the cluster's samples, unmasked, lower it
+  // Filtering: the same passes, the same stop, the same positions for the cube's points.
+  Points filtered_alone = cube, filtered_beside = with_cluster;
+  const PassResult last_alone = filter_point_cloud(filtered_alone, models, params);
+  const PassResult last_beside = filter_point_cloud(filtered_beside, models, params);
+  CHECK(last_beside.stopped == last_alone.stopped);
+  double farthest = 0;
+  for (size_t i = 0; i < cube.size(); ++i) farthest = std::max(farthest, (filtered_alone[i] - filtered_beside[i]).norm());
+  CHECK(farthest < 1e-9 * alone.r_avg);
 }
