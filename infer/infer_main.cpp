@@ -205,7 +205,7 @@ int main(int argc, char** argv) {
     const auto on_progress = [&](int pass, int planned, const char* stage, double fraction) {
       const double done = (pass - 1 + fraction) / planned, spent = seconds_since_start() - setup;
       const double eta = done > 0 ? spent * (1 - done) / done : -1;
-      progress.update(done, fmt::format("pass {}/{}{}: {}", pass, planned, pass == planned && passes > 1 ? " (final normals)" : "",
+      progress.update(done, fmt::format("pass {}/{}{}: {}", pass, planned, pass == planned && params.move_points ? " (final normals)" : "",
                                         stage),
                       eta);
     };
@@ -233,8 +233,8 @@ int main(int argc, char** argv) {
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("\nstage            seconds\n");
     std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"
-                "position update  %7.2f\ntotal            %7.2f\n",
-                times.spacing, times.classify, times.perturb, times.normals, times.update, total);
+                "  of it voting   %7.2f\nposition update  %7.2f\ntotal            %7.2f\n",
+                times.spacing, times.classify, times.perturb, times.normals, times.voting, times.update, total);
     std::printf("wrote %s (%zu points)\n", output.c_str(), result.size());
     return dfnf::kExitOk;
   });

@@ -13,9 +13,10 @@
 
 namespace dfnf {
 
-/// A number check for an option: `ok(value)` or the message "must be WHAT, not 'INPUT'".
-/// CLI11's own NonNegativeNumber/PositiveNumber print their range with a 309-digit bound.
-inline CLI::Validator number_check(const std::string& what, bool (*ok)(double)) {
+/// A number check for an option: `ok(value)` or the message "must be WHAT, not 'INPUT'";
+/// `type` names the option's value in --help. CLI11's own NonNegativeNumber/PositiveNumber
+/// print their range with a 309-digit bound.
+inline CLI::Validator number_check(const std::string& what, bool (*ok)(double), const std::string& type) {
   return CLI::Validator(
       [what, ok](std::string& input) -> std::string {
         char* end = nullptr;
@@ -23,15 +24,15 @@ inline CLI::Validator number_check(const std::string& what, bool (*ok)(double)) 
         if (input.empty() || end != input.c_str() + input.size()) return "'" + input + "' is not a number";
         return ok(value) ? std::string() : "must be " + what + ", not " + input;
       },
-      what == "positive" ? "POSITIVE" : "NONNEGATIVE");
+      type);
 }
-/// 0 or more (NaN fails).
+/// 0 or more and finite (NaN and infinity fail).
 inline CLI::Validator non_negative() {
-  return number_check("0 or more", [](double v) { return v >= 0 && std::isfinite(v); });
+  return number_check("a finite number, 0 or more", [](double v) { return v >= 0 && std::isfinite(v); }, "NONNEGATIVE");
 }
-/// More than 0 (NaN fails).
+/// More than 0 and finite (NaN and infinity fail).
 inline CLI::Validator positive() {
-  return number_check("positive", [](double v) { return v > 0 && std::isfinite(v); });
+  return number_check("a finite number above 0", [](double v) { return v > 0 && std::isfinite(v); }, "POSITIVE");
 }
 
 /// Adds --version and the exit-code footer to `app`, then parses. Returns -1 when the run

@@ -35,7 +35,7 @@ std::string format_number(double value) {
 // `on_batch(done)` after each batch, with the maps done so far.
 template <class Consume>
 void run_batches(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
-                 Consume consume, const std::function<void(size_t)>& on_batch = {}) {
+                 NetworkWork& work, Consume consume, const std::function<void(size_t)>& on_batch = {}) {
   torch::NoGradGuard no_grad;
   const int m = generator.size();
   const int input = loaded.model->input_size();
@@ -53,7 +53,11 @@ void run_batches(const HeightMapGenerator& generator, const Points& centers, Loa
       data = resized.data();
     }
     const torch::Tensor x = torch::from_blob(data, {static_cast<int64_t>(count), 1, input, input});
-    consume(first, loaded.model->forward(x).contiguous(), frames);
+    const auto forward_start = Clock::now();
+    const torch::Tensor out = loaded.model->forward(x).contiguous();
+    work.seconds += since(forward_start);
+    work.maps += count;
+    consume(first, out, frames);
     if (on_batch) on_batch(first + count);
   }
 }
@@ -64,12 +68,12 @@ void run_batches(const HeightMapGenerator& generator, const Points& centers, Loa
 // membership 1. A 7-output net (unordered pair plus a membership logit) gives its likelier face
 // first, with that face's probability (≥ ½).
 void predict_normals(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
-                     Normals& dominant, Normals* second = nullptr, std::vector<float>* membership = nullptr,
-                     const std::function<void(size_t)>& on_batch = {}) {
+                     NetworkWork& work, Normals& dominant, Normals* second = nullptr,
+                     std::vector<float>* membership = nullptr, const std::function<void(size_t)>& on_batch = {}) {
   dominant.assign(centers.size(), Vec3::Zero());
   if (second) second->assign(centers.size(), Vec3::Zero());
   if (membership) membership->assign(centers.size(), 1.0f);
-  run_batches(generator, centers, loaded, batch_size,
+  run_batches(generator, centers, loaded, batch_size, work,
               [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>& frames) {
                 const float* o = out.data_ptr<float>();
                 const int64_t stride = out.size(1);
@@ -178,7 +182,7 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   start = Clock::now();
   pass.scores.resize(n);
   pass.feature.resize(n);
-  run_batches(classifier_maps, cloud, models.classifier, params.batch_size,
+  run_batches(classifier_maps, cloud, models.classifier, params.batch_size, t.classifier,
               [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>&) {
                 const torch::Tensor score = LeNetImpl::score(out);
                 const float* s = score.data_ptr<float>();
@@ -205,8 +209,8 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   std::vector<float> membership;
   const bool fallback = params.vote && params.no_rival_fallback;
   const size_t normal_maps = feature_rows.size() + (fallback ? n : other_rows.size());
-  predict_normals(feature_maps, gather(pass.centers, feature_rows), models.feature, params.batch_size, dominant, &second,
-                  &membership, [&](size_t done) { report("normals", 0.45, 0.9, done, normal_maps); });
+  predict_normals(feature_maps, gather(pass.centers, feature_rows), models.feature, params.batch_size, t.feature, dominant,
+                  &second, &membership, [&](size_t done) { report("normals", 0.45, 0.9, done, normal_maps); });
   for (size_t k = 0; k < feature_rows.size(); ++k) {
     pass.normals[feature_rows[k]] = dominant[k];
     pass.secondary[feature_rows[k]] = second[k];
@@ -217,14 +221,16 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   Normals plain;
   const auto after_feature = [&](size_t done) { report("normals", 0.45, 0.9, feature_rows.size() + done, normal_maps); };
   if (fallback) {
-    predict_normals(nonfeature_maps, cloud, models.nonfeature, params.batch_size, plain, nullptr, nullptr, after_feature);
+    predict_normals(nonfeature_maps, cloud, models.nonfeature, params.batch_size, t.nonfeature, plain, nullptr, nullptr,
+                    after_feature);
     for (const size_t i : other_rows) pass.normals[i] = plain[i];
   } else {
-    predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, dominant, nullptr,
-                    nullptr, after_feature);
+    predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, t.nonfeature, dominant,
+                    nullptr, nullptr, after_feature);
     for (size_t k = 0; k < other_rows.size(); ++k) pass.normals[other_rows[k]] = dominant[k];
   }
   report("voting", 0.9, 1.0, 0, 1);
+  const auto voting_start = Clock::now();
   if (params.vote) {
     NormalVotingParams voting = params.voting;
     voting.threads = params.threads;
@@ -239,6 +245,7 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
       for (const size_t i : feature_rows)
         pass.normals[i] = expected_angle_minimizer(pass.sharp[i], pass.secondary[i], pass.membership[i]);
   }
+  t.voting += since(voting_start);
   t.normals += since(start);
   report("voting", 0.9, 1.0, 1, 1);
   return pass;

@@ -44,9 +44,18 @@ struct PassResult {
   std::string stopped;         ///< on the pass that ended adaptive filtering: why it stopped
 };
 
-/// Seconds per stage, summed over passes.
+/// One network's share of a run: the maps it was given and the seconds of its forward passes
+/// alone (the maps' making excluded).
+struct NetworkWork {
+  size_t maps = 0;
+  double seconds = 0;
+};
+
+/// Seconds per stage, summed over passes. `normals` includes `voting`; `classify` and
+/// `normals` include their networks' forward passes, counted again in the NetworkWork fields.
 struct StageTimes {
-  double spacing = 0, classify = 0, perturb = 0, normals = 0, update = 0;
+  double spacing = 0, classify = 0, perturb = 0, normals = 0, voting = 0, update = 0;
+  NetworkWork classifier, feature, nonfeature;
 };
 
 /// The ϖ_t that `params` and `models` give (see InferenceParams::feature_threshold). Throws
