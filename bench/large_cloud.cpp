@@ -7,6 +7,8 @@
 // random maps of its input size, batched as the run batches them (bench/network_throughput's
 // measure). total ÷ floor is what the rest of the pipeline costs on top of the networks.
 //
+// Targets on 2 cores: 1,000,000 points in ≤ 10 min wall and ≤ 4 GiB peak RSS, total ÷ floor ≤ 1.5.
+//
 //   build/bench/large_cloud [--points 1000000] [--mesh PATH] [--model models/default] [-j 2]
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>

@@ -1,5 +1,6 @@
 // The networks' own speed on synthetic height maps of the right shape, on 2 threads by default:
-// training (forward + backward + Adam step) and inference samples per second, per variant.
+// training (forward + backward + Adam step) and inference samples per second, per variant,
+// inference also with the batch norms folded into the convolutions, as dfnf-infer runs it.
 // Compare the training figure with the trainer's samples/s (metrics.csv) to see what the
 // on-the-fly loader costs.
 //
@@ -57,11 +58,13 @@ void measure(ModelKind kind, const ResNetOptions& options, int batch, double bud
   torch::NoGradGuard no_grad;
   const torch::Tensor xi = torch::randn({256, 1, s, s}) * 0.1;
   const double infer = rate([&] { (void)model.forward(xi); }, budget);
+  model.prepare_for_inference();  // as dfnf-infer loads it: batch norms folded
+  const double folded = rate([&] { (void)model.forward(xi); }, budget);
   const std::string name = kind == ModelKind::Classifier
                                ? std::string("lenet 32")
                                : options.stem + " w" + std::to_string(options.width) + " " + std::to_string(s);
-  std::printf("%-22s %-10s train %8.0f samples/s (batch %d)   inference %8.0f maps/s\n", name.c_str(),
-              model_kind_name(kind).c_str(), train * batch, batch, infer * 256);
+  std::printf("%-22s %-10s train %8.0f samples/s (batch %d)   inference %8.0f maps/s, %8.0f folded\n", name.c_str(),
+              model_kind_name(kind).c_str(), train * batch, batch, infer * 256, folded * 256);
   std::fflush(stdout);
 }
 

@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <cctype>
+#include <chrono>
 #include <cerrno>
 #include <climits>
 #include <cstring>
@@ -133,8 +134,10 @@ void check_writable(const std::string& path, size_t reserve_bytes) {
 }
 
 namespace {
-// About when this process started: static initialisation runs before main.
-const fs::file_time_type g_process_start = fs::file_time_type::clock::now();
+// About when this process started (static initialisation runs before main), less a second:
+// the file system stamps files with a coarse clock, which can put a file written just after
+// the start a few milliseconds before it.
+const fs::file_time_type g_process_start = fs::file_time_type::clock::now() - std::chrono::seconds(1);
 
 // The PID in ".dfnf-tmp-PID-N" or ".dfnf-probe-PID-N", or -1 when `name` is not one of ours.
 long own_temporary_pid(const std::string& name) {

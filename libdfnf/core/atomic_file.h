@@ -30,8 +30,9 @@ void check_writable(const std::string& path, size_t reserve_bytes = 1 << 20);
 
 /// Removes the leftovers of earlier runs that were killed (SIGKILL, a crash, a power cut) in
 /// `folder`: only files named as dfnf names its own (`.dfnf-tmp-PID-N`, `.dfnf-probe-PID-N`),
-/// last modified before this process started, whose PID is no running process. A user's file
-/// of any other name, and the temporaries of a dfnf run still going, are never touched.
+/// last modified over a second before this process started, whose PID is no running process.
+/// A user's file of any other name, and the temporaries of a dfnf run still going, are never
+/// touched.
 /// Returns how many it removed; a file it cannot remove is left (no error).
 size_t remove_stale_temporaries(const std::string& folder);
 

@@ -34,7 +34,7 @@ LoadedModel load_model(const std::string& path) {
   loaded.model = std::make_unique<Model>(loaded.config.kind, loaded.config.resnet, loaded.config.classifier_net);
   load_weights(path, *loaded.model);
   loaded.threshold = load_threshold(path);
-  loaded.model->module().eval();
+  loaded.model->prepare_for_inference();
   return loaded;
 }
 

@@ -47,6 +47,11 @@ torch::Tensor Model::forward(const torch::Tensor& maps) {
   return resnet_->forward(maps);
 }
 
+void Model::prepare_for_inference() {
+  module().eval();
+  if (resnet_) resnet_->fold_batch_norms();
+}
+
 torch::nn::Module& Model::module() { return lenet_ ? static_cast<torch::nn::Module&>(*lenet_) : *resnet_; }
 
 int Model::input_size() const { return lenet_ ? 32 : resnet_options_.input_size; }

@@ -34,6 +34,10 @@ class Model {
 
   torch::Tensor forward(const torch::Tensor& maps);
   torch::nn::Module& module();
+  /// For inference: puts the net in eval mode and folds a ResNet's batch norms into its
+  /// convolutions (ResNetRegressorImpl::fold_batch_norms); LeNet has none. Outputs equal the
+  /// unfolded net's up to float rounding.
+  void prepare_for_inference();
   ModelKind kind() const { return kind_; }
   /// The side of the maps forward() takes: 32 for LeNet, resnet.input_size otherwise.
   int input_size() const;

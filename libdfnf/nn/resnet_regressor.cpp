@@ -34,7 +34,37 @@ BasicBlockImpl::BasicBlockImpl(int in_channels, int out_channels, int stride) {
   }
 }
 
+torch::Tensor FoldedConv::operator()(const torch::Tensor& x) const {
+  return torch::conv2d(x, weight, bias, stride, padding);
+}
+
+FoldedConv fold(const torch::nn::Conv2d& conv, const torch::nn::BatchNorm2d& bn) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor scale = bn->weight / torch::sqrt(bn->running_var + bn->options.eps());
+  FoldedConv f;
+  f.weight = (conv->weight * scale.view({-1, 1, 1, 1})).contiguous();
+  f.bias = (bn->bias - bn->running_mean * scale).contiguous();
+  f.stride = conv->options.stride()->at(0);
+  f.padding = c10::get<torch::ExpandingArray<2>>(conv->options.padding())->at(0);
+  return f;
+}
+
+void BasicBlockImpl::fold_batch_norms() {
+  folded1_ = fold(conv1_, bn1_);
+  folded2_ = fold(conv2_, bn2_);
+  if (downsample_)
+    folded_downsample_ = fold(torch::nn::Conv2d(std::dynamic_pointer_cast<torch::nn::Conv2dImpl>(downsample_->children()[0])),
+                              torch::nn::BatchNorm2d(std::dynamic_pointer_cast<torch::nn::BatchNorm2dImpl>(downsample_->children()[1])));
+  folded_ = true;
+}
+
 torch::Tensor BasicBlockImpl::forward(torch::Tensor x) {
+  if (folded_) {
+    torch::Tensor out = folded1_(x).relu_();
+    out = folded2_(out);
+    out += downsample_ ? folded_downsample_(x) : x;
+    return out.relu_();
+  }
   torch::Tensor out = torch::relu(bn1_(conv1_(x)));
   out = bn2_(conv2_(out));
   return torch::relu(out + (downsample_ ? downsample_->forward(x) : x));
@@ -62,11 +92,19 @@ torch::Tensor ResNetRegressorImpl::forward(torch::Tensor x) {
   if (x.dim() != 4 || x.size(1) != 1 || x.size(2) != s || x.size(3) != s)
     throw Error("ResNet regressor expects B×1×" + std::to_string(s) + "×" + std::to_string(s) + " height maps, got " +
                 c10::str(x.sizes()));
-  x = torch::relu(bn1_(conv1_(x)));
+  if (folded_ && is_training()) throw Error("a ResNet with folded batch norms is for inference only");
+  x = folded_ ? folded_stem_(x).relu_() : torch::relu(bn1_(conv1_(x)));
   if (options_.stem == "imagenet") x = torch::max_pool2d(x, /*kernel_size=*/3, /*stride=*/2, /*padding=*/1);
   x = layer4_->forward(layer3_->forward(layer2_->forward(layer1_->forward(x))));
   x = torch::adaptive_avg_pool2d(x, {1, 1}).flatten(1);
   return fc_(x);
+}
+
+void ResNetRegressorImpl::fold_batch_norms() {
+  folded_stem_ = fold(conv1_, bn1_);
+  for (const auto& layer : {layer1_, layer2_, layer3_, layer4_})
+    for (size_t b = 0; b < layer->size(); ++b) layer->ptr<BasicBlockImpl>(b)->fold_batch_norms();
+  folded_ = true;
 }
 
 }  // namespace dfnf

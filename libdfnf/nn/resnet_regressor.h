@@ -25,15 +25,28 @@ struct ResNetOptions {
 /// Throws dfnf::Error for an unknown stem, a width < 1, or outputs other than 2, 3, 6 or 7.
 void validate(const ResNetOptions& options);
 
+/// A convolution with its batch norm folded in, for inference: conv(x, W·s, β − μ·s) with
+/// s = γ / √(σ² + ε), the same function as bn(conv(x)) in eval mode up to float rounding.
+struct FoldedConv {
+  torch::Tensor weight, bias;
+  int64_t stride = 1, padding = 0;
+  torch::Tensor operator()(const torch::Tensor& x) const;
+};
+FoldedConv fold(const torch::nn::Conv2d& conv, const torch::nn::BatchNorm2d& bn);
+
 class BasicBlockImpl : public torch::nn::Module {
  public:
   BasicBlockImpl(int in_channels, int out_channels, int stride);
   torch::Tensor forward(torch::Tensor x);
+  /// Folds each batch norm into its convolution (see ResNetRegressorImpl::fold_batch_norms).
+  void fold_batch_norms();
 
  private:
   torch::nn::Conv2d conv1_{nullptr}, conv2_{nullptr};
   torch::nn::BatchNorm2d bn1_{nullptr}, bn2_{nullptr};
   torch::nn::Sequential downsample_{nullptr};
+  bool folded_ = false;
+  FoldedConv folded1_, folded2_, folded_downsample_;
 };
 TORCH_MODULE(BasicBlock);
 
@@ -43,9 +56,16 @@ class ResNetRegressorImpl : public torch::nn::Module {
   /// x: B×1×S×S (S = input_size) → B×outputs.
   torch::Tensor forward(torch::Tensor x);
   const ResNetOptions& options() const { return options_; }
+  /// For inference only: from now on forward() runs each convolution with its batch norm's
+  /// running statistics folded in (FoldedConv), which saves a pass over every activation. The
+  /// parameters stay as they are, so a checkpoint is unchanged; forward() throws dfnf::Error in
+  /// training mode once folded.
+  void fold_batch_norms();
 
  private:
   ResNetOptions options_;
+  bool folded_ = false;
+  FoldedConv folded_stem_;
   torch::nn::Conv2d conv1_{nullptr};
   torch::nn::BatchNorm2d bn1_{nullptr};
   torch::nn::Sequential layer1_{nullptr}, layer2_{nullptr}, layer3_{nullptr}, layer4_{nullptr};

@@ -72,3 +72,34 @@ TEST_CASE("module names are stable: they are the checkpoint format", "[nn]") {
   CHECK(params.contains("layer4.1.bn2.bias"));
   CHECK(params.contains("fc.weight"));
 }
+
+TEST_CASE("folding the batch norms changes a ResNet's outputs only by float rounding", "[nn]") {
+  torch::manual_seed(3);
+  for (const char* stem : {"imagenet", "cifar"}) {
+    ResNetOptions o;
+    o.stem = stem;
+    o.width = 8;
+    o.input_size = 32;
+    Model model(ModelKind::FeatureNormals, o);
+    // Running statistics and affine parameters far from their initial 0, 1, 1, 0, as after training.
+    {
+      torch::NoGradGuard no_grad;
+      for (auto& buffer : model.module().named_buffers()) {
+        if (buffer.key().find("running_mean") != std::string::npos) buffer.value().uniform_(-0.5, 0.5);
+        if (buffer.key().find("running_var") != std::string::npos) buffer.value().uniform_(0.2, 3.0);
+      }
+      for (auto& p : model.module().named_parameters())
+        if (p.key().find("bn") != std::string::npos || p.key().find("downsample.1") != std::string::npos) p.value().uniform_(0.5, 1.5);
+    }
+    model.module().eval();
+    const torch::Tensor maps = torch::randn({16, 1, 32, 32});
+    torch::NoGradGuard no_grad;
+    const torch::Tensor plain = model.forward(maps);
+    model.prepare_for_inference();
+    const torch::Tensor folded = model.forward(maps);
+    INFO(stem);
+    CHECK((folded - plain).abs().max().item<float>() < 1e-4f * plain.abs().max().item<float>());
+    model.module().train();
+    REQUIRE_THROWS_WITH(model.forward(maps), Catch::Matchers::Contains("inference only"));
+  }
+}
