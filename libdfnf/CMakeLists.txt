@@ -6,6 +6,7 @@
 add_library(dfnf_core STATIC
   core/atomic_file.cpp
   core/config_node.cpp
+  core/global_quantile.cpp
   core/output_path.cpp
   core/point_cloud.cpp
   core/progress_line.cpp
@@ -30,6 +31,7 @@ add_library(dfnf_core STATIC
   geometry/mesh_normals.cpp
   geometry/normal_voting.cpp
   geometry/orient_normals.cpp
+  geometry/spatial_tiles.cpp
   geometry/pca_frame.cpp
   geometry/surface_noise.cpp
   geometry/two_plane_fit.cpp
