@@ -57,6 +57,7 @@ add_library(dfnf_data STATIC
   ground_truth/resolved_creases.cpp
   ground_truth/sample_mesh.cpp
   ground_truth/sharp_set.cpp
+  ground_truth/virtual_scan.cpp
   data/build_dataset.cpp
   data/dataset_config.cpp
   data/labeled_cloud.cpp

@@ -20,6 +20,16 @@ Points add_gaussian_noise(const Points& points, double sigma, uint64_t seed) {
   return noisy;
 }
 
+Points add_range_noise(const Points& points, const Normals& directions, double sigma, uint64_t seed) {
+  if (!(sigma >= 0) || !std::isfinite(sigma)) throw Error("noise: sigma must be a finite non-negative number");
+  if (directions.size() != points.size()) throw Error("range noise: one direction per point is needed");
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Points noisy(points.size());
+  for (size_t i = 0; i < points.size(); ++i) noisy[i] = points[i] + sigma * gauss(rng) * directions[i];
+  return noisy;
+}
+
 Mat3 random_rotation(uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
