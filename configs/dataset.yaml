@@ -13,6 +13,10 @@ dataset:
   threads: 0                # 0 = all cores
 sampling:
   num_points: 20000         # area samples per mesh (the paper: 10K-30K)
+  scan_viewpoints: 0        # > 0: a virtual scan from this many viewpoints (the visible samples;
+                            # noise along the lines of sight); 0 = plain area samples
+  scan_distance: 1.5        # the viewpoints' distance from the box centre, x the diagonal
+  scan_max_incidence_deg: 75  # samples seen at a larger angle to their normal are dropped
 ground_truth:
   sharp_angle_deg: 18       # Thuermer normal vs face normal
   crease_scale: 3.0         # creases must show over 3 x the clean spacing (0 = every mesh-level sharp edge, the paper)

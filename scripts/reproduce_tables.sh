@@ -7,6 +7,8 @@
 #                        shot and after filtering), Table 2 (RMSE, Chamfer, oracle, floor),
 #                        classification accuracy, per-iteration MSAE/RMSE, seconds;
 #   results/smooth.md    the smooth test meshes, the same tables without classification;
+#   results/virtual_scans.md  every test mesh scanned from four viewpoints (occlusion, grazing
+#                        samples dropped) with 0.5 % range noise: normals, RMSE, Chamfer;
 #   results/density.md   fandisk at 10K, 50K and 100K points (1 % noise);
 #   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers;
 #   results/outliers_step.md  the same with dfnf's outlier step (dfnf-infer --outliers);
@@ -41,6 +43,19 @@ smooth=$(sed -n '/^# smooth/,$p' datasets/splits/test.txt | grep -v '^#' | grep 
   --tables normals,filtered-normals,rmse,chamfer,iterations,timing \
   --title "Smooth test meshes" --note "$(note "dfnf-compare --mesh $smooth --levels 0.01,0.015")" \
   -o results/smooth.md --jsonl results/raw/smooth.jsonl
+
+# Virtual scans of the test meshes (ground_truth/virtual_scan.h): four viewpoints, occlusion,
+# grazing samples dropped, 0.5 % range noise along the lines of sight.
+scan_set=build/datasets/test_virtual_scans
+if [ ! -f "$scan_set/manifest.tsv" ]; then
+  sed -e 's#^  scan_viewpoints: [^ ]*#  scan_viewpoints: 4#' configs/dataset.yaml > build/datasets/virtual_scan.yaml
+  "$build/train/dfnf-dataset" --config build/datasets/virtual_scan.yaml --split datasets/splits/test.txt \
+    --output "$scan_set" --levels 0.005 >/dev/null
+fi
+"$bin" -d "$scan_set" -m "$model" --levels 0.005 --tables normals,filtered-normals,rmse,chamfer,timing \
+  --title "Virtual scans of the test meshes" \
+  --note "$(note "dfnf-dataset with sampling.scan_viewpoints 4, dfnf-compare --levels 0.005")" \
+  -o results/virtual_scans.md --jsonl results/raw/virtual_scans.jsonl
 
 densities=()
 for n in 10000 50000 100000; do

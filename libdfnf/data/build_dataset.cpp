@@ -26,10 +26,12 @@ std::string dataset_config_to_yaml(const DatasetConfig& c) {
   const auto& g = c.ground_truth;
   return fmt::format(
       "dataset:\n  meshes_dir: \"{}\"\n  split: \"{}\"\n  output: \"{}\"\n  noise_levels: [{}]\n  seed: {}\n"
-      "  ascii: {}\n  rotate: {}\n  threads: {}\nsampling:\n  num_points: {}\nground_truth:\n"
+      "  ascii: {}\n  rotate: {}\n  threads: {}\nsampling:\n  num_points: {}\n  scan_viewpoints: {}\n  scan_distance: {}\n"
+      "  scan_max_incidence_deg: {}\nground_truth:\n"
       "  sharp_angle_deg: {}\n  crease_scale: {}\n  crease_min_length: {}\n  spacing_k: {}\n  pair_rule: {}\n  across_radius: {}\n  patch_radius: {}\n  feature_band: {}\n  sigma_f: {}\n"
       "  balance_threshold: {}\nprocedural:\n  count: {}\n  seed: {}\n  levels_per_shape: {}\n",
       c.meshes_dir, c.split, c.output, levels, c.seed, c.ascii, g.rotate, g.threads, g.sampling.num_points,
+      g.scan.viewpoints, g.scan.distance, g.scan.max_incidence_deg,
       g.sharp.angle_deg, g.crease_scale, g.crease_min_length, g.spacing.k, pair_rule_name(g.labels.pair_rule),
       g.labels.across_radius, g.labels.patch_radius, g.labels.feature_band, g.labels.sigma_f,
       g.labels.balance_threshold, c.procedural.count, c.procedural.seed, c.procedural.levels_per_shape);

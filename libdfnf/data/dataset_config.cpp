@@ -26,6 +26,9 @@ DatasetConfig load_dataset_config(const std::string& path) {
   d.read("rotate", config.ground_truth.rotate);
   const ConfigNode s = root.section("sampling");
   s.read("num_points", config.ground_truth.sampling.num_points);
+  s.read("scan_viewpoints", config.ground_truth.scan.viewpoints);
+  s.read("scan_distance", config.ground_truth.scan.distance);
+  s.read("scan_max_incidence_deg", config.ground_truth.scan.max_incidence_deg);
   const ConfigNode g = root.section("ground_truth");
   g.read("sharp_angle_deg", config.ground_truth.sharp.angle_deg);
   g.read("crease_scale", config.ground_truth.crease_scale);
@@ -53,6 +56,11 @@ DatasetConfig load_dataset_config(const std::string& path) {
   for (double level : config.noise_levels)
     if (!(level >= 0 && level < 1)) throw Error(d.where("noise_levels") + " must hold fractions of the diagonal in [0, 1)");
   if (config.ground_truth.sampling.num_points < 16) throw Error(s.where("num_points") + " must be at least 16");
+  const VirtualScanParams& scan = config.ground_truth.scan;
+  if (scan.viewpoints < 0) throw Error(s.where("scan_viewpoints") + " must be 0 (area samples) or positive");
+  if (!(scan.distance > 0.5)) throw Error(s.where("scan_distance") + " must exceed 0.5 (the viewpoints outside the box)");
+  if (!(scan.max_incidence_deg > 0 && scan.max_incidence_deg < 90))
+    throw Error(s.where("scan_max_incidence_deg") + " must lie in (0, 90)");
   if (config.ground_truth.threads < 0) throw Error(d.where("threads") + " must be 0 (all cores) or positive");
   if (!(config.ground_truth.crease_scale >= 0)) throw Error(g.where("crease_scale") + " must be 0 (off) or positive");
   if (!(config.ground_truth.crease_min_length >= 0)) throw Error(g.where("crease_min_length") + " must be 0 or positive");

@@ -31,7 +31,17 @@ MeshGroundTruth prepare_mesh_ground_truth(const std::string& name, TriangleMesh 
   truth.mesh = std::move(mesh);
   SamplingParams sampling = params.sampling;
   sampling.seed = derive_seed(seed, name, 2);
-  truth.clean = sample_mesh_by_area(truth.mesh, sampling);
+  if (params.scan.viewpoints > 0) {
+    VirtualScanParams scanner = params.scan;
+    scanner.samples = sampling.num_points;
+    scanner.seed = sampling.seed;
+    scanner.range_noise = 0;
+    VirtualScan scan = virtual_scan(truth.mesh, scanner);
+    truth.clean = {std::move(scan.clean), std::move(scan.normals), std::move(scan.faces)};
+    truth.sight = std::move(scan.sight);
+  } else {
+    truth.clean = sample_mesh_by_area(truth.mesh, sampling);
+  }
   truth.clean_tree = std::make_unique<KdTree>(truth.clean.points);
   truth.sharp = detect_sharp_features(truth.mesh, params.sharp);
   AverageSpacingParams spacing = params.spacing;
@@ -51,7 +61,8 @@ LabeledCloud make_labeled_cloud(const MeshGroundTruth& truth, double level, uint
   cloud.level = level;
   cloud.sigma = level * truth.diagonal;
   cloud.noise_seed = noise_seed;
-  cloud.noisy = add_gaussian_noise(truth.clean.points, cloud.sigma, noise_seed);
+  cloud.noisy = truth.sight.empty() ? add_gaussian_noise(truth.clean.points, cloud.sigma, noise_seed)
+                                    : add_range_noise(truth.clean.points, truth.sight, cloud.sigma, noise_seed);
   const KdTree noisy_tree(cloud.noisy);
   AverageSpacingParams spacing = params.spacing;
   spacing.threads = params.threads;

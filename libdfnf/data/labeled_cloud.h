@@ -19,6 +19,7 @@
 #include "ground_truth/point_labels.h"
 #include "ground_truth/sample_mesh.h"
 #include "ground_truth/sharp_set.h"
+#include "ground_truth/virtual_scan.h"
 
 namespace dfnf {
 
@@ -32,6 +33,11 @@ struct GroundTruthParams {
   double crease_scale = 3.0;
   double crease_min_length = 5.0;  ///< the shortest feature curve kept, × the clean samples' r_avg
   bool rotate = true;  ///< apply a random rotation (training augmentation, paper §7.1)
+  /// scan.viewpoints > 0: a virtual scan (ground_truth/virtual_scan.h) instead of plain area
+  /// sampling. The clean samples are those of sampling.num_points area samples that the
+  /// viewpoints see, and each noise level's σ goes along their lines of sight. Its `samples`,
+  /// `seed` and `range_noise` are ignored (sampling's and the levels' hold).
+  VirtualScanParams scan = no_virtual_scan();
   int threads = 0;
 };
 
@@ -42,6 +48,7 @@ struct MeshGroundTruth {
   Mat3 rotation = Mat3::Identity();
   double diagonal = 0;        ///< D, of the unrotated mesh
   SurfaceSamples clean;       ///< in the rotated frame
+  Normals sight;              ///< a virtual scan's unit line of sight per clean sample; else empty
   std::unique_ptr<KdTree> clean_tree;
   SharpFeatures sharp;        ///< after the crease test when crease_scale > 0
   double clean_spacing = 0;   ///< r_avg of the clean samples

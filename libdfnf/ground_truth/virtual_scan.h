@@ -40,6 +40,13 @@ struct VirtualScan {
   Points viewpoints;            ///< the scanner positions
 };
 
+/// Scanner parameters with no viewpoint: the dataset builder's "no virtual scan".
+inline VirtualScanParams no_virtual_scan() {
+  VirtualScanParams params;
+  params.viewpoints = 0;
+  return params;
+}
+
 /// Throws dfnf::Error for a mesh without area, no sample kept, or a parameter out of range.
 VirtualScan virtual_scan(const TriangleMesh& mesh, const VirtualScanParams& params = {});
 

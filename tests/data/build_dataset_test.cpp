@@ -194,3 +194,31 @@ TEST_CASE("dfnf-dataset: a size or count out of range is a usage error, not 20,0
   }
   CHECK_FALSE(std::filesystem::exists(dir.file("out")));
 }
+
+TEST_CASE("a virtual-scan dataset keeps the visible samples and puts its noise along the lines of sight", "[data]") {
+  test::TempDir dir;
+  DatasetConfig config = small_config(dir);
+  config.noise_levels = {0.01};
+  config.ground_truth.scan.viewpoints = 2;
+  config.ground_truth.scan.max_incidence_deg = 70;
+  const std::vector<ManifestEntry> entries = build_dataset(config);
+  REQUIRE(entries.size() == 2);
+  for (const ManifestEntry& e : entries) {
+    INFO(e.mesh);
+    CHECK(e.points < 3000);  // two viewpoints do not see every sample
+    CHECK(e.points > 300);
+    CHECK(e.feature > 0);
+    Points noisy;
+    PointLabels labels;
+    read_labeled_cloud(dir.file("out/" + e.noisy), noisy, labels);
+    const PointCloud clean = read_point_cloud(dir.file("out/" + e.clean));
+    REQUIRE(clean.size() == e.points);
+    REQUIRE(noisy.size() == e.points);
+    // Range noise: one Gaussian along the sight, so the RMS displacement is σ, not √3 σ.
+    double sum2 = 0;
+    for (size_t i = 0; i < noisy.size(); ++i) sum2 += (noisy[i] - clean.points[i]).squaredNorm();
+    CHECK(std::sqrt(sum2 / noisy.size()) == Approx(e.sigma).epsilon(0.1));
+  }
+  test::write_text(dir.file("scan.yaml"), "sampling:\n  scan_max_incidence_deg: 95\n");
+  REQUIRE_THROWS_WITH(load_dataset_config(dir.file("scan.yaml")), Contains("sampling.scan_max_incidence_deg"));
+}
