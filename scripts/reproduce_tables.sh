@@ -47,14 +47,12 @@ smooth=$(sed -n '/^# smooth/,$p' datasets/splits/test.txt | grep -v '^#' | grep 
 # Virtual scans of the test meshes (ground_truth/virtual_scan.h): four viewpoints, occlusion,
 # grazing samples dropped, 0.5 % range noise along the lines of sight.
 scan_set=build/datasets/test_virtual_scans
-if [ ! -f "$scan_set/manifest.tsv" ]; then
-  sed -e 's#^  scan_viewpoints: [^ ]*#  scan_viewpoints: 4#' configs/dataset.yaml > build/datasets/virtual_scan.yaml
-  "$build/train/dfnf-dataset" --config build/datasets/virtual_scan.yaml --split datasets/splits/test.txt \
-    --output "$scan_set" --levels 0.005 >/dev/null
-fi
+[ -f "$scan_set/manifest.tsv" ] ||
+  "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/test.txt --output "$scan_set" \
+    --levels 0.005 --scan-viewpoints 4 >/dev/null
 "$bin" -d "$scan_set" -m "$model" --levels 0.005 --tables normals,filtered-normals,rmse,chamfer,timing \
   --title "Virtual scans of the test meshes" \
-  --note "$(note "dfnf-dataset with sampling.scan_viewpoints 4, dfnf-compare --levels 0.005")" \
+  --note "$(note "dfnf-dataset --scan-viewpoints 4, dfnf-compare --levels 0.005")" \
   -o results/virtual_scans.md --jsonl results/raw/virtual_scans.jsonl
 
 densities=()

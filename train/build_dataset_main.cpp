@@ -38,6 +38,10 @@ int main(int argc, char** argv) {
   long procedural = -1;
   app.add_option("--procedural", procedural, "procedural CAD-like shapes to add (overrides procedural.count)")
       ->check(CLI::Range(0L, 1000000L));
+  int scan_viewpoints = -1;
+  app.add_option("--scan-viewpoints", scan_viewpoints,
+                 "a virtual scan from this many viewpoints, 0 = plain area samples (overrides sampling.scan_viewpoints)")
+      ->check(CLI::Range(0, 1000));
   bool no_rotate = false;
   app.add_flag("--no-rotate", no_rotate, "keep each mesh's own orientation (overrides dataset.rotate)");
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
@@ -53,6 +57,7 @@ int main(int argc, char** argv) {
     if (threads >= 0) config.ground_truth.threads = threads;
     if (no_rotate) config.ground_truth.rotate = false;
     if (procedural >= 0) config.procedural.count = static_cast<size_t>(procedural);
+    if (scan_viewpoints >= 0) config.ground_truth.scan.viewpoints = scan_viewpoints;
     config.ground_truth.threads = dfnf::cap_threads(config.ground_truth.threads);
     std::vector<dfnf::InputPath> inputs{{config_path, "--config"},
                                         {config.meshes_dir.empty() ? dfnf::default_meshes_dir() : config.meshes_dir, "--meshes"}};
