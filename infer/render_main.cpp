@@ -5,8 +5,8 @@
 //               [--color shade|features|error] [--dataset DIR --mesh NAME --level 0.01] [--max-error 30]
 //   dfnf-render --input out.ply --color error ... -o coloured.ply
 //
-// -o NAME.ply writes the one input cloud instead, with the colour map as uchar red, green and
-// blue per point, to open in MeshLab or CloudCompare.
+// -o NAME.ply writes the one input cloud instead, with the colour map (features or error) as
+// uchar red, green and blue per point, to open in MeshLab or CloudCompare.
 // shade: grey, lit by each cloud's normals (PCA normals, k = 20, when a cloud has none);
 // features: the same, with the `label` = 1 points (dfnf's feature points) in red;
 // error: the angle between each point's normal and its surface-GT normal (the dataset's clean
@@ -90,6 +90,10 @@ int main(int argc, char** argv) {
     const bool coloured_cloud = std::filesystem::path(output).extension() == ".ply";
     if (coloured_cloud && inputs.size() != 1)
       throw dfnf::Error(fmt::format("-o {}: a coloured PLY takes one --input, not {}", output, inputs.size()));
+    if (coloured_cloud && mode == "shade")
+      throw dfnf::Error(fmt::format("-o {}: a coloured PLY needs --color features or error; with shade every point "
+                                    "would be the same grey, and a viewer shades the points itself",
+                                    output));
     if (!titles.empty() && titles.size() != inputs.size())
       throw dfnf::Error(fmt::format("{} titles for {} inputs: give one --title per --input", titles.size(), inputs.size()));
     std::unique_ptr<dfnf::ResultScorer> scorer;

@@ -42,6 +42,11 @@ TEST_CASE("dfnf-render -o x.ply colours the cloud per point for MeshLab and Clou
     std::ifstream log(dir.file("log"));
     const std::string text((std::istreambuf_iterator<char>(log)), {});
     CHECK(text.find("one --input") != std::string::npos);
+    CHECK(run("-i " + dir.file("in.ply") + " -o " + dir.file("grey.ply"), dir.file("log")) == 1);  // --color shade
+    std::ifstream shade_log(dir.file("log"));
+    const std::string shade_text((std::istreambuf_iterator<char>(shade_log)), {});
+    CHECK(shade_text.find("--color features or error") != std::string::npos);
+    CHECK_FALSE(std::ifstream(dir.file("grey.ply")).good());
     CHECK_FALSE(std::ifstream(dir.file("x.jpg")).good());
     CHECK_FALSE(std::ifstream(dir.file("two.ply")).good());
   }
