@@ -1,27 +1,16 @@
-// CGAL's AABB tree lives in this translation unit alone.
 #include "ground_truth/virtual_scan.h"
-
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
 #include <string>
 
 #include "core/error.h"
+#include "geometry/triangle_tree.h"
 #include "ground_truth/sample_mesh.h"
 #include "noise/gaussian_noise.h"
 
 namespace dfnf {
 
 namespace {
-using Kernel = CGAL::Simple_cartesian<double>;
-using Triangles = std::vector<Kernel::Triangle_3>;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-
-Kernel::Point_3 to_cgal(const Vec3& p) { return Kernel::Point_3(p.x(), p.y(), p.z()); }
 
 // `count` unit directions spread evenly over the sphere (a Fibonacci lattice).
 Points sphere_directions(int count) {
@@ -52,18 +41,7 @@ VirtualScan virtual_scan(const TriangleMesh& mesh, const VirtualScanParams& para
   const double diagonal = (high - low).norm();
   const Vec3 centre = (low + high) / 2;
 
-  Triangles triangles;
-  std::vector<int> face_of;  // the mesh face of each triangle in the tree
-  triangles.reserve(mesh.faces.size());
-  for (size_t f = 0; f < mesh.faces.size(); ++f) {
-    const auto& face = mesh.faces[f];
-    const Kernel::Triangle_3 t(to_cgal(mesh.vertices[face[0]]), to_cgal(mesh.vertices[face[1]]), to_cgal(mesh.vertices[face[2]]));
-    if (t.is_degenerate()) continue;
-    triangles.push_back(t);
-    face_of.push_back(static_cast<int>(f));
-  }
-  Tree tree(triangles.cbegin(), triangles.cend());
-  tree.build();
+  const TriangleTree triangles(mesh, "virtual scan");
 
   VirtualScan scan;
   for (const Vec3& d : sphere_directions(params.viewpoints)) scan.viewpoints.push_back(centre + params.distance * diagonal * d);
@@ -77,11 +55,11 @@ VirtualScan virtual_scan(const TriangleMesh& mesh, const VirtualScanParams& para
       const double length = sight.norm();
       // Facing the scanner (normals may point either way on an unoriented mesh: |cos|).
       if (std::abs(n.dot(sight)) < cos_max * length) continue;
-      const Kernel::Ray_3 ray(to_cgal(scan.viewpoints[v]), to_cgal(s));
-      const auto hit = tree.first_intersection(ray);
+      const TriangleTree::Kernel::Ray_3 ray(TriangleTree::point(scan.viewpoints[v]), TriangleTree::point(s));
+      const auto hit = triangles.tree().first_intersection(ray);
       if (!hit) continue;
-      const int face = face_of[static_cast<size_t>(hit->second - triangles.cbegin())];
-      const Kernel::Point_3* at = boost::get<Kernel::Point_3>(&hit->first);
+      const int face = triangles.face_of(hit->second);
+      const auto* at = boost::get<TriangleTree::Kernel::Point_3>(&hit->first);
       const bool reaches = face == samples.faces[i] ||
                            (at && (Vec3(at->x(), at->y(), at->z()) - s).norm() <= tolerance);
       if (!reaches) continue;

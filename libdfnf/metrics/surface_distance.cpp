@@ -1,24 +1,17 @@
-// CGAL lives in this translation unit alone: it costs about 30 s and 1.6 GB to compile.
+// CGAL's AABB tree (geometry/triangle_tree.h) costs about 30 s and 1.6 GB to compile here.
 #include "metrics/surface_distance.h"
-
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
 
 #include "core/error.h"
 #include "core/threads.h"
 #include "geometry/kd_tree.h"
+#include "geometry/triangle_tree.h"
 
 namespace dfnf {
 
 namespace {
-using Kernel = CGAL::Simple_cartesian<double>;
-using Triangles = std::vector<Kernel::Triangle_3>;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
-using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+using Kernel = TriangleTree::Kernel;
 
 // Mean over `from` of the squared distance to the nearest point of `to`.
 double mean_nearest_squared(const Points& from, const Points& to, int threads) {
@@ -32,34 +25,12 @@ double mean_nearest_squared(const Points& from, const Points& to, int threads) {
   return sum / static_cast<double>(from.size());
 }
 
-// The mesh's non-degenerate triangles, in an AABB tree ready for read-only distance queries.
-class TriangleTree {
- public:
-  explicit TriangleTree(const TriangleMesh& mesh) {
-    triangles_.reserve(mesh.faces.size());
-    auto point = [&](int v) { return Kernel::Point_3(mesh.vertices[v].x(), mesh.vertices[v].y(), mesh.vertices[v].z()); };
-    for (const auto& f : mesh.faces) {
-      const Kernel::Triangle_3 t(point(f[0]), point(f[1]), point(f[2]));
-      if (!t.is_degenerate()) triangles_.push_back(t);
-    }
-    if (triangles_.empty()) throw Error("distance to mesh: the mesh has no non-degenerate triangle");
-    tree_.insert(triangles_.cbegin(), triangles_.cend());
-    tree_.build();
-    tree_.accelerate_distance_queries();  // built once here, so that the queries are read-only
-  }
-  const Tree& tree() const { return tree_; }
-
- private:
-  Triangles triangles_;
-  Tree tree_;
-};
-
-Kernel::Point_3 to_cgal(const Vec3& p) { return Kernel::Point_3(p.x(), p.y(), p.z()); }
+Kernel::Point_3 to_cgal(const Vec3& p) { return TriangleTree::point(p); }
 
 }  // namespace
 
 std::vector<double> distances_to_mesh(const Points& points, const TriangleMesh& mesh, int threads) {
-  const TriangleTree triangles(mesh);
+  const TriangleTree triangles(mesh, "distance to mesh");
   std::vector<double> distances(points.size());
   const long n = static_cast<long>(points.size());
 #pragma omp parallel for schedule(dynamic, 256) num_threads(resolve_threads(threads))
@@ -68,7 +39,7 @@ std::vector<double> distances_to_mesh(const Points& points, const TriangleMesh& 
 }
 
 Normals nearest_face_normals(const Points& points, const TriangleMesh& mesh, int threads) {
-  const TriangleTree triangles(mesh);
+  const TriangleTree triangles(mesh, "distance to mesh");
   Normals normals(points.size());
   const long n = static_cast<long>(points.size());
 #pragma omp parallel for schedule(dynamic, 256) num_threads(resolve_threads(threads))
