@@ -46,10 +46,9 @@ double maps_per_second(LoadedModel& loaded, int64_t batch, double budget) {
   return static_cast<double>(calls * batch) / bench::seconds_since(start);
 }
 
-// The noise σ for `points` samples of `mesh` that gives σ / r_avg = `ratio`, r_avg being that
+// The noise σ that gives the `clean` samples σ / r_avg = `ratio` once added, r_avg being that
 // of the noisy cloud (fixed-point steps from the clean cloud's spacing).
-double noise_for_ratio(const TriangleMesh& mesh, size_t points, double ratio) {
-  const Points clean = sample_mesh_by_area(mesh, {points, 1}).points;
+double noise_for_ratio(const Points& clean, double ratio) {
   double sigma = ratio * compute_average_spacing(clean);
   for (int step = 0; step < 3; ++step) sigma = ratio * compute_average_spacing(add_gaussian_noise(clean, sigma, 2));
   return sigma;
@@ -80,8 +79,9 @@ int main(int argc, char** argv) {
     const Points reference = add_gaussian_noise(sample_mesh_by_area(mesh, {reference_points, 1}).points,
                                                 reference_level * diagonal, 2);
     const double ratio = reference_level * diagonal / compute_average_spacing(reference);
-    const double sigma = noise_for_ratio(mesh, points, ratio);
-    Points cloud = add_gaussian_noise(sample_mesh_by_area(mesh, {points, 1}).points, sigma, 2);
+    const Points clean = sample_mesh_by_area(mesh, {points, 1}).points;
+    const double sigma = noise_for_ratio(clean, ratio);
+    Points cloud = add_gaussian_noise(clean, sigma, 2);
     std::printf("%s, %zu points: sigma %.4g (%.4g %% of the diagonal), sigma / r_avg %.3f as at %zu points and %.3g %%\n",
                 mesh_path.c_str(), cloud.size(), sigma, 100 * sigma / diagonal, ratio, reference_points,
                 100 * reference_level);

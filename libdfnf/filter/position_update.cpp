@@ -129,6 +129,8 @@ void update_positions(Points& points, const Normals& normals, const PositionUpda
   if (params.k < 1 || n <= params.k)
     throw Error("position update: the cloud has " + std::to_string(n) + " points; k = " + std::to_string(params.k) +
                 " neighbours need more");
+  if (typical && typical->size() != points.size())
+    throw Error("position update: " + std::to_string(typical->size()) + " typical flags for " + std::to_string(n) + " points");
   const int threads = resolve_threads(params.threads);
   const size_t k = static_cast<size_t>(params.k);
   // Neighbourhoods and weights, fixed for this call; a spare slot (the point itself) pulls nothing.
@@ -145,8 +147,6 @@ void update_positions(Points& points, const Normals& normals, const PositionUpda
       }
       weights[i * k + slot] = static_cast<float>(w);
     }
-  if (typical && typical->size() != points.size())
-    throw Error("position update: " + std::to_string(typical->size()) + " typical flags for " + std::to_string(n) + " points");
   apply_sheet_weights(points, normals, neighbors, weights, k, params, threads, typical);
   Points next(points.size());
   for (int iteration = 0; iteration < params.iterations; ++iteration) {

@@ -24,9 +24,10 @@ class TriangleTree {
   using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
-  /// Throws dfnf::Error, naming `task`, when the mesh has no non-degenerate triangle. The
-  /// distance-query acceleration is built here, so that queries are read-only (thread-safe).
-  TriangleTree(const TriangleMesh& mesh, const std::string& task) {
+  /// Throws dfnf::Error, naming `task`, when the mesh has no non-degenerate triangle. With
+  /// `distance_queries`, their acceleration is built here, so that those queries are read-only
+  /// (thread-safe); ray shooting needs none.
+  TriangleTree(const TriangleMesh& mesh, const std::string& task, bool distance_queries) {
     triangles_.reserve(mesh.faces.size());
     for (size_t f = 0; f < mesh.faces.size(); ++f) {
       const auto& face = mesh.faces[f];
@@ -38,7 +39,7 @@ class TriangleTree {
     if (triangles_.empty()) throw Error(task + ": the mesh has no non-degenerate triangle");
     tree_.insert(triangles_.cbegin(), triangles_.cend());
     tree_.build();
-    tree_.accelerate_distance_queries();
+    if (distance_queries) tree_.accelerate_distance_queries();
   }
   TriangleTree(const TriangleTree&) = delete;
   TriangleTree& operator=(const TriangleTree&) = delete;

@@ -41,7 +41,7 @@ VirtualScan virtual_scan(const TriangleMesh& mesh, const VirtualScanParams& para
   const double diagonal = (high - low).norm();
   const Vec3 centre = (low + high) / 2;
 
-  const TriangleTree triangles(mesh, "virtual scan");
+  const TriangleTree triangles(mesh, "virtual scan", /*distance_queries=*/false);
 
   VirtualScan scan;
   for (const Vec3& d : sphere_directions(params.viewpoints)) scan.viewpoints.push_back(centre + params.distance * diagonal * d);

@@ -30,7 +30,7 @@ Kernel::Point_3 to_cgal(const Vec3& p) { return TriangleTree::point(p); }
 }  // namespace
 
 std::vector<double> distances_to_mesh(const Points& points, const TriangleMesh& mesh, int threads) {
-  const TriangleTree triangles(mesh, "distance to mesh");
+  const TriangleTree triangles(mesh, "distance to mesh", /*distance_queries=*/true);
   std::vector<double> distances(points.size());
   const long n = static_cast<long>(points.size());
 #pragma omp parallel for schedule(dynamic, 256) num_threads(resolve_threads(threads))
@@ -39,7 +39,7 @@ std::vector<double> distances_to_mesh(const Points& points, const TriangleMesh& 
 }
 
 Normals nearest_face_normals(const Points& points, const TriangleMesh& mesh, int threads) {
-  const TriangleTree triangles(mesh, "distance to mesh");
+  const TriangleTree triangles(mesh, "distance to mesh", /*distance_queries=*/true);
   Normals normals(points.size());
   const long n = static_cast<long>(points.size());
 #pragma omp parallel for schedule(dynamic, 256) num_threads(resolve_threads(threads))
