@@ -6,6 +6,7 @@
 add_library(dfnf_core STATIC
   core/atomic_file.cpp
   core/config_node.cpp
+  core/exact_sum.cpp
   core/global_quantile.cpp
   core/output_path.cpp
   core/point_cloud.cpp
@@ -110,7 +111,10 @@ if(DFNF_BUILD_LEARNING)
     train/trainer.cpp
     infer/inference_config.cpp
     infer/model_set.cpp
+    infer/pass_stages.cpp
     infer/point_cloud_filter.cpp
+    infer/tile_store.cpp
+    infer/tiled_filter.cpp
     evaluation/compare_methods.cpp
     evaluation/comparison_tables.cpp
   )

@@ -83,6 +83,7 @@ if(DFNF_BUILD_LEARNING)
     infer/infer_main_test.cpp
     infer/model_set_test.cpp
     infer/point_cloud_filter_test.cpp
+    infer/tiled_filter_test.cpp
     evaluation/compare_methods_test.cpp
   )
   target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

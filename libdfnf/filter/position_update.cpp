@@ -6,60 +6,20 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/exact_sum.h"
 #include "core/threads.h"
 #include "geometry/kd_tree.h"
 
 namespace dfnf {
 
-namespace {
-
-// σ̂ and ρ (see NormalNoise) from a table of k neighbours per point.
-NormalNoise noise_from_neighbors(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
-                                 size_t k, int threads, const std::vector<uint8_t>* typical = nullptr) {
-  const long n = static_cast<long>(points.size());
-  std::vector<double> offsets(points.size()), spacings(points.size());
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<double> along(k);
-#pragma omp for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      double spacing = 0;
-      for (size_t s = 0; s < k; ++s) {
-        const Vec3 d = points[neighbors[i * k + s]] - points[i];
-        along[s] = std::abs(normals[i].dot(d));
-        spacing += d.norm();
-      }
-      std::nth_element(along.begin(), along.begin() + k / 2, along.end());
-      offsets[i] = along[k / 2];
-      spacings[i] = spacing / static_cast<double>(k);
-    }
-  }
-  // Summed in index order: a reduction(+) would add per-thread partial sums, whose rounding
-  // depends on the thread count, and -j 1 and -j 2 would give different bytes.
-  // Only the typical points count, when flagged (a far cluster's offsets would lower σ̂).
-  double spacing_sum = 0;
-  size_t kept = 0;
-  for (size_t i = 0; i < spacings.size(); ++i)
-    if (!typical || (*typical)[i]) {
-      spacing_sum += spacings[i];
-      offsets[kept++] = offsets[i];
-    }
-  if (kept == 0) return {};
-  offsets.resize(kept);
-  // A pair's offset along n_i is N(0, 2σ²) on one sheet, whose median |·| is 0.954σ; the median
-  // over the neighbours ignores a far sheet that holds fewer than half of them.
-  auto middle = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
-  std::nth_element(offsets.begin(), middle, offsets.end());
-  return {*middle / 0.954, spacing_sum / static_cast<double>(kept)};
-}
-
 // The k nearest neighbours of every point, itself excluded; a point with fewer gets itself in
 // the spare slots.
-std::vector<uint32_t> neighbor_table(const Points& points, size_t k, int threads) {
+std::vector<uint32_t> nearest_neighbor_table(const Points& points, int k_neighbors, int threads) {
+  const size_t k = static_cast<size_t>(k_neighbors);
   const long n = static_cast<long>(points.size());
   std::vector<uint32_t> neighbors(points.size() * k);
   const KdTree tree(points);
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(resolve_threads(threads))
   {
     std::vector<Neighbor> found;
 #pragma omp for schedule(static)
@@ -74,16 +34,67 @@ std::vector<uint32_t> neighbor_table(const Points& points, size_t k, int threads
   return neighbors;
 }
 
+NormalNoiseSamples normal_noise_samples(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
+                                        int k_neighbors, const std::vector<size_t>* rows, int threads) {
+  const size_t k = static_cast<size_t>(k_neighbors);
+  const long n = static_cast<long>(rows ? rows->size() : points.size());
+  NormalNoiseSamples samples;
+  samples.offsets.resize(static_cast<size_t>(n));
+  samples.spacings.resize(static_cast<size_t>(n));
+#pragma omp parallel num_threads(resolve_threads(threads))
+  {
+    std::vector<double> along(k);
+#pragma omp for schedule(static)
+    for (long r = 0; r < n; ++r) {
+      const size_t i = rows ? (*rows)[static_cast<size_t>(r)] : static_cast<size_t>(r);
+      double spacing = 0;
+      for (size_t s = 0; s < k; ++s) {
+        const Vec3 d = points[neighbors[i * k + s]] - points[i];
+        along[s] = std::abs(normals[i].dot(d));
+        spacing += d.norm();
+      }
+      std::nth_element(along.begin(), along.begin() + static_cast<std::ptrdiff_t>(k / 2), along.end());
+      samples.offsets[static_cast<size_t>(r)] = along[k / 2];
+      samples.spacings[static_cast<size_t>(r)] = spacing / static_cast<double>(k);
+    }
+  }
+  return samples;
+}
+
+namespace {
+
+// σ̂ and ρ (see NormalNoise) from a table of k neighbours per point.
+NormalNoise noise_from_neighbors(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
+                                 size_t k, int threads, const std::vector<uint8_t>* typical = nullptr) {
+  NormalNoiseSamples samples = normal_noise_samples(points, normals, neighbors, static_cast<int>(k), nullptr, threads);
+  std::vector<double>& offsets = samples.offsets;
+  // An exact sum, the same bits for any thread count or split into tiles (core/exact_sum.h).
+  // Only the typical points count, when flagged (a far cluster's offsets would lower σ̂).
+  ExactSum spacing_sum;
+  size_t kept = 0;
+  for (size_t i = 0; i < samples.spacings.size(); ++i)
+    if (!typical || (*typical)[i]) {
+      spacing_sum.add(samples.spacings[i]);
+      offsets[kept++] = offsets[i];
+    }
+  if (kept == 0) return {};
+  offsets.resize(kept);
+  // A pair's offset along n_i is N(0, 2σ²) on one sheet, whose median |·| is 0.954σ; the median
+  // over the neighbours ignores a far sheet that holds fewer than half of them.
+  auto middle = offsets.begin() + static_cast<std::ptrdiff_t>(offsets.size() / 2);
+  std::nth_element(offsets.begin(), middle, offsets.end());
+  return {*middle / kMedianOffsetPerSigma, spacing_sum.value() / static_cast<double>(kept)};
+}
+
 // Scales every weight by exp(−((n_i·d)² + (n_k·d)²) / (2σ_d²)), d = p_k − p_i: a neighbour
 // further off the point's plane than the noise explains lies on another sheet (the far wall
 // of a thin part, whose normals are parallel and so pass the normal weight).
 // σ_d = max(sheet_scale·σ̂, min_sheet·ρ) (see the header).
 void apply_sheet_weights(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
                          std::vector<float>& weights, size_t k, const PositionUpdateParams& params, int threads,
-                         const std::vector<uint8_t>* typical) {
+                         const NormalNoise& measured) {
   if (params.sheet_scale <= 0) return;
   const long n = static_cast<long>(points.size());
-  const NormalNoise measured = noise_from_neighbors(points, normals, neighbors, k, threads, typical);
   const double noise = measured.sigma, spacing = measured.spacing;
   const double sigma = std::max(params.sheet_scale * noise, params.min_sheet * spacing);
   const double inv = 1 / (2 * sigma * sigma);
@@ -118,7 +129,7 @@ NormalNoise estimate_normal_noise(const Points& points, const Normals& normals, 
                 " neighbours need more");
   const int resolved = resolve_threads(threads);
   const size_t kk = static_cast<size_t>(k);
-  return noise_from_neighbors(points, normals, neighbor_table(points, kk, resolved), kk, resolved);
+  return noise_from_neighbors(points, normals, nearest_neighbor_table(points, k, resolved), kk, resolved);
 }
 
 void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params,
@@ -134,7 +145,17 @@ void update_positions(Points& points, const Normals& normals, const PositionUpda
   const int threads = resolve_threads(params.threads);
   const size_t k = static_cast<size_t>(params.k);
   // Neighbourhoods and weights, fixed for this call; a spare slot (the point itself) pulls nothing.
-  const std::vector<uint32_t> neighbors = neighbor_table(points, k, threads);
+  const std::vector<uint32_t> neighbors = nearest_neighbor_table(points, params.k, threads);
+  const NormalNoise noise =
+      params.sheet_scale > 0 ? noise_from_neighbors(points, normals, neighbors, k, threads, typical) : NormalNoise{};
+  update_positions_given_noise(points, normals, neighbors, noise, params);
+}
+
+void update_positions_given_noise(Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
+                                  const NormalNoise& noise, const PositionUpdateParams& params) {
+  const long n = static_cast<long>(points.size());
+  const int threads = resolve_threads(params.threads);
+  const size_t k = static_cast<size_t>(params.k);
   std::vector<float> weights(static_cast<size_t>(n) * k);
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long i = 0; i < n; ++i)
@@ -147,7 +168,7 @@ void update_positions(Points& points, const Normals& normals, const PositionUpda
       }
       weights[i * k + slot] = static_cast<float>(w);
     }
-  apply_sheet_weights(points, normals, neighbors, weights, k, params, threads, typical);
+  apply_sheet_weights(points, normals, neighbors, weights, k, params, threads, noise);
   Points next(points.size());
   for (int iteration = 0; iteration < params.iterations; ++iteration) {
 #pragma omp parallel for schedule(static) num_threads(threads)

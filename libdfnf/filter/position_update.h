@@ -52,4 +52,22 @@ NormalNoise estimate_normal_noise(const Points& points, const Normals& normals, 
 void update_positions(Points& points, const Normals& normals, const PositionUpdateParams& params = {},
                       const std::vector<uint8_t>* typical = nullptr);
 
+/// The pieces of update_positions, for a run that holds the cloud in parts (tiles):
+///   - nearest_neighbor_table: the k nearest other points of every point, k per point, nearest
+///     first (a point with fewer gets itself in the spare slots);
+///   - normal_noise_samples: per point of `rows` (every point when null), in that order, the
+///     median |n_i·(p_k − p_i)| over its neighbours (σ̂ is their median / kMedianOffsetPerSigma)
+///     and its mean neighbour distance (ρ is their mean);
+///   - update_positions_given_noise: update_positions with that table and σ̂, ρ given.
+/// A point's new position depends on the points within `iterations` hops of the table.
+std::vector<uint32_t> nearest_neighbor_table(const Points& points, int k, int threads = 0);
+struct NormalNoiseSamples {
+  std::vector<double> offsets, spacings;
+};
+NormalNoiseSamples normal_noise_samples(const Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
+                                        int k, const std::vector<size_t>* rows, int threads = 0);
+constexpr double kMedianOffsetPerSigma = 0.954;
+void update_positions_given_noise(Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
+                                  const NormalNoise& noise, const PositionUpdateParams& params = {});
+
 }  // namespace dfnf

@@ -7,10 +7,47 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/exact_sum.h"
 #include "core/threads.h"
 #include "geometry/kd_tree.h"
 
 namespace dfnf {
+
+std::vector<double> point_spacings(const Points& points, const KdTree& tree, int k, const std::vector<size_t>* rows,
+                                   int threads, double* reach) {
+  const long n = static_cast<long>(rows ? rows->size() : points.size());
+  std::vector<double> per_point(static_cast<size_t>(n));
+  double farthest = 0;
+#pragma omp parallel num_threads(resolve_threads(threads))
+  {
+    std::vector<Neighbor> neighbors;
+    double local_farthest = 0;
+#pragma omp for schedule(static)
+    for (long r = 0; r < n; ++r) {
+      const size_t i = rows ? (*rows)[static_cast<size_t>(r)] : static_cast<size_t>(r);
+      tree.knn_search(points[i], static_cast<size_t>(k) + 1, neighbors);  // +1: the point itself
+      double sum = 0;
+      int count = 0;
+      for (const Neighbor& nb : neighbors) {
+        if (nb.first == i) continue;
+        if (count == k) break;
+        sum += std::sqrt(nb.second);
+        ++count;
+      }
+      if (!neighbors.empty()) local_farthest = std::max(local_farthest, std::sqrt(neighbors.back().second));
+      per_point[static_cast<size_t>(r)] = count ? sum / count : 0.0;
+    }
+#pragma omp critical
+    farthest = std::max(farthest, local_farthest);
+  }
+  if (reach) *reach = farthest;
+  return per_point;
+}
+
+SpacingBand spacing_band(double median, double band) {
+  if (median > 0) return {median / band, median * band};
+  return {0, std::numeric_limits<double>::infinity()};
+}
 
 double compute_average_spacing(const Points& points, const KdTree& tree, const AverageSpacingParams& params,
                                std::vector<uint8_t>* typical) {
@@ -20,44 +57,23 @@ double compute_average_spacing(const Points& points, const KdTree& tree, const A
   if (n <= params.k)
     throw Error("the cloud has " + std::to_string(n) + " points; computing r_avg needs more than k = " +
                 std::to_string(params.k));
-  std::vector<double> per_point(static_cast<size_t>(n));
-  const int threads = resolve_threads(params.threads);
-#pragma omp parallel num_threads(threads)
-  {
-    std::vector<Neighbor> neighbors;
-#pragma omp for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      tree.knn_search(points[i], static_cast<size_t>(params.k) + 1, neighbors);  // +1: the point itself
-      double sum = 0;
-      int count = 0;
-      for (const Neighbor& nb : neighbors) {
-        if (nb.first == static_cast<size_t>(i)) continue;
-        if (count == params.k) break;
-        sum += std::sqrt(nb.second);
-        ++count;
-      }
-      per_point[i] = count ? sum / count : 0.0;
-    }
-  }
-  // The band about the median that counts (see the header); where over half the points coincide
-  // with 6 others the median is 0, and every point counts.
+  const std::vector<double> per_point = point_spacings(points, tree, params.k, nullptr, params.threads);
+  // The band about the median that counts (see the header).
   std::vector<double> sorted = per_point;
   const auto middle = sorted.begin() + n / 2;
   std::nth_element(sorted.begin(), middle, sorted.end());
-  const double median = *middle;
-  const double low = median > 0 ? median / params.band : 0;
-  const double high = median > 0 ? median * params.band : std::numeric_limits<double>::infinity();
-  // Summed in index order so that the result does not depend on the thread count.
-  double total = 0;
+  const SpacingBand band = spacing_band(*middle, params.band);
+  // An exact sum: the same bits whatever the order or the split (core/exact_sum.h).
+  ExactSum total;
   long counted = 0;
   if (typical) typical->assign(per_point.size(), 0);
   for (size_t i = 0; i < per_point.size(); ++i)
-    if (per_point[i] >= low && per_point[i] <= high) {
-      total += per_point[i];
+    if (band.holds(per_point[i])) {
+      total.add(per_point[i]);
       ++counted;
       if (typical) (*typical)[i] = 1;
     }
-  const double r_avg = counted ? total / static_cast<double>(counted) : 0;
+  const double r_avg = counted ? total.value() / static_cast<double>(counted) : 0;
   if (!(r_avg > 0)) throw Error("all points of the cloud coincide; r_avg is 0");
   return r_avg;
 }

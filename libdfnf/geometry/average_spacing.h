@@ -40,4 +40,20 @@ double compute_average_spacing(const Points& points, const KdTree& tree, const A
 /// The same, building its own kd-tree (for callers that need no tree afterwards).
 double compute_average_spacing(const Points& points, const AverageSpacingParams& params = {});
 
+/// The pieces of compute_average_spacing, for a run that holds the cloud in parts (tiles):
+/// d_i of the points `rows` (every point when null), in that order, over the points `tree`
+/// indexes. `reach`, when given, receives the largest distance the answer looked at (the
+/// farthest k-th neighbour): a part that holds every point within `reach` of its rows gives the
+/// d_i of the whole cloud.
+std::vector<double> point_spacings(const Points& points, const KdTree& tree, int k, const std::vector<size_t>* rows,
+                                   int threads = 0, double* reach = nullptr);
+
+/// The d_i that count: within [median / band, median × band]; every one when the median is 0
+/// (over half the points coincide with k others).
+struct SpacingBand {
+  double low = 0, high = 0;
+  bool holds(double d) const { return d >= low && d <= high; }
+};
+SpacingBand spacing_band(double median, double band);
+
 }  // namespace dfnf

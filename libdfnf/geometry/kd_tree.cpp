@@ -2,6 +2,8 @@
 
 #include <nanoflann.hpp>
 
+#include <algorithm>
+
 #include "core/error.h"
 
 namespace dfnf {
@@ -41,6 +43,7 @@ void KdTree::radius_search(const Vec3& query, double radius, std::vector<Neighbo
   out.clear();
   nanoflann::SearchParams params(32, 0.0f, /*sorted=*/false);
   impl_->tree.radiusSearch(query.data(), radius * radius, out, params);
+  std::sort(out.begin(), out.end(), [](const Neighbor& a, const Neighbor& b) { return a.first < b.first; });
 }
 
 void KdTree::knn_search(const Vec3& query, size_t k, std::vector<Neighbor>& out) const {
@@ -50,6 +53,8 @@ void KdTree::knn_search(const Vec3& query, size_t k, std::vector<Neighbor>& out)
   const size_t found = impl_->tree.knnSearch(query.data(), k, indices.data(), distances.data());
   out.resize(found);
   for (size_t i = 0; i < found; ++i) out[i] = {indices[i], distances[i]};
+  std::sort(out.begin(), out.end(),
+            [](const Neighbor& a, const Neighbor& b) { return a.second < b.second || (a.second == b.second && a.first < b.first); });
 }
 
 size_t KdTree::nearest(const Vec3& query, double* distance2) const {

@@ -21,10 +21,12 @@ class KdTree {
   KdTree(const KdTree&) = delete;
   KdTree& operator=(const KdTree&) = delete;
 
-  /// All points with distance < `radius` from `query`, in the tree's traversal order (the same
-  /// on every run). Clears `out` first.
+  /// All points with distance < `radius` from `query`, by ascending index. Clears `out` first.
+  /// The order, like every answer here, does not depend on the tree's shape: a tree over a
+  /// subset, indexed in the same order, sums a neighbourhood in the same order, to the bit.
   void radius_search(const Vec3& query, double radius, std::vector<Neighbor>& out) const;
-  /// The `k` nearest points (fewer if the set is smaller), nearest first. Clears `out` first.
+  /// The `k` nearest points (fewer if the set is smaller), nearest first, ties by ascending
+  /// index. Clears `out` first.
   void knn_search(const Vec3& query, size_t k, std::vector<Neighbor>& out) const;
   /// Index of the nearest point; its squared distance into `distance2` when given.
   size_t nearest(const Vec3& query, double* distance2 = nullptr) const;

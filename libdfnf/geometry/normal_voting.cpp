@@ -164,17 +164,17 @@ Vec3 decide_face(Plane& sharp, const Vote& winner, const std::vector<Vote>& vote
 
 }  // namespace
 
-double estimate_plane_noise(const Points& points, const Normals& normals, const KdTree& tree, double r_avg,
-                            const NormalVotingParams& params, const std::vector<uint8_t>* typical) {
-  if (points.empty()) return 0.0;
-  const long n = static_cast<long>(points.size());
+std::vector<double> plane_noise_distances(const Points& points, const Normals& normals, const KdTree& tree, double r_avg,
+                                          const NormalVotingParams& params, const std::vector<size_t>* rows) {
+  const long n = static_cast<long>(rows ? rows->size() : points.size());
   const double radius = params.radius * r_avg, inv_h2 = 1 / (radius * radius);
-  std::vector<double> distances(points.size(), 0.0);
+  std::vector<double> distances(static_cast<size_t>(n), 0.0);
 #pragma omp parallel num_threads(resolve_threads(params.threads))
   {
     std::vector<Neighbor> ball;
 #pragma omp for schedule(dynamic, 256)
-    for (long i = 0; i < n; ++i) {
+    for (long r = 0; r < n; ++r) {
+      const size_t i = rows ? (*rows)[static_cast<size_t>(r)] : static_cast<size_t>(r);
       tree.radius_search(points[i], radius, ball);
       Vec3 centroid = Vec3::Zero();
       double total = 0;
@@ -183,9 +183,16 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
         centroid += w * (points[nb.first] - points[i]);
         total += w;
       }
-      distances[i] = total > 0 ? std::abs(normals[i].dot(centroid / total)) : 0.0;
+      distances[static_cast<size_t>(r)] = total > 0 ? std::abs(normals[i].dot(centroid / total)) : 0.0;
     }
   }
+  return distances;
+}
+
+double estimate_plane_noise(const Points& points, const Normals& normals, const KdTree& tree, double r_avg,
+                            const NormalVotingParams& params, const std::vector<uint8_t>* typical) {
+  if (points.empty()) return 0.0;
+  std::vector<double> distances = plane_noise_distances(points, normals, tree, r_avg, params, nullptr);
   if (typical) {
     size_t kept = 0;
     for (size_t i = 0; i < distances.size(); ++i)
@@ -195,14 +202,20 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
   }
   auto middle = distances.begin() + static_cast<std::ptrdiff_t>(distances.size() / 2);
   std::nth_element(distances.begin(), middle, distances.end());
-  return 1.4826 * *middle;
+  return kPlaneNoisePerMedian * *middle;
 }
 
 void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normals& normals, const std::vector<uint8_t>* typical,
                   const NormalVotingParams& params, Normals* hedged, const Normals* no_rival_normals) {
-  const long n = static_cast<long>(points.size());
-  const double radius = params.radius * r_avg, fit_radius = params.fit_radius * r_avg;
   const double noise = estimate_plane_noise(points, normals, tree, r_avg, params, typical);
+  vote_normals_given_noise(points, tree, r_avg, noise, normals, nullptr, params, hedged, no_rival_normals);
+}
+
+void vote_normals_given_noise(const Points& points, const KdTree& tree, double r_avg, double noise, Normals& normals,
+                              const std::vector<size_t>* rows, const NormalVotingParams& params, Normals* hedged,
+                              const Normals* no_rival_normals) {
+  const long n = static_cast<long>(rows ? rows->size() : points.size());
+  const double radius = params.radius * r_avg, fit_radius = params.fit_radius * r_avg;
   const double tau = std::max(params.min_tolerance * r_avg, params.tolerance_scale * noise);
   // The spacing within the surface: r_avg less the noise across it (a pair's squared distance
   // gains 2σ² from it), not below r_avg/2. The nearest clean sample is blurred on this scale.
@@ -221,7 +234,8 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
     std::vector<Voter> voters;
     std::vector<Vote> votes;
 #pragma omp for schedule(dynamic, 64)
-    for (long i = 0; i < n; ++i) {
+    for (long r = 0; r < n; ++r) {
+      const size_t i = rows ? (*rows)[static_cast<size_t>(r)] : static_cast<size_t>(r);
       tree.radius_search(points[i], std::max(radius, fit_radius), ball);
       voters.clear();
       for (const Neighbor& nb : ball)

@@ -76,4 +76,18 @@ void vote_normals(const Points& points, const KdTree& tree, double r_avg, Normal
                   const std::vector<uint8_t>* typical = nullptr, const NormalVotingParams& params = {},
                   Normals* hedged = nullptr, const Normals* no_rival_normals = nullptr);
 
+/// The pieces of the two calls above, for a run that holds the cloud in parts (tiles). A part
+/// that holds every point within max(R_v, R_f)·r_avg of its rows gives them the whole cloud's
+/// answers.
+///   - plane_noise_distances: the distances whose median, × 1.4826, is σ̂, of the points `rows`
+///     (every point when null), in that order;
+///   - vote_normals_given_noise: vote_normals with σ̂ = `noise`, replacing (and hedging) only
+///     the normals of `rows` (every point when null); every vote still sees all input normals.
+std::vector<double> plane_noise_distances(const Points& points, const Normals& normals, const KdTree& tree, double r_avg,
+                                          const NormalVotingParams& params, const std::vector<size_t>* rows);
+constexpr double kPlaneNoisePerMedian = 1.4826;
+void vote_normals_given_noise(const Points& points, const KdTree& tree, double r_avg, double noise, Normals& normals,
+                              const std::vector<size_t>* rows, const NormalVotingParams& params = {},
+                              Normals* hedged = nullptr, const Normals* no_rival_normals = nullptr);
+
 }  // namespace dfnf

@@ -81,38 +81,7 @@ double median_sigma(std::vector<double>& samples, int k) {
   if (samples.empty()) return 0;
   const auto middle = samples.begin() + static_cast<std::ptrdiff_t>(samples.size() / 2);
   std::nth_element(samples.begin(), middle, samples.end());
-  // s_p² is σ²·χ²_ν/ν, ν = m − 6, whose median is about σ²(1 − 2/(9ν))³ (Wilson–Hilferty).
-  const double dof = static_cast<double>(k + 1 - kQuadricTerms);
-  return *middle / std::pow(1 - 2 / (9 * dof), 1.5);
-}
-
-// One pass over the sampled points: the k-nearest fit when `height` ≤ 0, else the cylinder of
-// that half-height.
-double noise_pass(const Points& points, const KdTree& tree, const std::vector<size_t>& sampled,
-                  const SurfaceNoiseParams& params, double height) {
-  const size_t m = static_cast<size_t>(params.k) + 1;
-  const long n = static_cast<long>(sampled.size());
-  std::vector<double> samples(sampled.size(), -1.0);
-#pragma omp parallel num_threads(resolve_threads(params.threads))
-  {
-    std::vector<Neighbor> found;
-    Frame frame;
-#pragma omp for schedule(dynamic, 256)
-    for (long i = 0; i < n; ++i) {
-      const Vec3& p = points[sampled[static_cast<size_t>(i)]];
-      tree.knn_search(p, m, found);
-      if (height > 0) {
-        const double rho2 = found.back().second;
-        tree.radius_search(p, std::sqrt(rho2 + height * height) * (1 + 1e-12), found);
-        if (!principal_frame(points, found, frame)) continue;
-        keep_cylinder(points, p, frame, m, found);
-      } else if (!principal_frame(points, found, frame)) {
-        continue;
-      }
-      samples[static_cast<size_t>(i)] = quadric_residual(points, found, frame);
-    }
-  }
-  return median_sigma(samples, params.k);
+  return surface_noise_from_median(*middle, k);
 }
 
 }  // namespace
@@ -127,14 +96,62 @@ double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& pa
     throw Error("surface noise: the cloud has " + std::to_string(points.size()) + " points; k = " +
                 std::to_string(params.k) + " neighbours need more");
   const KdTree tree(points);
-  const size_t stride = (points.size() + params.max_samples - 1) / params.max_samples;
+  const size_t stride = surface_noise_stride(points.size(), params);
   std::vector<size_t> sampled;
   for (size_t i = 0; i < points.size(); i += stride)
     if (!typical || (*typical)[i]) sampled.push_back(i);
-  double sigma = noise_pass(points, tree, sampled, params, 0);
-  for (int pass = 0; pass < params.refinements && sigma > 0; ++pass)
-    sigma = noise_pass(points, tree, sampled, params, params.height_span * sigma);
+  std::vector<double> samples = surface_noise_samples(points, tree, sampled, params, 0);
+  double sigma = median_sigma(samples, params.k);
+  for (int pass = 0; pass < params.refinements && sigma > 0; ++pass) {
+    samples = surface_noise_samples(points, tree, sampled, params, params.height_span * sigma);
+    sigma = median_sigma(samples, params.k);
+  }
   return sigma;
+}
+
+size_t surface_noise_stride(size_t points, const SurfaceNoiseParams& params) {
+  return (points + params.max_samples - 1) / params.max_samples;
+}
+
+double surface_noise_from_median(double median, int k) {
+  // s_p² is σ²·χ²_ν/ν, ν = m − 6, whose median is about σ²(1 − 2/(9ν))³ (Wilson–Hilferty).
+  const double dof = static_cast<double>(k + 1 - kQuadricTerms);
+  return median / std::pow(1 - 2 / (9 * dof), 1.5);
+}
+
+std::vector<double> surface_noise_samples(const Points& points, const KdTree& tree, const std::vector<size_t>& rows,
+                                          const SurfaceNoiseParams& params, double height, double* reach) {
+  const size_t m = static_cast<size_t>(params.k) + 1;
+  const long n = static_cast<long>(rows.size());
+  std::vector<double> samples(rows.size(), -1.0);
+  double farthest = 0;
+#pragma omp parallel num_threads(resolve_threads(params.threads))
+  {
+    std::vector<Neighbor> found;
+    Frame frame;
+    double local_farthest = 0;
+#pragma omp for schedule(dynamic, 256)
+    for (long i = 0; i < n; ++i) {
+      const Vec3& p = points[rows[static_cast<size_t>(i)]];
+      tree.knn_search(p, m, found);
+      if (found.empty()) continue;
+      if (height > 0) {
+        const double radius = std::sqrt(found.back().second + height * height) * (1 + 1e-12);
+        local_farthest = std::max(local_farthest, radius);
+        tree.radius_search(p, radius, found);
+        if (!principal_frame(points, found, frame)) continue;
+        keep_cylinder(points, p, frame, m, found);
+      } else {
+        local_farthest = std::max(local_farthest, std::sqrt(found.back().second));
+        if (!principal_frame(points, found, frame)) continue;
+      }
+      samples[static_cast<size_t>(i)] = quadric_residual(points, found, frame);
+    }
+#pragma omp critical
+    farthest = std::max(farthest, local_farthest);
+  }
+  if (reach) *reach = farthest;
+  return samples;
 }
 
 }  // namespace dfnf

@@ -30,6 +30,8 @@
 
 namespace dfnf {
 
+class KdTree;
+
 struct SurfaceNoiseParams {
   int k = 20;              ///< neighbours per fit (at least 7: six parameters and one residual)
   int refinements = 2;     ///< cylinder passes after the k-nearest pass (0 = the k-nearest fit alone)
@@ -46,5 +48,19 @@ struct SurfaceNoiseParams {
 /// Throws dfnf::Error if N ≤ k, k < 7, refinements < 0, height_span ≤ 0 or max_samples = 0.
 double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params = {},
                               const std::vector<uint8_t>* typical = nullptr);
+
+/// The pieces of estimate_surface_noise, for a run that holds the cloud in parts (tiles). The
+/// sampled points are the typical ones among every surface_noise_stride()-th, counted in input
+/// order; each pass takes the median of the samples ≥ 0 of all of them.
+///   - surface_noise_samples: s_p of the points `rows` of `points` (indexed by `tree`), in that
+///     order, by the k-nearest fit when `height` ≤ 0, else by the cylinder of that half-height
+///     (the next pass's height is height_span × the σ̂ before); −1 for a degenerate fit. `reach`
+///     receives the largest distance looked at: a part holding every point within it of its
+///     rows gives the whole cloud's samples;
+///   - surface_noise_from_median: σ̂ from the median sample.
+size_t surface_noise_stride(size_t points, const SurfaceNoiseParams& params);
+std::vector<double> surface_noise_samples(const Points& points, const KdTree& tree, const std::vector<size_t>& rows,
+                                          const SurfaceNoiseParams& params, double height, double* reach = nullptr);
+double surface_noise_from_median(double median, int k);
 
 }  // namespace dfnf

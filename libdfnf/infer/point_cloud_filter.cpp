@@ -5,17 +5,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "core/error.h"
+#include "core/exact_sum.h"
 #include "core/threads.h"
 #include "geometry/kd_tree.h"
 #include "geometry/surface_noise.h"
 #include "infer/model_set.h"
-#include "patch/height_map.h"
-#include "patch/patch_frame_labels.h"
-#include "patch/resize_maps.h"
+#include "geometry/average_spacing.h"
+#include "geometry/normal_voting.h"
 
 namespace dfnf {
 
@@ -24,85 +23,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-std::string format_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
-
-// Runs `model` over the maps of `centers` in batches; `consume(first, output)` gets each
-// batch's output (B×K) with the frames of that batch.
-// `on_batch(done)` after each batch, with the maps done so far.
-template <class Consume>
-void run_batches(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
-                 NetworkWork& work, Consume consume, const std::function<void(size_t)>& on_batch = {}) {
-  torch::NoGradGuard no_grad;
-  const int m = generator.size();
-  const int input = loaded.model->input_size();
-  std::vector<float> maps, resized;
-  std::vector<Mat3> frames;
-  for (size_t first = 0; first < centers.size(); first += batch_size) {
-    const size_t count = std::min(batch_size, centers.size() - first);
-    maps.resize(count * m * m);
-    frames.resize(count);
-    generator.compute_into(centers.data() + first, count, maps.data(), frames.data(), nullptr);
-    float* data = maps.data();
-    if (input != m) {
-      resized.resize(count * input * input);
-      resize_maps(maps.data(), count, m, input, resized.data());
-      data = resized.data();
-    }
-    const torch::Tensor x = torch::from_blob(data, {static_cast<int64_t>(count), 1, input, input});
-    const auto forward_start = Clock::now();
-    const torch::Tensor out = loaded.model->forward(x).contiguous();
-    work.seconds += since(forward_start);
-    work.maps += count;
-    consume(first, out, frames);
-    if (on_batch) on_batch(first + count);
-  }
-}
-
-// The net's normal at each centre, in the world frame, and, for a feature net, its second
-// normal into `second` and the probability that the point lies on the first one's face into
-// `membership`. A 6-output net (ordered pair) gives its dominant normal first, with
-// membership 1. A 7-output net (unordered pair plus a membership logit) gives its likelier face
-// first, with that face's probability (≥ ½).
-void predict_normals(const HeightMapGenerator& generator, const Points& centers, LoadedModel& loaded, size_t batch_size,
-                     NetworkWork& work, Normals& dominant, Normals* second = nullptr,
-                     std::vector<float>* membership = nullptr, const std::function<void(size_t)>& on_batch = {}) {
-  dominant.assign(centers.size(), Vec3::Zero());
-  if (second) second->assign(centers.size(), Vec3::Zero());
-  if (membership) membership->assign(centers.size(), 1.0f);
-  run_batches(generator, centers, loaded, batch_size, work,
-              [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>& frames) {
-                const float* o = out.data_ptr<float>();
-                const int64_t stride = out.size(1);
-                for (int64_t b = 0; b < out.size(0); ++b) {
-                  const float* row = o + b * stride;
-                  Vec3 normal = patch_output_to_normal(frames[b], Vec3(row[0], row[1], row[2]));
-                  if (normal.squaredNorm() == 0) normal = frames[b].col(2);  // a degenerate output: the PCA normal
-                  Vec3 other = stride >= 6 ? patch_output_to_normal(frames[b], Vec3(row[3], row[4], row[5])) : Vec3::Zero();
-                  float p = 1.0f;
-                  if (stride >= 7) {
-                    p = 1.0f / (1.0f + std::exp(-row[6]));
-                    if (p < 0.5f && other.squaredNorm() > 0) {
-                      std::swap(normal, other);
-                      p = 1.0f - p;
-                    }
-                  }
-                  dominant[first + b] = normal;
-                  if (second) (*second)[first + b] = other;
-                  if (membership) (*membership)[first + b] = p;
-                }
-              },
-              on_batch);
-}
-
-Points gather(const Points& points, const std::vector<size_t>& rows) {
-  Points out(rows.size());
-  for (size_t k = 0; k < rows.size(); ++k) out[k] = points[rows[k]];
-  return out;
-}
 
 }  // namespace
 
@@ -125,129 +45,40 @@ Vec3 expected_angle_minimizer(const Vec3& likelier, const Vec3& other, double p)
   return (likelier * std::cos(t) + ortho * std::sin(t)).normalized();
 }
 
-Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, const std::vector<uint8_t>& feature,
-                         double r_avg, double neighbors_radius, int threads) {
-  Points centers = cloud;
-  const KdTree tree(cloud);
-  const long n = static_cast<long>(cloud.size());
-#pragma omp parallel num_threads(resolve_threads(threads))
-  {
-    std::vector<Neighbor> patch;
-#pragma omp for schedule(dynamic, 64)
-    for (long i = 0; i < n; ++i) {
-      if (!feature[i]) continue;
-      tree.radius_search(cloud[i], neighbors_radius, patch);
-      size_t lowest = static_cast<size_t>(i);
-      for (const Neighbor& nb : patch)
-        if (nb.first != static_cast<size_t>(i) &&
-            (lowest == static_cast<size_t>(i) || scores[nb.first] < scores[lowest] ||
-             (scores[nb.first] == scores[lowest] && nb.first < lowest)))
-          lowest = nb.first;
-      const Vec3 direction = cloud[lowest] - cloud[i];
-      if (direction.norm() > 0) centers[i] = cloud[i] + scores[i] * r_avg * direction.normalized();
-    }
-  }
-  return centers;
-}
-
 PassResult estimate_normals(const Points& cloud, ModelSet& models, const InferenceParams& params, StageTimes* times,
                             const StageCallback& on_stage) {
   // Shares of the call: the classifier's maps, then the normal nets' maps, then voting.
-  const auto report = [&](const char* stage, double begin, double end, size_t done, size_t total) {
-    if (on_stage) on_stage(stage, begin + (end - begin) * (total ? static_cast<double>(done) / total : 1.0));
+  const auto share = [&](const char* stage, double begin, double end) -> BatchCallback {
+    if (!on_stage) return {};
+    return [=, &on_stage](size_t done, size_t total) {
+      on_stage(stage, begin + (end - begin) * (total ? static_cast<double>(done) / total : 1.0));
+    };
   };
   StageTimes local;
   StageTimes& t = times ? *times : local;
   torch::set_num_threads(resolve_threads(params.threads));
   PassResult pass;
-  auto start = Clock::now();
+  const auto start = Clock::now();
   const KdTree tree(cloud);
   AverageSpacingParams spacing = params.spacing;
   spacing.threads = params.threads;
   pass.r_avg = compute_average_spacing(cloud, tree, spacing, &pass.typical);
-  // Each model sees maps made the way it was trained (the frame centre may differ; the radius
-  // is the same for all three, checked by load_model_set).
-  auto maps_for = [&](const LoadedModel& model) {
-    HeightMapParams hm = model.config.height_map;
-    hm.threads = params.threads;
-    return HeightMapGenerator(cloud, tree, pass.r_avg, hm);
-  };
-  const HeightMapGenerator classifier_maps = maps_for(models.classifier);
-  const HeightMapGenerator feature_maps = maps_for(models.feature);
-  const HeightMapGenerator nonfeature_maps = maps_for(models.nonfeature);
+  const PassMaps maps(cloud, tree, pass.r_avg, models, params.threads);
   t.spacing += since(start);
 
-  const size_t n = cloud.size();
-  const double threshold = feature_threshold(params, models);
-  start = Clock::now();
-  pass.scores.resize(n);
-  pass.feature.resize(n);
-  run_batches(classifier_maps, cloud, models.classifier, params.batch_size, t.classifier,
-              [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>&) {
-                const torch::Tensor score = LeNetImpl::score(out);
-                const float* s = score.data_ptr<float>();
-                for (int64_t b = 0; b < score.size(0); ++b) {
-                  pass.scores[first + b] = s[b];
-                  pass.feature[first + b] = s[b] > threshold;
-                }
-              },
-              [&](size_t done) { report("classify", 0.0, 0.45, done, n); });
-  t.classify += since(start);
-
-  start = Clock::now();
-  pass.centers = params.perturb ? perturbed_centers(cloud, pass.scores, pass.feature, pass.r_avg, classifier_maps.radius(), params.threads)
-                                : cloud;
-  t.perturb += since(start);
-
-  start = Clock::now();
-  pass.normals.assign(n, Vec3::Zero());
-  pass.secondary.assign(n, Vec3::Zero());
-  std::vector<size_t> feature_rows, other_rows;
-  for (size_t i = 0; i < n; ++i) (pass.feature[i] ? feature_rows : other_rows).push_back(i);
-  pass.membership.assign(n, 1.0f);
-  Normals dominant, second;
-  std::vector<float> membership;
-  const bool fallback = params.vote && params.no_rival_fallback;
-  const size_t normal_maps = feature_rows.size() + (fallback ? n : other_rows.size());
-  predict_normals(feature_maps, gather(pass.centers, feature_rows), models.feature, params.batch_size, t.feature, dominant,
-                  &second, &membership, [&](size_t done) { report("normals", 0.45, 0.9, done, normal_maps); });
-  for (size_t k = 0; k < feature_rows.size(); ++k) {
-    pass.normals[feature_rows[k]] = dominant[k];
-    pass.secondary[feature_rows[k]] = second[k];
-    pass.membership[feature_rows[k]] = membership[k];
-  }
-  // The non-feature net, about p itself. For the voting fallback it runs at every point, the
-  // feature points too: where voting finds no second face in the ball, its normal is the better one.
+  classify_points(maps, models, params, feature_threshold(params, models), nullptr, pass, t, share("classify", 0.0, 0.45));
   Normals plain;
-  const auto after_feature = [&](size_t done) { report("normals", 0.45, 0.9, feature_rows.size() + done, normal_maps); };
-  if (fallback) {
-    predict_normals(nonfeature_maps, cloud, models.nonfeature, params.batch_size, t.nonfeature, plain, nullptr, nullptr,
-                    after_feature);
-    for (const size_t i : other_rows) pass.normals[i] = plain[i];
-  } else {
-    predict_normals(nonfeature_maps, gather(cloud, other_rows), models.nonfeature, params.batch_size, t.nonfeature, dominant,
-                    nullptr, nullptr, after_feature);
-    for (size_t k = 0; k < other_rows.size(); ++k) pass.normals[other_rows[k]] = dominant[k];
-  }
-  report("voting", 0.9, 1.0, 0, 1);
+  estimate_point_normals(cloud, tree, maps, models, params, pass.r_avg, nullptr, pass, plain, t, share("normals", 0.45, 0.9));
+  if (on_stage) on_stage("voting", 0.9);
   const auto voting_start = Clock::now();
-  if (params.vote) {
-    NormalVotingParams voting = params.voting;
-    voting.threads = params.threads;
-    Normals hedged;
-    vote_normals(cloud, tree, pass.r_avg, pass.normals, &pass.typical, voting, params.hedge ? &hedged : nullptr,
-                 fallback ? &plain : nullptr);
-    pass.sharp = pass.normals;
-    if (params.hedge) pass.normals = std::move(hedged);
-  } else {
-    pass.sharp = pass.normals;
-    if (params.hedge)
-      for (const size_t i : feature_rows)
-        pass.normals[i] = expected_angle_minimizer(pass.sharp[i], pass.secondary[i], pass.membership[i]);
-  }
+  NormalVotingParams voting = params.voting;
+  voting.threads = params.threads;
+  const double plane_noise =
+      params.vote ? estimate_plane_noise(cloud, pass.normals, tree, pass.r_avg, voting, &pass.typical) : 0.0;
   t.voting += since(voting_start);
-  t.normals += since(start);
-  report("voting", 0.9, 1.0, 1, 1);
+  t.normals += since(voting_start);
+  vote_point_normals(cloud, tree, pass.r_avg, plane_noise, params, nullptr, plain, pass, t);
+  if (on_stage) on_stage("voting", 1.0);
   return pass;
 }
 
@@ -256,14 +87,14 @@ namespace {
 // The RMS distance between corresponding points of `a` and `b`, over the `typical` ones (a far
 // cluster, which barely moves, would lower it).
 double rms_distance(const Points& a, const Points& b, const std::vector<uint8_t>& typical) {
-  double sum = 0;
+  ExactSum sum;  // the same bits as a tiled run's (core/exact_sum.h)
   size_t counted = 0;
   for (size_t i = 0; i < a.size(); ++i)
     if (typical[i]) {
-      sum += (a[i] - b[i]).squaredNorm();
+      sum.add((a[i] - b[i]).squaredNorm());
       ++counted;
     }
-  return counted ? std::sqrt(sum / static_cast<double>(counted)) : 0.0;
+  return counted ? std::sqrt(sum.value() / static_cast<double>(counted)) : 0.0;
 }
 
 // Pulls every point of `cloud` back to within `cap` of where it started; returns the RMS
@@ -328,15 +159,7 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
                             : cap_moves(cloud, before, before, std::numeric_limits<double>::infinity(), pass.typical);
       pass.noise = noise;
       const double travelled = adaptive && params.total_shift > 0 ? scale_back(cloud, start, params.total_shift * noise, pass.typical) : 0;
-      if (travelled > 0)
-        pass.stopped = "pass " + std::to_string(iteration) + " took the points " + format_number(travelled) +
-                       " (RMS) from the input, past " + format_number(params.total_shift) + " × the noise " +
-                       format_number(noise);
-      else if (adaptive && pass.moved <= params.stop_shift * noise)
-        pass.stopped = "pass " + std::to_string(iteration) + " moved the points by " + format_number(pass.moved) +
-                       " (RMS), under " + format_number(params.stop_shift) + " × the noise " + format_number(noise);
-      else if (adaptive && iteration == passes)
-        pass.stopped = "the most passes, " + std::to_string(passes) + ", were run";
+      if (adaptive) pass.stopped = adaptive_stop_reason(params, iteration, passes, pass.moved, travelled, noise);
       t.update += since(begin);
     }
     if (on_progress) on_progress(iteration, planned, params.move_points ? "update" : "voting", 1.0);

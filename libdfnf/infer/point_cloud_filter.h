@@ -21,6 +21,7 @@
 
 #include "core/types.h"
 #include "infer/inference_params.h"
+#include "infer/pass_stages.h"
 
 namespace dfnf {
 
@@ -74,11 +75,6 @@ using StageCallback = std::function<void(const char* stage, double fraction)>;
 /// Steps 1-5 on `cloud`. Throws dfnf::Error for a cloud too small for r_avg or a patch.
 PassResult estimate_normals(const Points& cloud, ModelSet& models, const InferenceParams& params = {},
                             StageTimes* times = nullptr, const StageCallback& on_stage = {});
-
-/// The perturbed centres of step 4: p̃_i for feature points, p_i for the others. `neighbors_radius`
-/// is the patch radius; `scores` are ϖ; `cloud` is not changed.
-Points perturbed_centers(const Points& cloud, const std::vector<float>& scores, const std::vector<uint8_t>& feature,
-                         double r_avg, double neighbors_radius, int threads = 0);
 
 /// κ passes (or one, for normals only). `on_pass(iteration, cloud, pass)` after each one, with
 /// the normals the pass estimated before it moved the points. When points move, the result is

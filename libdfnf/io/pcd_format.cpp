@@ -259,18 +259,38 @@ PcdType pcd_type(ScalarType type) {
 
 }  // namespace
 
-void write_pcd(std::ostream& out, const PointCloud& cloud, bool float_coordinates) {
+namespace {
+
+// The fields as PCD writes them: red, green, blue (all uchar) packed into `rgb`, then the others.
+struct PcdLayout {
+  const ScalarField* channel[3] = {nullptr, nullptr, nullptr};
+  bool rgb = false;
+  std::vector<const ScalarField*> others;
+};
+
+PcdLayout pcd_layout(const PointCloud& cloud) {
   const size_t n = cloud.size();
   if (cloud.has_normals() && cloud.normals.size() != n)
     throw Error(fmt::format("cannot write PCD: {} normals for {} points", cloud.normals.size(), n));
-  const ScalarField* channel[3] = {cloud.find_scalar("red"), cloud.find_scalar("green"), cloud.find_scalar("blue")};
-  const bool rgb = std::all_of(channel, channel + 3, [](const ScalarField* f) { return f && f->type == ScalarType::UInt8; });
-  std::vector<const ScalarField*> others;
+  PcdLayout layout;
+  layout.channel[0] = cloud.find_scalar("red");
+  layout.channel[1] = cloud.find_scalar("green");
+  layout.channel[2] = cloud.find_scalar("blue");
+  layout.rgb = std::all_of(layout.channel, layout.channel + 3,
+                           [](const ScalarField* f) { return f && f->type == ScalarType::UInt8; });
   for (const auto& field : cloud.scalars) {
     if (field.values.size() != n)
       throw Error(fmt::format("cannot write PCD: scalar '{}' has {} values for {} points", field.name, field.values.size(), n));
-    if (!(rgb && std::find(channel, channel + 3, &field) != channel + 3)) others.push_back(&field);
+    if (!(layout.rgb && std::find(layout.channel, layout.channel + 3, &field) != layout.channel + 3))
+      layout.others.push_back(&field);
   }
+  return layout;
+}
+
+}  // namespace
+
+void write_pcd_header(std::ostream& out, size_t n, const PointCloud& cloud, bool float_coordinates) {
+  const PcdLayout layout = pcd_layout(cloud);
   const ScalarType coordinate = float_coordinates ? ScalarType::Float32 : ScalarType::Float64;
   std::string names = "x y z", sizes, types, counts;
   if (cloud.has_normals()) names += " normal_x normal_y normal_z";
@@ -280,13 +300,13 @@ void write_pcd(std::ostream& out, const PointCloud& cloud, bool float_coordinate
     types += fmt::format(" {}", pcd_type(coordinate).type);
     counts += " 1";
   }
-  if (rgb) {
+  if (layout.rgb) {
     names += " rgb";
     sizes += " 4";
     types += " F";  // PCL's PointXYZRGB convention: the colour's bits in a float
     counts += " 1";
   }
-  for (const ScalarField* f : others) {
+  for (const ScalarField* f : layout.others) {
     names += " " + f->name;
     sizes += fmt::format(" {}", pcd_type(f->type).size);
     types += fmt::format(" {}", pcd_type(f->type).type);
@@ -297,18 +317,29 @@ void write_pcd(std::ostream& out, const PointCloud& cloud, bool float_coordinate
       << sizes << "\nTYPE" << types << "\nCOUNT" << counts << "\nWIDTH " << n << "\nHEIGHT 1\n"
       << fmt::format("VIEWPOINT {} {} {} 1 0 0 0\n", view.x(), view.y(), view.z()) << "POINTS " << n
       << "\nDATA binary\n";
-  for (size_t i = 0; i < n; ++i) {
+}
+
+void write_pcd_rows(std::ostream& out, const PointCloud& cloud, bool float_coordinates) {
+  const PcdLayout layout = pcd_layout(cloud);
+  const ScalarType coordinate = float_coordinates ? ScalarType::Float32 : ScalarType::Float64;
+  const auto& channel = layout.channel;
+  for (size_t i = 0; i < cloud.size(); ++i) {
     for (int k = 0; k < 3; ++k) put_scalar(out, cloud.points[i][k], coordinate);
     if (cloud.has_normals())
       for (int k = 0; k < 3; ++k) put_scalar(out, cloud.normals[i][k], coordinate);
-    if (rgb) {
+    if (layout.rgb) {
       const uint32_t packed = (static_cast<uint32_t>(integer_value(channel[0]->values[i], ScalarType::UInt8)) << 16) |
                               (static_cast<uint32_t>(integer_value(channel[1]->values[i], ScalarType::UInt8)) << 8) |
                               static_cast<uint32_t>(integer_value(channel[2]->values[i], ScalarType::UInt8));
       put(out, packed);
     }
-    for (const ScalarField* f : others) put_scalar(out, f->values[i], f->type);
+    for (const ScalarField* f : layout.others) put_scalar(out, f->values[i], f->type);
   }
+}
+
+void write_pcd(std::ostream& out, const PointCloud& cloud, bool float_coordinates) {
+  write_pcd_header(out, cloud.size(), cloud, float_coordinates);
+  write_pcd_rows(out, cloud, float_coordinates);
 }
 
 }  // namespace dfnf

@@ -26,5 +26,8 @@ PointCloud read_pcd(std::istream& in, const std::string& file);
 /// Binary PCD with WIDTH = N and HEIGHT = 1; x y z and the normals as float (`float_coordinates`,
 /// what PCL's point types hold) or double.
 void write_pcd(std::ostream& out, const PointCloud& cloud, bool float_coordinates);
+/// The same in pieces, for a cloud written chunk by chunk (see write_ply_point_cloud_header).
+void write_pcd_header(std::ostream& out, size_t total, const PointCloud& layout, bool float_coordinates);
+void write_pcd_rows(std::ostream& out, const PointCloud& rows, bool float_coordinates);
 
 }  // namespace dfnf

@@ -305,16 +305,28 @@ void write_vertex_header(std::ostream& out, size_t n, bool normals, const std::v
 
 }  // namespace
 
-void write_ply_point_cloud(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions& options) {
+namespace {
+
+void check_fields(const PointCloud& cloud) {
   const size_t n = cloud.size();
   if (cloud.has_normals() && cloud.normals.size() != n)
     throw Error(fmt::format("cannot write PLY: {} normals for {} points", cloud.normals.size(), n));
   for (const auto& field : cloud.scalars)
     if (field.values.size() != n)
       throw Error(fmt::format("cannot write PLY: scalar '{}' has {} values for {} points", field.name, field.values.size(), n));
-  const ScalarType coordinate = options.float_coordinates ? ScalarType::Float32 : ScalarType::Float64;
-  write_vertex_header(out, n, cloud.has_normals(), cloud.scalars, options);
+}
+
+}  // namespace
+
+void write_ply_point_cloud_header(std::ostream& out, size_t total, const PointCloud& layout, const PlyWriteOptions& options) {
+  write_vertex_header(out, total, layout.has_normals(), layout.scalars, options);
   out << "end_header\n";
+}
+
+void write_ply_point_cloud_rows(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions& options) {
+  check_fields(cloud);
+  const size_t n = cloud.size();
+  const ScalarType coordinate = options.float_coordinates ? ScalarType::Float32 : ScalarType::Float64;
   if (options.binary) {
     for (size_t i = 0; i < n; ++i) {
       for (int k = 0; k < 3; ++k) put_scalar(out, cloud.points[i][k], coordinate);
@@ -334,6 +346,12 @@ void write_ply_point_cloud(std::ostream& out, const PointCloud& cloud, const Ply
     line.push_back('\n');
     out.write(line.data() + 1, static_cast<std::streamsize>(line.size() - 1));  // without the leading space
   }
+}
+
+void write_ply_point_cloud(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions& options) {
+  check_fields(cloud);
+  write_ply_point_cloud_header(out, cloud.size(), cloud, options);
+  write_ply_point_cloud_rows(out, cloud, options);
 }
 
 void write_ply_mesh(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions& options) {

@@ -53,6 +53,11 @@ struct PlyWriteOptions {
 /// scalar field as a vertex property of its own type, in order. An integer field's values are
 /// rounded and clamped into the type's range (NaN writes 0).
 void write_ply_point_cloud(std::ostream& out, const PointCloud& cloud, const PlyWriteOptions& options = {});
+/// The same in pieces, for a cloud written chunk by chunk: the header of `total` points with
+/// the fields of `layout` (its rows are not written), then the rows of each chunk, whose fields
+/// are the layout's.
+void write_ply_point_cloud_header(std::ostream& out, size_t total, const PointCloud& layout, const PlyWriteOptions& options);
+void write_ply_point_cloud_rows(std::ostream& out, const PointCloud& rows, const PlyWriteOptions& options);
 void write_ply_mesh(std::ostream& out, const TriangleMesh& mesh, const PlyWriteOptions& options = {});
 
 }  // namespace dfnf

@@ -34,30 +34,61 @@ PointCloud read_point_cloud(const std::string& path, const CloudReadOptions& opt
   return cloud;
 }
 
+namespace {
+
+void write_xyz_rows(std::ostream& out, const PointCloud& cloud, bool float_coordinates) {
+  fmt::memory_buffer line;
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    line.clear();
+    const auto put = [&](const Vec3& v, const char* format) {
+      if (float_coordinates)
+        fmt::format_to(std::back_inserter(line), fmt::runtime(format), float(v.x()), float(v.y()), float(v.z()));
+      else
+        fmt::format_to(std::back_inserter(line), fmt::runtime(format), v.x(), v.y(), v.z());
+    };
+    put(cloud.points[i], "{} {} {}");
+    if (cloud.has_normals()) put(cloud.normals[i], " {} {} {}");
+    line.push_back('\n');
+    out.write(line.data(), static_cast<std::streamsize>(line.size()));
+  }
+}
+
+}  // namespace
+
 void write_point_cloud(const std::string& path, const PointCloud& cloud, const CloudWriteOptions& options) {
+  if (cloud.has_normals() && cloud.normals.size() != cloud.size())
+    throw Error(fmt::format("{}: {} normals for {} points", path, cloud.normals.size(), cloud.size()));
+  write_point_cloud_in_chunks(
+      path, cloud.size(), [&](size_t, size_t) -> const PointCloud& { return cloud; }, options, cloud.size());
+}
+
+void write_point_cloud_in_chunks(const std::string& path, size_t total, const CloudChunk& chunk,
+                                 const CloudWriteOptions& options, size_t chunk_size) {
   const std::string ext = file_extension(path);
   if (ext != "ply" && ext != "xyz" && ext != "pcd")
     throw Error(path + ": cannot write point cloud format '." + ext + "' (use " + kWritableCloudExtensions + ")");
-  if (cloud.has_normals() && cloud.normals.size() != cloud.size())
-    throw Error(fmt::format("{}: {} normals for {} points", path, cloud.normals.size(), cloud.size()));
+  chunk_size = std::max<size_t>(chunk_size, 1);
   write_file_atomically(path, [&](std::ostream& out) {
     const bool float_coordinates = options.precision == CoordinatePrecision::Float ||
                                    (options.precision == CoordinatePrecision::Default && ext == "pcd");
-    if (ext == "ply") return write_ply_point_cloud(out, cloud, {options.binary, float_coordinates});
-    if (ext == "pcd") return write_pcd(out, cloud, float_coordinates);
-    fmt::memory_buffer line;
-    for (size_t i = 0; i < cloud.size(); ++i) {
-      line.clear();
-      const auto put = [&](const Vec3& v, const char* format) {
-        if (float_coordinates)
-          fmt::format_to(std::back_inserter(line), fmt::runtime(format), float(v.x()), float(v.y()), float(v.z()));
-        else
-          fmt::format_to(std::back_inserter(line), fmt::runtime(format), v.x(), v.y(), v.z());
-      };
-      put(cloud.points[i], "{} {} {}");
-      if (cloud.has_normals()) put(cloud.normals[i], " {} {} {}");
-      line.push_back('\n');
-      out.write(line.data(), static_cast<std::streamsize>(line.size()));
+    const PlyWriteOptions ply{options.binary, float_coordinates};
+    for (size_t first = 0; first < total || first == 0; first += chunk_size) {
+      const size_t count = std::min(chunk_size, total - first);
+      const PointCloud& rows = chunk(first, count);
+      if (rows.size() != count)
+        throw Error(fmt::format("{}: a chunk of {} points where {} were due", path, rows.size(), count));
+      if (rows.has_normals() && rows.normals.size() != count)
+        throw Error(fmt::format("{}: {} normals for {} points", path, rows.normals.size(), count));
+      if (ext == "ply") {
+        if (first == 0) write_ply_point_cloud_header(out, total, rows, ply);
+        write_ply_point_cloud_rows(out, rows, ply);
+      } else if (ext == "pcd") {
+        if (first == 0) write_pcd_header(out, total, rows, float_coordinates);
+        write_pcd_rows(out, rows, float_coordinates);
+      } else {
+        write_xyz_rows(out, rows, float_coordinates);
+      }
+      if (total == 0) break;
     }
   });
 }

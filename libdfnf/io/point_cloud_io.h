@@ -9,6 +9,7 @@
 /// Write: `.ply` (binary little-endian by default; ASCII on request; every field with its
 /// type), `.pcd` (binary; red, green, blue packed into `rgb`) and `.xyz` (x y z [nx ny nz],
 /// shortest exact decimal), atomically: a temporary file, then a rename.
+#include <functional>
 #include <string>
 
 #include "core/point_cloud.h"
@@ -40,5 +41,13 @@ PointCloud read_point_cloud(const std::string& path, const CloudReadOptions& opt
 /// Throws dfnf::Error for an unknown extension or a failed write; the target is untouched then.
 /// XYZ keeps positions and normals only; PLY and PCD also keep the scalar fields.
 void write_point_cloud(const std::string& path, const PointCloud& cloud, const CloudWriteOptions& options = {});
+
+/// The same for a cloud of `total` points made chunk by chunk, so that it is never whole in
+/// memory: `chunk(first, count)` returns rows [first, first + count), valid until the next
+/// call, every chunk with the same fields (the header takes them, and any viewpoint, from the
+/// first). Atomic as above.
+using CloudChunk = std::function<const PointCloud&(size_t first, size_t count)>;
+void write_point_cloud_in_chunks(const std::string& path, size_t total, const CloudChunk& chunk,
+                                 const CloudWriteOptions& options = {}, size_t chunk_size = 1 << 18);
 
 }  // namespace dfnf

@@ -18,7 +18,8 @@ struct Distributed::Impl {
 Distributed::Distributed() = default;
 Distributed::~Distributed() = default;
 
-Distributed::Distributed(const std::string& master_addr, int master_port, int rank, int world_size, double timeout_s)
+Distributed::Distributed(const std::string& master_addr, int master_port, int rank, int world_size, double timeout_s,
+                         double collective_timeout_s)
     : rank_(rank), world_size_(world_size) {
   if (world_size < 1 || rank < 0 || rank >= world_size)
     throw Error("distributed: RANK " + std::to_string(rank) + " is not in [0, WORLD_SIZE = " + std::to_string(world_size) + ")");
@@ -33,7 +34,8 @@ Distributed::Distributed(const std::string& master_addr, int master_port, int ra
     options.numWorkers = static_cast<size_t>(world_size);
     options.timeout = timeout;
     impl_->store = c10::make_intrusive<c10d::TCPStore>(master_addr, options);
-    auto gloo = c10d::ProcessGroupGloo::Options::create(timeout);
+    const double collective_s = collective_timeout_s > 0 ? collective_timeout_s : timeout_s;
+    auto gloo = c10d::ProcessGroupGloo::Options::create(std::chrono::milliseconds(static_cast<long>(collective_s * 1000)));
     // Loopback for local ranks; otherwise the interface this host's name resolves to.
     const bool local = master_addr == "127.0.0.1" || master_addr == "localhost";
     gloo->devices.push_back(local ? c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1")
@@ -45,7 +47,7 @@ Distributed::Distributed(const std::string& master_addr, int master_port, int ra
   }
 }
 
-std::unique_ptr<Distributed> Distributed::from_environment() {
+std::unique_ptr<Distributed> Distributed::from_environment(double collective_timeout_s) {
   auto get = [](const char* name) -> std::string {
     const char* v = std::getenv(name);
     return v ? v : "";
@@ -65,7 +67,7 @@ std::unique_ptr<Distributed> Distributed::from_environment() {
   };
   const std::string addr = get("MASTER_ADDR").empty() ? "127.0.0.1" : get("MASTER_ADDR");
   const int port = get("MASTER_PORT").empty() ? 29500 : number("MASTER_PORT");
-  return std::make_unique<Distributed>(addr, port, number("RANK"), number("WORLD_SIZE"));
+  return std::make_unique<Distributed>(addr, port, number("RANK"), number("WORLD_SIZE"), 120, collective_timeout_s);
 }
 
 void Distributed::broadcast_parameters(torch::nn::Module& module) {

@@ -20,12 +20,14 @@ class Distributed {
   /// A single process (rank 0 of 1): every call is a no-op.
   Distributed();
   /// Joins the group. Throws dfnf::Error for a bad rank/size or a failed rendezvous (timeout
-  /// in seconds), naming the address.
-  Distributed(const std::string& master_addr, int master_port, int rank, int world_size, double timeout_s = 120);
+  /// in seconds), naming the address. A collective waits at most `collective_timeout_s` for
+  /// the slowest rank (0: the rendezvous's timeout).
+  Distributed(const std::string& master_addr, int master_port, int rank, int world_size, double timeout_s = 120,
+              double collective_timeout_s = 0);
   ~Distributed();
 
   /// From MASTER_ADDR, MASTER_PORT, RANK, WORLD_SIZE; a single process if WORLD_SIZE is unset or 1.
-  static std::unique_ptr<Distributed> from_environment();
+  static std::unique_ptr<Distributed> from_environment(double collective_timeout_s = 0);
 
   int rank() const { return rank_; }
   int world_size() const { return world_size_; }

@@ -1,0 +1,63 @@
+#include "infer/tile_store.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace dfnf {
+
+namespace fs = std::filesystem;
+
+TileStore::TileStore(std::string folder) : folder_(std::move(folder)) {
+  std::error_code error;
+  fs::create_directories(folder_, error);
+  if (error || !fs::is_directory(folder_))
+    throw Error(folder_ + ": cannot create the tiles' folder" + (error ? " (" + error.message() + ")" : std::string()));
+}
+
+std::string TileStore::path(size_t tile, const std::string& column) const {
+  return (fs::path(folder_) / ("t" + std::to_string(tile) + "." + column)).string();
+}
+
+void TileStore::write_bytes(size_t tile, const std::string& column, const void* data, size_t size) const {
+  write_file_atomically(path(tile, column), [&](std::ostream& out) {
+    out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+  });
+}
+
+std::vector<char> TileStore::read_bytes(size_t tile, const std::string& column, size_t value_size) const {
+  const std::string file = path(tile, column);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
+  if (!in) throw Error(file + ": a tile's column is missing (was the tiles' folder removed during the run?)");
+  const std::streamsize size = in.tellg();
+  if (size < 0 || static_cast<size_t>(size) % value_size != 0)
+    throw Error(file + ": a tile's column of " + std::to_string(size) + " bytes, not a whole number of values");
+  std::vector<char> bytes(static_cast<size_t>(size));
+  in.seekg(0);
+  if (size > 0 && !in.read(bytes.data(), size)) throw Error(file + ": cannot read a tile's column");
+  return bytes;
+}
+
+void TileStore::rename(size_t tile, const std::string& from, const std::string& to) const {
+  std::error_code error;
+  fs::rename(path(tile, from), path(tile, to), error);
+  if (error) throw Error(path(tile, from) + ": cannot rename a tile's column (" + error.message() + ")");
+}
+
+void TileStore::remove(size_t tiles) const noexcept {
+  std::error_code error;
+  const std::string prefix = "t";
+  for (const auto& entry : fs::directory_iterator(folder_, error)) {
+    const std::string name = entry.path().filename().string();
+    const size_t dot = name.find('.');
+    if (name.rfind(prefix, 0) != 0 || dot == std::string::npos || dot < 2) continue;
+    const std::string number = name.substr(1, dot - 1);
+    if (number.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (std::stoull(number) < tiles) fs::remove(entry.path(), error);
+  }
+  fs::remove(folder_, error);  // only if empty
+}
+
+}  // namespace dfnf

@@ -1,0 +1,585 @@
+#include "infer/tiled_filter.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "core/error.h"
+#include "core/exact_sum.h"
+#include "core/global_quantile.h"
+#include "core/threads.h"
+#include "filter/position_update.h"
+#include "geometry/average_spacing.h"
+#include "geometry/kd_tree.h"
+#include "geometry/normal_voting.h"
+#include "geometry/spatial_tiles.h"
+#include "geometry/surface_noise.h"
+#include "infer/model_set.h"
+#include "infer/pass_stages.h"
+#include "infer/tile_store.h"
+#include "train/distributed.h"
+
+namespace dfnf {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A fixed reach is widened by this share, so that a neighbour at exactly the radius is in.
+constexpr double kReachMargin = 1e-6;
+
+struct Box {
+  Vec3 lower = Vec3::Constant(kInfinity), upper = Vec3::Constant(-kInfinity);
+  void add(const Vec3& p) {
+    lower = lower.cwiseMin(p);
+    upper = upper.cwiseMax(p);
+  }
+};
+
+double squared_gap(const Box& a, const Box& b) {
+  double d2 = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double gap = std::max({0.0, a.lower[k] - b.upper[k], b.lower[k] - a.upper[k]});
+    d2 += gap * gap;
+  }
+  return d2;
+}
+
+// One tile with its halo: every point within `halo` of the box of the tile's core, in input
+// order (so that ties between points resolve as on the whole cloud).
+struct LocalSet {
+  std::vector<uint64_t> index;                        // input index, ascending
+  Points points;                                      // current positions
+  std::vector<std::pair<uint32_t, uint32_t>> source;  // (tile, row in its columns)
+  std::vector<size_t> core;                           // the tile's own rows, in its order
+  bool complete = false;                              // holds the whole cloud
+
+  template <class T>
+  std::vector<T> column(const TileStore& store, const std::string& name, T fill = T()) const {
+    std::vector<T> values(points.size(), fill);
+    std::map<uint32_t, std::vector<size_t>> by_tile;
+    for (size_t i = 0; i < source.size(); ++i) by_tile[source[i].first].push_back(i);
+    for (const auto& [tile, locals] : by_tile) {
+      const std::vector<T> whole = store.read<T>(tile, name);
+      for (const size_t i : locals) values[i] = whole.at(source[i].second);
+    }
+    return values;
+  }
+  template <class T>
+  std::vector<T> core_values(const std::vector<T>& local) const {
+    std::vector<T> out(core.size());
+    for (size_t r = 0; r < core.size(); ++r) out[r] = local[core[r]];
+    return out;
+  }
+};
+
+}  // namespace
+
+struct TiledFilter::State {
+  State(Distributed& g, const TiledRunParams& r, ModelSet& m, const InferenceParams& p)
+      : group(g), run(r), models(m), params(p), store(r.folder) {}
+  Distributed& group;
+  TiledRunParams run;
+  ModelSet& models;
+  InferenceParams params;
+  TileStore store;
+  std::vector<Box> boxes;
+  std::map<std::string, std::vector<double>> last_halo;  // per stage, per tile: the halo that sufficed
+  int pass = 0, planned = 1;
+  TileProgress progress;
+
+  size_t tiles() const { return boxes.size(); }
+  bool mine(size_t t) const { return static_cast<int>(t % static_cast<size_t>(group.world_size())) == group.rank(); }
+
+  LocalSet gather(size_t t, double halo) const {
+    const double h2 = halo * halo;
+    struct Entry {
+      uint64_t index;
+      uint32_t tile, row;
+      Vec3 point;
+    };
+    std::vector<Entry> entries;
+    for (size_t u = 0; u < tiles(); ++u) {
+      const bool own = u == t;
+      if (!own && !(squared_gap(boxes[u], boxes[t]) <= h2)) continue;
+      const std::vector<uint64_t> index = store.read<uint64_t>(u, "index");
+      const Points points = store.read<Vec3>(u, "position");
+      for (size_t r = 0; r < index.size(); ++r)
+        if (own || squared_distance_to_box(points[r], boxes[t].lower, boxes[t].upper) <= h2)
+          entries.push_back({index[r], static_cast<uint32_t>(u), static_cast<uint32_t>(r), points[r]});
+    }
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.index < b.index; });
+    LocalSet local;
+    local.index.reserve(entries.size());
+    local.points.reserve(entries.size());
+    local.source.reserve(entries.size());
+    for (size_t i = 0; i < entries.size(); ++i) {
+      local.index.push_back(entries[i].index);
+      local.points.push_back(entries[i].point);
+      local.source.emplace_back(entries[i].tile, entries[i].row);
+      if (entries[i].tile == t) local.core.push_back(i);
+    }
+    local.complete = entries.size() == points_total;
+    return local;
+  }
+  size_t points_total = 0;
+
+  // Runs `work(t, local, halo)` on each of this rank's tiles, loaded with a halo of `halo` or
+  // wider: work returns the reach its answers needed, and a tile whose reach exceeds its halo
+  // is loaded again with a wider one (work must then have written nothing). Then waits for
+  // every rank.
+  template <class Work>
+  void sweep(const char* stage, double halo, Work work) {
+    std::vector<double>& sufficed = last_halo[stage];
+    sufficed.resize(tiles(), 0.0);
+    for (size_t t = 0; t < tiles(); ++t) {
+      if (!mine(t)) continue;
+      if (progress) progress(pass, planned, stage, t, tiles());
+      double h = std::max(halo, sufficed[t]);
+      for (;;) {
+        const LocalSet local = gather(t, h);
+        const double needed = work(t, local, h);
+        if (needed <= h || local.complete) break;
+        h = std::max(needed * 1.25, h * 1.5);
+      }
+      sufficed[t] = h;
+    }
+    group.barrier();
+    if (progress) progress(pass, planned, stage, tiles(), tiles());
+  }
+
+  // A tile's sums, as the partials of exact sums (core/exact_sum.h): merged over the tiles,
+  // they give the bits that the whole cloud summed in one process gives.
+  void write_sums(size_t t, const std::string& name, const std::vector<ExactSum>& sums) const {
+    std::vector<double> flat{static_cast<double>(sums.size())};
+    for (const ExactSum& sum : sums) {
+      flat.push_back(static_cast<double>(sum.partials().size()));
+      flat.insert(flat.end(), sum.partials().begin(), sum.partials().end());
+    }
+    store.write(t, name, flat);
+  }
+  // The values of the sums `name` over every tile.
+  std::vector<double> total_sums(const std::string& name) const {
+    std::vector<ExactSum> total;
+    for (size_t t = 0; t < tiles(); ++t) {
+      const std::vector<double> flat = store.read<double>(t, name);
+      const size_t count = static_cast<size_t>(flat.at(0));
+      total.resize(count);
+      size_t at = 1;
+      for (size_t k = 0; k < count; ++k) {
+        const size_t length = static_cast<size_t>(flat.at(at++));
+        for (size_t j = 0; j < length; ++j) total[k].add(flat.at(at++));
+      }
+    }
+    std::vector<double> values;
+    for (const ExactSum& sum : total) values.push_back(sum.value());
+    return values;
+  }
+
+  // The k-th smallest (k = count / 2, the median as nth_element takes it) of the values of column
+  // `name` over every tile, NaN not counted; `empty` if there is none.
+  double median(const std::string& name, double empty) {
+    const auto count_over_mine = [&](uint64_t key, bool all) {
+      uint64_t count = 0;
+      for (size_t t = 0; t < tiles(); ++t)
+        if (mine(t)) {
+          const std::vector<double> values = store.read<double>(t, name);
+          count += all ? values.size() - static_cast<size_t>(std::count_if(values.begin(), values.end(),
+                                                                          [](double v) { return std::isnan(v); }))
+                       : count_at_most(values, key);
+        }
+      return static_cast<uint64_t>(group.sum(static_cast<double>(count)));
+    };
+    const uint64_t total = count_over_mine(0, true);
+    if (total == 0) return empty;
+    return kth_smallest(total / 2, total, [&](uint64_t key) { return count_over_mine(key, false); });
+  }
+
+  void read_boxes() {
+    for (size_t t = 0; t < tiles(); ++t) {
+      const Points corners = store.read<Vec3>(t, "box");
+      boxes[t].lower = corners.at(0);
+      boxes[t].upper = corners.at(1);
+    }
+  }
+  void write_box(size_t t, const Points& points) const {
+    Box box;
+    for (const Vec3& p : points) box.add(p);
+    store.write<Vec3>(t, "box", {box.lower, box.upper});
+  }
+};
+
+TiledFilter::TiledFilter(Distributed& group, const TiledRunParams& run, ModelSet& models, const InferenceParams& params) {
+  if (run.tile_points < 1000) throw Error("tiles: tile_points must be at least 1000, not " + std::to_string(run.tile_points));
+  if (run.folder.empty()) throw Error("tiles: no folder for the tiles was given");
+  state_ = std::make_unique<State>(group, run, models, params);
+}
+
+TiledFilter::~TiledFilter() { remove_tiles(); }
+
+size_t TiledFilter::tiles() const { return state_->tiles(); }
+
+void TiledFilter::remove_tiles() noexcept {
+  if (state_ && state_->group.is_main()) state_->store.remove(state_->tiles());
+}
+
+void TiledFilter::load(const Points& cloud) {
+  State& s = *state_;
+  if (s.group.is_main()) {
+    if (cloud.empty()) throw Error("tiles: the cloud is empty");
+    TileParams split;
+    split.max_points = s.run.tile_points;
+    const std::vector<Tile> tiles = make_tiles(cloud, split);
+    for (size_t t = 0; t < tiles.size(); ++t) {
+      const std::vector<uint64_t> index(tiles[t].core.begin(), tiles[t].core.end());
+      Points points(index.size());
+      for (size_t r = 0; r < index.size(); ++r) points[r] = cloud[index[r]];
+      s.store.write(t, "index", index);
+      s.store.write(t, "position", points);
+      s.store.write(t, "start", points);
+      s.write_box(t, points);
+    }
+    s.store.write<uint64_t>(0, "run", {tiles.size(), cloud.size()});
+  }
+  s.group.barrier();
+  const std::vector<uint64_t> run = s.store.read<uint64_t>(0, "run");
+  s.boxes.assign(run.at(0), Box());
+  s.points_total = points_ = run.at(1);
+  s.read_boxes();
+}
+
+void TiledFilter::run(const std::function<void(int, const TiledPassSummary&)>& on_pass, const TileProgress& on_progress) {
+  State& s = *state_;
+  const InferenceParams& params = s.params;
+  if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
+  if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
+    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
+  torch::set_num_threads(resolve_threads(params.threads));
+  s.progress = on_progress;
+  const size_t n = points_;
+  StageTimes& t = times_;
+  const double threshold = feature_threshold(params, s.models);
+  const double map_radius_scale = s.models.classifier.config.height_map.radius_scale;
+  NormalVotingParams voting = params.voting;
+  voting.threads = params.threads;
+
+  // --- one pass's normals: the columns spacing, score, feature, net_normal, ..., sharp, reported.
+  SpacingBand band;
+  double r_avg = 0;
+  size_t features = 0;
+  const auto typical_rows = [&](size_t tile) {
+    const std::vector<double> spacing = s.store.read<double>(tile, "spacing");
+    std::vector<uint8_t> typical(spacing.size());
+    for (size_t r = 0; r < spacing.size(); ++r) typical[r] = band.holds(spacing[r]);
+    return typical;
+  };
+  const auto estimate = [&] {
+    auto start = Clock::now();
+    const int k = params.spacing.k;
+    if (params.spacing.k < 1) throw Error("average spacing: k must be at least 1");
+    if (!(params.spacing.band >= 1)) throw Error("average spacing: band must be at least 1");
+    if (n <= static_cast<size_t>(k))
+      throw Error("the cloud has " + std::to_string(n) + " points; computing r_avg needs more than k = " + std::to_string(k));
+    s.sweep("spacing", 0.0, [&](size_t tile, const LocalSet& local, double halo) {
+      const KdTree tree(local.points);
+      double reach = 0;
+      const std::vector<double> d = point_spacings(local.points, tree, k, &local.core, params.threads, &reach);
+      if (reach <= halo || local.complete) s.store.write(tile, "spacing", d);
+      return reach;
+    });
+    band = spacing_band(s.median("spacing", 0.0), params.spacing.band);
+    for (size_t tile = 0; tile < s.tiles(); ++tile)
+      if (s.mine(tile)) {
+        ExactSum sum, counted;
+        for (const double d : s.store.read<double>(tile, "spacing"))
+          if (band.holds(d)) {
+            sum.add(d);
+            counted.add(1);
+          }
+        s.write_sums(tile, "partial.spacing", {sum, counted});
+      }
+    s.group.barrier();
+    const std::vector<double> spacing = s.total_sums("partial.spacing");
+    r_avg = spacing[1] > 0 ? spacing[0] / spacing[1] : 0;
+    if (!(r_avg > 0)) throw Error("all points of the cloud coincide; r_avg is 0");
+    t.spacing += since(start);
+
+    const double map_reach = map_radius_scale * r_avg * (1 + kReachMargin);
+    s.sweep("classify", map_reach, [&](size_t tile, const LocalSet& local, double) {
+      const KdTree tree(local.points);
+      const PassMaps maps(local.points, tree, r_avg, s.models, params.threads);
+      PassResult pass;
+      classify_points(maps, s.models, params, threshold, &local.core, pass, t);
+      const std::vector<uint8_t> feature = local.core_values(pass.feature);
+      s.store.write(tile, "score", local.core_values(pass.scores));
+      s.store.write(tile, "feature", feature);
+      ExactSum count;
+      count.add(static_cast<double>(std::count(feature.begin(), feature.end(), 1)));
+      s.write_sums(tile, "partial.features", {count});
+      return 0.0;
+    });
+    features = static_cast<size_t>(s.total_sums("partial.features").at(0));
+
+    const bool fallback = params.vote && params.no_rival_fallback;
+    s.sweep("normals", map_reach + r_avg * (1 + kReachMargin), [&](size_t tile, const LocalSet& local, double) {
+      const KdTree tree(local.points);
+      const PassMaps maps(local.points, tree, r_avg, s.models, params.threads);
+      PassResult pass;
+      pass.scores = local.column<float>(s.store, "score");
+      pass.feature = local.column<uint8_t>(s.store, "feature");
+      Normals plain;
+      estimate_point_normals(local.points, tree, maps, s.models, params, r_avg, &local.core, pass, plain, t);
+      s.store.write(tile, "net_normal", local.core_values(pass.normals));
+      s.store.write(tile, "secondary", local.core_values(pass.secondary));
+      s.store.write(tile, "membership", local.core_values(pass.membership));
+      if (fallback) s.store.write(tile, "plain", local.core_values(plain));
+      return 0.0;
+    });
+
+    start = Clock::now();
+    double plane_noise = 0;
+    if (params.vote) {
+      s.sweep("voting", voting.radius * r_avg * (1 + kReachMargin), [&](size_t tile, const LocalSet& local, double) {
+        const KdTree tree(local.points);
+        const Normals normals = local.column<Vec3>(s.store, "net_normal");
+        std::vector<double> distances = plane_noise_distances(local.points, normals, tree, r_avg, voting, &local.core);
+        const std::vector<uint8_t> typical = typical_rows(tile);
+        for (size_t r = 0; r < distances.size(); ++r)
+          if (!typical[r]) distances[r] = kNaN;
+        s.store.write(tile, "plane_distance", distances);
+        return 0.0;
+      });
+      plane_noise = kPlaneNoisePerMedian * s.median("plane_distance", 0.0);
+    }
+    t.voting += since(start);
+    t.normals += since(start);
+    const double vote_reach = params.vote ? std::max(voting.radius, voting.fit_radius) * r_avg * (1 + kReachMargin) : 0.0;
+    s.sweep("voting", vote_reach, [&](size_t tile, const LocalSet& local, double) {
+      const KdTree tree(local.points);
+      PassResult pass;
+      pass.normals = local.column<Vec3>(s.store, "net_normal");
+      pass.feature = local.column<uint8_t>(s.store, "feature");
+      pass.secondary = local.column<Vec3>(s.store, "secondary");
+      pass.membership = local.column<float>(s.store, "membership", 1.0f);
+      const Normals plain = fallback ? local.column<Vec3>(s.store, "plain") : Normals{};
+      vote_point_normals(local.points, tree, r_avg, plane_noise, params, &local.core, plain, pass, t);
+      s.store.write(tile, "sharp", local.core_values(pass.sharp));
+      s.store.write(tile, "reported", local.core_values(pass.normals));
+      return 0.0;
+    });
+  };
+
+  // --- σ̂ of the input about its surface (adaptive filtering's scale).
+  const auto surface_noise = [&] {
+    SurfaceNoiseParams noise_params;
+    noise_params.threads = params.threads;
+    if (n <= static_cast<size_t>(noise_params.k))
+      throw Error("surface noise: the cloud has " + std::to_string(n) + " points; k = " + std::to_string(noise_params.k) +
+                  " neighbours need more");
+    const size_t stride = surface_noise_stride(n, noise_params);
+    double sigma = 0;
+    for (int refinement = 0; refinement <= noise_params.refinements; ++refinement) {
+      if (refinement > 0 && !(sigma > 0)) break;
+      const double height = refinement == 0 ? 0.0 : noise_params.height_span * sigma;
+      s.sweep("noise", 0.0, [&](size_t tile, const LocalSet& local, double halo) {
+        const std::vector<uint8_t> typical = typical_rows(tile);
+        std::vector<size_t> rows;
+        for (size_t r = 0; r < local.core.size(); ++r)
+          if (local.index[local.core[r]] % stride == 0 && typical[r]) rows.push_back(local.core[r]);
+        const KdTree tree(local.points);
+        double reach = 0;
+        std::vector<double> samples = surface_noise_samples(local.points, tree, rows, noise_params, height, &reach);
+        for (double& v : samples)
+          if (!(v >= 0)) v = kNaN;
+        if (reach <= halo || local.complete) s.store.write(tile, "surface_sample", samples);
+        return reach;
+      });
+      const double middle = s.median("surface_sample", kNaN);
+      sigma = std::isnan(middle) ? 0.0 : surface_noise_from_median(middle, noise_params.k);
+    }
+    return sigma;
+  };
+
+  // --- the position update, its caps, and the RMS moves.
+  const auto update = [&](double noise, bool adaptive, double& moved, double& travelled) {
+    PositionUpdateParams update_params = params.update;
+    update_params.threads = params.threads;
+    const int k = update_params.k;
+    if (k < 1 || n <= static_cast<size_t>(k))
+      throw Error("position update: the cloud has " + std::to_string(n) + " points; k = " + std::to_string(k) +
+                  " neighbours need more");
+    const size_t kk = static_cast<size_t>(k);
+    // The distance from each local point to its k-th table neighbour (∞ for a spare slot).
+    const auto reaches = [&](const LocalSet& local, const std::vector<uint32_t>& table) {
+      std::vector<double> reach(local.points.size());
+      for (size_t i = 0; i < reach.size(); ++i) {
+        const size_t last = table[i * kk + kk - 1];
+        reach[i] = last == i ? kInfinity : (local.points[last] - local.points[i]).norm();
+      }
+      return reach;
+    };
+    NormalNoise sheet;
+    if (update_params.sheet_scale > 0) {
+      s.sweep("sheet noise", 0.0, [&](size_t tile, const LocalSet& local, double halo) {
+        const std::vector<uint32_t> table = nearest_neighbor_table(local.points, k, params.threads);
+        const std::vector<double> reach = reaches(local, table);
+        double needed = 0;
+        for (const size_t i : local.core) needed = std::max(needed, reach[i]);
+        if (needed > halo && !local.complete) return needed;
+        const Normals sharp = local.column<Vec3>(s.store, "sharp");
+        const NormalNoiseSamples samples = normal_noise_samples(local.points, sharp, table, k, &local.core, params.threads);
+        const std::vector<uint8_t> typical = typical_rows(tile);
+        std::vector<double> offsets = samples.offsets;
+        ExactSum spacing, counted;
+        for (size_t r = 0; r < offsets.size(); ++r) {
+          if (typical[r]) {
+            spacing.add(samples.spacings[r]);
+            counted.add(1);
+          } else {
+            offsets[r] = kNaN;
+          }
+        }
+        s.store.write(tile, "offset", offsets);
+        s.write_sums(tile, "partial.sheet", {spacing, counted});
+        return needed;
+      });
+      const std::vector<double> spacing = s.total_sums("partial.sheet");
+      if (spacing.at(1) > 0)
+        sheet = {s.median("offset", 0.0) / kMedianOffsetPerSigma, spacing[0] / spacing[1]};
+    }
+    const double cap = adaptive ? params.max_shift * noise : kInfinity;
+    const int hops = std::max(0, update_params.iterations);
+    s.sweep("update", 0.0, [&](size_t tile, const LocalSet& local, double halo) {
+      const std::vector<uint32_t> table = nearest_neighbor_table(local.points, k, params.threads);
+      if (!local.complete) {
+        // A point's position after j updates is right when it and all its table neighbours
+        // were right after j − 1, and its table is the whole cloud's: its k-th neighbour lies
+        // nearer than the halo's edge.
+        const std::vector<double> reach = reaches(local, table);
+        std::vector<uint8_t> right(local.points.size()), next;
+        for (size_t i = 0; i < right.size(); ++i) {
+          const Box& box = s.boxes[tile];
+          const double inside = halo - std::sqrt(squared_distance_to_box(local.points[i], box.lower, box.upper));
+          right[i] = reach[i] < inside;
+        }
+        for (int hop = 0; hop < hops; ++hop) {
+          next = right;
+          for (size_t i = 0; i < right.size(); ++i)
+            for (size_t slot = 0; slot < kk && next[i]; ++slot) next[i] = right[table[i * kk + slot]];
+          right.swap(next);
+        }
+        double needed = 0;
+        for (const size_t i : local.core) needed = std::max(needed, reach[i]);
+        for (const size_t i : local.core)
+          if (!right[i]) return std::max(halo * 1.5, needed * (hops + 1));
+      }
+      Points points = local.points;
+      const Normals sharp = local.column<Vec3>(s.store, "sharp");
+      update_positions_given_noise(points, sharp, table, sheet, update_params);
+      Points moved_points = local.core_values(points);
+      const Points before = local.core_values(local.points);
+      const Points start = s.store.read<Vec3>(tile, "start");
+      const std::vector<uint8_t> typical = typical_rows(tile);
+      ExactSum moved_sum, travelled_sum, counted;
+      for (size_t r = 0; r < moved_points.size(); ++r) {
+        const Vec3 d = moved_points[r] - start[r];
+        const double length = d.norm();
+        if (length > cap) moved_points[r] = start[r] + d * (cap / length);
+        if (typical[r]) {
+          moved_sum.add((moved_points[r] - before[r]).squaredNorm());
+          travelled_sum.add((moved_points[r] - start[r]).squaredNorm());
+          counted.add(1);
+        }
+      }
+      s.store.write(tile, "position.next", moved_points);
+      s.write_sums(tile, "partial.moves", {moved_sum, travelled_sum, counted});
+      return 0.0;
+    });
+    const std::vector<double> moves = s.total_sums("partial.moves");
+    moved = moves.at(2) > 0 ? std::sqrt(moves[0] / moves[2]) : 0.0;
+    const double from_input = moves.at(2) > 0 ? std::sqrt(moves[1] / moves[2]) : 0.0;
+    travelled = 0;
+    const double budget = params.total_shift * noise;
+    const bool scale = adaptive && params.total_shift > 0 && from_input > budget;
+    if (scale) travelled = from_input;
+    for (size_t tile = 0; tile < s.tiles(); ++tile)
+      if (s.mine(tile)) {
+        if (scale) {
+          Points points = s.store.read<Vec3>(tile, "position.next");
+          const Points start = s.store.read<Vec3>(tile, "start");
+          const double factor = budget / from_input;
+          for (size_t r = 0; r < points.size(); ++r) points[r] = start[r] + (points[r] - start[r]) * factor;
+          s.store.write(tile, "position.next", points);
+        }
+        s.store.rename(tile, "position.next", "position");
+        s.write_box(tile, s.store.read<Vec3>(tile, "position"));
+      }
+    s.group.barrier();
+    s.read_boxes();
+  };
+
+  const int passes = params.move_points ? params.iterations : 1;
+  const bool adaptive = params.move_points && params.adaptive;
+  s.planned = params.move_points ? passes + 1 : 1;
+  double noise = 0;
+  TiledPassSummary summary;
+  for (int iteration = 1; iteration <= passes; ++iteration) {
+    s.pass = iteration;
+    estimate();
+    summary = {r_avg, 0.0, 0.0, n, features, ""};
+    if (params.move_points) {
+      const auto begin = Clock::now();
+      if (adaptive && iteration == 1) noise = surface_noise();
+      double travelled = 0;
+      update(noise, adaptive, summary.moved, travelled);
+      summary.noise = noise;
+      if (adaptive) summary.stopped = adaptive_stop_reason(params, iteration, passes, summary.moved, travelled, noise);
+      t.update += since(begin);
+    }
+    if (on_pass) on_pass(iteration, summary);
+    if (!summary.stopped.empty()) {
+      s.planned = iteration + 1;
+      break;
+    }
+  }
+  if (params.move_points) {
+    s.pass = s.planned;
+    estimate();
+  }
+}
+
+void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals& normals, std::vector<float>& scores,
+                            std::vector<uint8_t>& feature) const {
+  const State& s = *state_;
+  if (first + count > points_) throw Error("tiles: rows past the end of the cloud");
+  points.assign(count, Vec3::Zero());
+  normals.assign(count, Vec3::UnitZ());
+  scores.assign(count, 0.0f);
+  feature.assign(count, 0);
+  for (size_t t = 0; t < s.tiles(); ++t) {
+    const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "index");
+    const auto low = std::lower_bound(index.begin(), index.end(), first);
+    const auto high = std::lower_bound(index.begin(), index.end(), first + count);
+    if (low == high) continue;
+    const Points position = s.store.read<Vec3>(t, "position");
+    const Normals reported = s.store.read<Vec3>(t, "reported");
+    const std::vector<float> score = s.store.read<float>(t, "score");
+    const std::vector<uint8_t> flag = s.store.read<uint8_t>(t, "feature");
+    for (auto it = low; it != high; ++it) {
+      const size_t r = static_cast<size_t>(it - index.begin()), i = *it - first;
+      points[i] = position[r];
+      normals[i] = reported[r];
+      scores[i] = score[r];
+      feature[i] = flag[r];
+    }
+  }
+}
+
+}  // namespace dfnf

@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// filter_point_cloud (infer/point_cloud_filter.h) on a cloud held in spatial tiles, one at a
+/// time, by one process or by the ranks of a c10d group (train/distributed.h), so that memory
+/// is bounded by the tile size, not by the cloud's.
+///
+/// The cloud is split once (geometry/spatial_tiles.h, on the input positions); every point is
+/// the core of one tile for the whole run, and the tiles' columns live in a TileStore folder.
+/// Each stage of a pass is a sweep over the tiles: a tile is loaded with its halo, every point
+/// within the stage's reach of the box of the tile's core, the stage runs on that part, and the
+/// core's answers are written back. The reaches (infer/pass_stages.h):
+///   - r_avg's k nearest neighbours, the update's k nearest neighbours (over its `iterations`
+///     hops) and the noise fits: measured on the part and checked, the tile being loaded again
+///     with a wider halo until they fit;
+///   - the maps: r (+ r_avg for a perturbed centre); voting: max(R_v, R_f)·r_avg.
+/// The quantities of the whole cloud (r_avg and its band, the medians behind σ̂ of the voting,
+/// of the update and of the surface, the RMS moves) are reduced over the tiles between sweeps:
+/// medians exactly (core/global_quantile.h), sums tile by tile in tile order. So every point's
+/// result equals filter_point_cloud's up to the rounding of those sums, and does not depend on
+/// the number of ranks. Rank r runs the tiles t with t mod world_size = r; rank 0 splits the
+/// input and reads the result.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "infer/inference_params.h"
+#include "infer/point_cloud_filter.h"
+
+namespace dfnf {
+
+class Distributed;
+class TileStore;
+
+struct TiledRunParams {
+  size_t tile_points = 500000;  ///< core points per tile, at most
+  std::string folder;           ///< the TileStore's folder, shared by the ranks; removed at the end
+};
+
+/// What the log reports of each pass (the per-point fields of PassResult stay in the tiles).
+struct TiledPassSummary {
+  double r_avg = 0, noise = 0, moved = 0;
+  size_t points = 0, features = 0;
+  std::string stopped;
+};
+
+/// `(pass, passes, stage, tile, tiles)` as each tile of a sweep starts (tile from 0) and, with
+/// tile = tiles, as the sweep ends; `passes` as in filter_point_cloud's ProgressCallback.
+using TileProgress = std::function<void(int pass, int passes, const char* stage, size_t tile, size_t tiles)>;
+
+class TiledFilter {
+ public:
+  /// Throws dfnf::Error for tile_points = 0, or a folder that cannot be made.
+  TiledFilter(Distributed& group, const TiledRunParams& run, ModelSet& models, const InferenceParams& params);
+  ~TiledFilter();
+
+  /// Rank 0 passes the input cloud (the others an empty one): splits it into tiles in the
+  /// folder. Every rank then learns the tiles' boxes.
+  void load(const Points& cloud);
+  /// Runs the passes; `on_pass` after each (on every rank).
+  void run(const std::function<void(int iteration, const TiledPassSummary&)>& on_pass = {},
+           const TileProgress& on_progress = {});
+  /// The result of input points [first, first + count): final positions, reported normals,
+  /// scores ϖ and feature flags, in input order.
+  void read_rows(size_t first, size_t count, Points& points, Normals& normals, std::vector<float>& scores,
+                 std::vector<uint8_t>& feature) const;
+  size_t size() const { return points_; }
+  size_t tiles() const;
+  const StageTimes& times() const { return times_; }
+  /// Removes the folder's columns (also done by the destructor).
+  void remove_tiles() noexcept;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+  size_t points_ = 0;
+  StageTimes times_;
+};
+
+}  // namespace dfnf

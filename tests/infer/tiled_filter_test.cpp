@@ -1,0 +1,113 @@
+#include <torch/torch.h>  // before Catch: glog's CHECK must not replace Catch's
+
+#include "infer/tiled_filter.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/error.h"
+#include "fixtures.h"
+#include "ground_truth/sample_mesh.h"
+#include "infer/model_set.h"
+#include "io/read_mesh.h"
+#include "noise/gaussian_noise.h"
+#include "train/distributed.h"
+
+using namespace dfnf;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Outcome {
+  Points points;
+  Normals normals;
+  std::vector<float> scores;
+  std::vector<uint8_t> feature;
+  std::vector<TiledPassSummary> passes;
+  size_t tiles = 0;
+};
+
+Outcome run_tiled(const Points& cloud, ModelSet& models, const InferenceParams& params, const std::string& folder,
+                  size_t tile_points) {
+  Distributed single;
+  TiledRunParams run;
+  run.tile_points = tile_points;
+  run.folder = folder;
+  Outcome out;
+  TiledFilter tiled(single, run, models, params);
+  tiled.load(cloud);
+  out.tiles = tiled.tiles();
+  tiled.run([&](int, const TiledPassSummary& pass) { out.passes.push_back(pass); });
+  tiled.read_rows(0, cloud.size(), out.points, out.normals, out.scores, out.feature);
+  return out;
+}
+
+double angle_deg(const Vec3& a, const Vec3& b) { return std::acos(std::min(1.0, std::abs(a.dot(b)))) * 180 / M_PI; }
+
+}  // namespace
+
+TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles][slow]") {
+  // The shipped models on 8,000 noisy points of a CAD mesh, in tiles of at most 2,000.
+  ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
+  const TriangleMesh mesh = read_mesh(test::real_mesh_path("fandisk"));
+  const Points clean = sample_mesh_by_area(mesh, {8000, 3}).points;
+  Vec3 low = clean[0], high = clean[0];
+  for (const Vec3& p : clean) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  const Points noisy = add_gaussian_noise(clean, 0.01 * (high - low).norm(), 4);
+  test::TempDir dir;
+  InferenceParams params;
+  params.threads = 1;
+  params.iterations = 3;
+
+  for (const bool move : {false, true}) {
+    INFO((move ? "filtering" : "normals only"));
+    params.move_points = move;
+    Points untiled = noisy;
+    int untiled_passes = 0;
+    std::string stopped;
+    double first_r_avg = 0;
+    const PassResult whole = filter_point_cloud(untiled, models, params, [&](int, const Points&, const PassResult& pass) {
+      if (++untiled_passes == 1) first_r_avg = pass.r_avg;
+      stopped = pass.stopped;
+    });
+    const Outcome tiled = run_tiled(noisy, models, params, dir.file(move ? "move" : "still"), 2000);
+    CHECK(tiled.tiles == 4);
+    CHECK(static_cast<int>(tiled.passes.size()) == untiled_passes);
+    CHECK(tiled.passes.back().stopped == stopped);
+    CHECK(tiled.passes.front().r_avg == Approx(first_r_avg).epsilon(1e-12));
+    size_t same_label = 0;
+    double worst_angle = 0, worst_move = 0, worst_score = 0;
+    for (size_t i = 0; i < noisy.size(); ++i) {
+      same_label += tiled.feature[i] == whole.feature[i];
+      worst_angle = std::max(worst_angle, angle_deg(tiled.normals[i], whole.normals[i]));
+      worst_move = std::max(worst_move, (tiled.points[i] - untiled[i]).norm());
+      worst_score = std::max(worst_score, static_cast<double>(std::abs(tiled.scores[i] - whole.scores[i])));
+    }
+    INFO("worst angle " << worst_angle << "°, worst position " << worst_move / whole.r_avg << " r_avg, worst score "
+                        << worst_score);
+    CHECK(same_label == noisy.size());
+    CHECK(worst_angle < 1e-4);
+    CHECK(worst_move < 1e-9 * whole.r_avg);
+    CHECK(worst_score < 1e-5);
+    if (!move) CHECK(tiled.points == noisy);
+    CHECK_FALSE(std::filesystem::exists(dir.file(move ? "move" : "still")));  // the tiles are removed
+  }
+}
+
+TEST_CASE("tiled runs check their parameters", "[infer][tiles][errors]") {
+  ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
+  Distributed single;
+  test::TempDir dir;
+  TiledRunParams run;
+  run.folder = dir.file("tiles");
+  run.tile_points = 10;
+  REQUIRE_THROWS_WITH(TiledFilter(single, run, models, {}), Contains("tile_points") && Contains("1000"));
+  run.tile_points = 1000;
+  TiledFilter tiled(single, run, models, {});
+  REQUIRE_THROWS_WITH(tiled.load({}), Contains("empty"));
+}
