@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     const Points cloud = bench::make_noisy_cloud(mesh_path, points, 0.01);
     const KdTree tree(cloud);
     const double r_avg = compute_average_spacing(cloud, tree);
-    const double before = bench::proc_status_mib("VmHWM");
+    const double before = process_status_mib("VmHWM");
     const HeightMapGenerator generator(cloud, tree, r_avg);
     std::vector<float> maps(batch * 48 * 48);
     std::vector<Mat3> frames(batch);
@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
       checksum += maps[count / 2 * 48 * 48 + 1200];  // consume the batch, as a network would
     }
     const double elapsed = bench::seconds_since(start);
-    const double after = bench::proc_status_mib("VmHWM");
+    const double after = process_status_mib("VmHWM");
     const double all_maps_mib = cloud.size() * 48.0 * 48 * 4 / (1 << 20);
     std::printf("points %zu, batch %zu: peak RSS %.0f MiB with the cloud and kd-tree, %.0f MiB after all maps "
                 "(+%.0f MiB; storing every map would take %.0f MiB); %.1f s, %.0f maps/s (checksum %.3g)\n",

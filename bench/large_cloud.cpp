@@ -24,6 +24,7 @@
 #include "geometry/average_spacing.h"
 #include "infer/model_set.h"
 #include "infer/point_cloud_filter.h"
+#include "io/point_cloud_io.h"
 #include "nn/torch_runtime.h"
 
 using namespace dfnf;
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
   app.add_option("--reference-level", reference_level, "its noise, × the diagonal")->capture_default_str();
   app.add_option("--rate-seconds", rate_seconds, "time per network for the floor's maps/s")->capture_default_str();
   app.add_option("-j,--threads", params.threads)->capture_default_str();
+  std::string write_path;
+  app.add_option("--write", write_path, "write the noisy cloud here (.ply, .xyz) and stop, to run dfnf-infer on it");
   CLI11_PARSE(app, argc, argv);
   try {
     configure_torch_runtime(params.threads);
@@ -86,7 +89,14 @@ int main(int argc, char** argv) {
                 mesh_path.c_str(), cloud.size(), sigma, 100 * sigma / diagonal, ratio, reference_points,
                 100 * reference_level);
     std::fflush(stdout);
-    const double before = bench::proc_status_mib("VmHWM");
+    if (!write_path.empty()) {
+      PointCloud out;
+      out.points = std::move(cloud);
+      write_point_cloud(write_path, out);
+      std::printf("wrote %s\n", write_path.c_str());
+      return 0;
+    }
+    const double before = process_status_mib("VmHWM");
     StageTimes times;
     const auto start = std::chrono::steady_clock::now();
     const PassResult last = filter_point_cloud(
@@ -98,7 +108,7 @@ int main(int argc, char** argv) {
         },
         &times);
     const double elapsed = bench::seconds_since(start);
-    const double peak = bench::proc_status_mib("VmHWM");
+    const double peak = process_status_mib("VmHWM");
     const int64_t batch = static_cast<int64_t>(params.batch_size);
     const double floor = times.classifier.maps / maps_per_second(models.classifier, batch, rate_seconds) +
                          times.feature.maps / maps_per_second(models.feature, batch, rate_seconds) +

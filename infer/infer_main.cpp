@@ -29,9 +29,11 @@
 #include "infer/inference_config.h"
 #include "infer/model_set.h"
 #include "infer/point_cloud_filter.h"
+#include "infer/tiled_filter.h"
 #include "io/point_cloud_io.h"
 #include "io/text_cloud.h"
 #include "nn/torch_runtime.h"
+#include "train/distributed.h"
 
 namespace {
 
@@ -61,6 +63,135 @@ std::string iteration_path(const std::string& output, int iteration) {
   const std::filesystem::path out(output);
   return (out.parent_path() / (out.stem().string() + "_iter" + std::to_string(iteration) + out.extension().string()))
       .string();
+}
+
+// Ranks wait this long for the slowest one at each step of a tiled run (a tile's networks, or
+// rank 0 reading a large input).
+constexpr double kCollectiveTimeout = 24 * 3600.0;
+
+// Shares of a tiled pass, by stage, for the progress line's fraction and ETA (the networks'
+// stages dominate).
+double stage_begin(const std::string& stage, double* width) {
+  static const std::pair<const char*, double> shares[] = {{"spacing", 0.03}, {"classify", 0.30}, {"normals", 0.50},
+                                                          {"voting", 0.07},  {"noise", 0.02},    {"sheet noise", 0.02},
+                                                          {"update", 0.06}};
+  double begin = 0;
+  for (const auto& [name, share] : shares) {
+    if (stage == name) {
+      *width = share;
+      return begin;
+    }
+    begin += share;
+  }
+  *width = 0;
+  return begin;
+}
+
+// dfnf-infer over tiles (infer/tiled_filter.h), on one process or on every rank of the group:
+// rank 0 reads the input and writes the output chunk by chunk; every rank runs its tiles.
+int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const std::string& model_dir,
+              const std::string& input, const std::string& output, const dfnf::CloudReadOptions& read_options,
+              const dfnf::CloudWriteOptions& write_options, const dfnf::InferenceParams& params, dfnf::OrientParams orient) {
+  const bool main_rank = group.is_main();
+  if (orient.method != "auto") dfnf::check_orient_method(orient.method);
+  dfnf::check_column_map(read_options.columns);
+  if (main_rank)
+    dfnf::check_outputs({{output, "--output", {"ply", "pcd", "xyz"}}, {tiled.folder, "--tiles", {}, true}}, {{input, "--input"}});
+  dfnf::configure_torch_runtime(params.threads);
+  const auto start = std::chrono::steady_clock::now();
+  const auto seconds_since_start = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  dfnf::ProgressLine progress("dfnf-infer");
+  CarriedOver carried;
+  dfnf::Points cloud;
+  if (main_rank) {
+    progress.update(0, "reading " + input, -1);
+    dfnf::PointCloud input_cloud = dfnf::read_point_cloud(input, read_options);
+    cloud = std::move(input_cloud.points);
+    carried = {std::move(input_cloud.scalars), input_cloud.viewpoint};
+  }
+  progress.update(0, "loading the models", -1);
+  dfnf::ModelSet models = dfnf::load_model_set(model_dir);
+  progress.clear();
+  if (orient.method == "auto") {
+    const std::optional<dfnf::Vec3>& view = carried.viewpoint;
+    orient.method = view ? fmt::format("viewpoint:{},{},{}", view->x(), view->y(), view->z()) : "mst";
+  }
+  dfnf::TiledFilter filter(group, tiled, models, params);
+  if (main_rank) {
+    spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
+    if (const std::string warning = dfnf::degeneracy_warning(dfnf::detect_degeneracy(cloud), input, cloud.size());
+        !warning.empty())
+      spdlog::warn("{}", warning);
+  }
+  filter.load(cloud);
+  dfnf::Points().swap(cloud);  // the tiles hold it now
+  if (main_rank)
+    spdlog::info("{} tiles of at most {} points in {}, on {} rank{}; normals oriented by {}", filter.tiles(),
+                 tiled.tile_points, tiled.folder, group.world_size(), group.world_size() > 1 ? "s" : "", orient.method);
+  const int passes = params.move_points ? params.iterations : 1;
+  const double setup = seconds_since_start();
+  filter.run(
+      [&](int iteration, const dfnf::TiledPassSummary& pass) {
+        if (!main_rank) return;
+        progress.clear();
+        spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes, pass.r_avg,
+                     100.0 * pass.features / pass.points, pass.moved);
+        if (iteration == 1 && params.adaptive && params.move_points)
+          spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", pass.noise,
+                       pass.noise / pass.r_avg, params.max_shift * pass.noise);
+        if (!pass.stopped.empty()) spdlog::info("filtering stopped: {}", pass.stopped);
+      },
+      [&](int pass, int planned, const char* stage, size_t tile, size_t tiles) {
+        if (!main_rank) return;
+        double width = 0;
+        const double begin = stage_begin(stage, &width);
+        const double done = (pass - 1 + begin + width * static_cast<double>(tile) / std::max<size_t>(tiles, 1)) / planned;
+        const double spent = seconds_since_start() - setup;
+        const double eta = done > 0 ? spent * (1 - done) / done : -1;
+        progress.update(std::min(done, 1.0),
+                        fmt::format("pass {}/{}{}: {}, tile {}/{}", pass, planned,
+                                    pass == planned && params.move_points ? " (final normals)" : "", stage,
+                                    std::min(tile + 1, tiles), tiles),
+                        eta);
+      });
+  size_t unoriented = 0;
+  const bool by_tree = orient.method == "mst";
+  if (by_tree) unoriented = filter.orient_by_tree(orient.k);
+  if (!main_rank) return dfnf::kExitOk;
+  progress.finish(fmt::format("done in {:.1f} s", seconds_since_start()));
+  if (unoriented > 0) spdlog::warn("--orient mst: {} points were not reached and keep their sign", unoriented);
+  dfnf::PointCloud rows;
+  dfnf::PassResult part;
+  CarriedOver slice;
+  dfnf::write_point_cloud_in_chunks(
+      output, filter.size(),
+      [&](size_t first, size_t count) -> const dfnf::PointCloud& {
+        dfnf::Points points;
+        filter.read_rows(first, count, points, part.normals, part.scores, part.feature);
+        slice.viewpoint = carried.viewpoint;
+        slice.scalars.resize(carried.scalars.size());
+        for (size_t f = 0; f < carried.scalars.size(); ++f) {
+          const dfnf::ScalarField& whole = carried.scalars[f];
+          const auto begin = whole.values.begin() + static_cast<std::ptrdiff_t>(first);
+          slice.scalars[f].name = whole.name;
+          slice.scalars[f].type = whole.type;
+          slice.scalars[f].values.assign(begin, begin + static_cast<std::ptrdiff_t>(count));
+        }
+        rows = to_output(points, part, nullptr, slice);
+        if (!by_tree) dfnf::orient_normals(rows.points, rows.normals, orient);
+        return rows;
+      },
+      write_options);
+  const dfnf::StageTimes& times = filter.times();
+  std::printf("\nstage (rank 0)   seconds\n");
+  std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"
+              "  of it voting   %7.2f\nposition update  %7.2f\ntotal            %7.2f\n",
+              times.spacing, times.classify, times.perturb, times.normals, times.voting, times.update, seconds_since_start());
+  std::printf("peak memory      %7.0f MiB (rank 0)\nwrote %s (%zu points)\n", dfnf::process_status_mib("VmHWM"),
+              output.c_str(), filter.size());
+  return dfnf::kExitOk;
 }
 
 }  // namespace
@@ -133,6 +264,14 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(dfnf::non_negative());
   app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(dfnf::non_negative());
+  dfnf::TiledRunParams tiled;
+  tiled.tile_points = 0;
+  app.add_option("--tile-points", tiled.tile_points,
+                 "hold the cloud in spatial tiles of at most this many points, one at a time, so that memory is bounded "
+                 "by the tile (0 = the whole cloud at once; with WORLD_SIZE > 1, 500000)")
+      ->capture_default_str();
+  app.add_option("--tiles", tiled.folder,
+                 "the tiles' folder, shared by every rank, removed at the end (default: OUTPUT.tiles)");
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);
@@ -147,6 +286,14 @@ int main(int argc, char** argv) {
                                           : dfnf::CoordinatePrecision::Default;
 
   return dfnf::run_main("filtering " + input, [&] {
+    std::unique_ptr<dfnf::Distributed> group = dfnf::Distributed::from_environment(kCollectiveTimeout);
+    if (group->world_size() > 1 && tiled.tile_points == 0) tiled.tile_points = 500000;
+    if (tiled.tile_points > 0) {
+      if (tiled.folder.empty()) tiled.folder = output + ".tiles";
+      if (flag_outliers) throw dfnf::Error("--outliers cannot be used with --tile-points or several ranks yet");
+      if (save_iterations) throw dfnf::Error("--save-iterations cannot be used with --tile-points or several ranks");
+      return run_tiled(*group, tiled, model_dir, input, output, read_options, write_options, params, orient);
+    }
     if (orient.method != "auto") dfnf::check_orient_method(orient.method);
     dfnf::check_column_map(read_options.columns);
     const int passes = params.move_points ? params.iterations : 1;
@@ -235,7 +382,8 @@ int main(int argc, char** argv) {
     std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"
                 "  of it voting   %7.2f\nposition update  %7.2f\ntotal            %7.2f\n",
                 times.spacing, times.classify, times.perturb, times.normals, times.voting, times.update, total);
-    std::printf("wrote %s (%zu points)\n", output.c_str(), result.size());
+    std::printf("peak memory      %7.0f MiB\nwrote %s (%zu points)\n", dfnf::process_status_mib("VmHWM"), output.c_str(),
+                result.size());
     return dfnf::kExitOk;
   });
 }

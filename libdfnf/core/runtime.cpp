@@ -1,5 +1,7 @@
 #include "core/runtime.h"
 
+#include <fstream>
+
 #include <dlfcn.h>
 #include <malloc.h>
 #include <sys/resource.h>
@@ -61,6 +63,20 @@ bool refuse_low_address_space(const std::string& program) {
   const std::string why = address_space_shortfall(program);
   if (!why.empty()) std::fprintf(stderr, "%s\n", why.c_str());
   return !why.empty();
+}
+
+double process_status_mib(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  std::string key;
+  while (in >> key) {
+    if (key == field + ":") {
+      double kib = 0;
+      in >> kib;
+      return kib / 1024.0;
+    }
+    std::getline(in, key);
+  }
+  return -1;
 }
 
 }  // namespace dfnf

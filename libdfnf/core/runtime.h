@@ -10,6 +10,10 @@ namespace dfnf {
 /// docs/platform.md). Call before any tensor or large buffer exists.
 void tune_allocator();
 
+/// A field of /proc/self/status in MiB ("VmHWM": the peak resident set so far, "VmRSS": the
+/// current one); −1 where the field cannot be read.
+double process_status_mib(const std::string& field);
+
 /// Which BLAS serves sgemm_ in this process: "OpenBLAS 0.3.21 ... (path)",
 /// "reference BLAS (/usr/lib/.../libblas.so.3)", or "none loaded". Found from the loaded
 /// libraries, so it reports what is live, not what is installed.

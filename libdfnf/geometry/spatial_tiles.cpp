@@ -64,6 +64,7 @@ std::vector<Tile> make_tiles(const Points& points, const TileParams& params) {
   const Vec3 everywhere = Vec3::Constant(std::numeric_limits<double>::infinity());
   std::vector<Tile> tiles;
   split(points, rows, 0, rows.size(), -everywhere, everywhere, params.max_points, tiles);
+  if (params.halo == 0) return tiles;  // no halo: the cores alone
   std::vector<size_t> owner(points.size());
   for (size_t t = 0; t < tiles.size(); ++t)
     for (const size_t i : tiles[t].core) owner[i] = t;

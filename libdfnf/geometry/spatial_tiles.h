@@ -4,7 +4,7 @@
 /// does not own. The cloud's box is split in two at the median of its longest side, again and
 /// again, until every part holds at most `max_points` points (a part whose points all coincide
 /// is not split); each part is a tile. Every point is the *core* of exactly one tile. A tile's
-/// *halo* is every other point within `halo` of the tile's box, so that any ball of radius
+/// *halo* is every other point within `halo` (> 0; none for 0) of the tile's box, so that any ball of radius
 /// `halo` about a core point holds only core and halo points: a computation whose result at a
 /// point depends on the points within `halo` of it gives, on core + halo, the result it gives on
 /// the whole cloud.

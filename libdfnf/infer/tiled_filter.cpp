@@ -16,6 +16,7 @@
 #include "geometry/average_spacing.h"
 #include "geometry/kd_tree.h"
 #include "geometry/normal_voting.h"
+#include "geometry/orient_normals.h"
 #include "geometry/spatial_tiles.h"
 #include "geometry/surface_noise.h"
 #include "infer/model_set.h"
@@ -94,6 +95,8 @@ struct TiledFilter::State {
   std::map<std::string, std::vector<double>> last_halo;  // per stage, per tile: the halo that sufficed
   int pass = 0, planned = 1;
   TileProgress progress;
+  double r_avg = 0;            // the last pass's
+  std::vector<double> turns;   // after orient_by_tree: ±1 per tile
 
   size_t tiles() const { return boxes.size(); }
   bool mine(size_t t) const { return static_cast<int>(t % static_cast<size_t>(group.world_size())) == group.rank(); }
@@ -309,6 +312,7 @@ void TiledFilter::run(const std::function<void(int, const TiledPassSummary&)>& o
     const std::vector<double> spacing = s.total_sums("partial.spacing");
     r_avg = spacing[1] > 0 ? spacing[0] / spacing[1] : 0;
     if (!(r_avg > 0)) throw Error("all points of the cloud coincide; r_avg is 0");
+    s.r_avg = r_avg;
     t.spacing += since(start);
 
     const double map_reach = map_radius_scale * r_avg * (1 + kReachMargin);
@@ -555,6 +559,74 @@ void TiledFilter::run(const std::function<void(int, const TiledPassSummary&)>& o
   }
 }
 
+size_t TiledFilter::orient_by_tree(int k) {
+  State& s = *state_;
+  OrientParams orient;
+  orient.method = "mst";
+  orient.k = k;
+  s.pass = s.planned;
+  s.sweep("orienting", 8 * s.r_avg, [&](size_t tile, const LocalSet& local, double) {
+    Normals normals = local.column<Vec3>(s.store, "reported");
+    ExactSum left;
+    left.add(static_cast<double>(orient_normals(local.points, normals, orient)));
+    std::vector<uint32_t> seam_tile, seam_row;
+    Normals seam_normal;
+    for (size_t i = 0; i < local.points.size(); ++i)
+      if (local.source[i].first != tile) {
+        seam_tile.push_back(local.source[i].first);
+        seam_row.push_back(local.source[i].second);
+        seam_normal.push_back(normals[i]);
+      }
+    s.store.write(tile, "oriented", local.core_values(normals));
+    s.store.write(tile, "seam.tile", seam_tile);
+    s.store.write(tile, "seam.row", seam_row);
+    s.store.write(tile, "seam.normal", seam_normal);
+    s.write_sums(tile, "partial.orient", {left});
+    return 0.0;
+  });
+  // Agreement between tiles t and u: the sum of n_t·n_u over the points either one's halo
+  // shares with the other's core (positive: the same orientation).
+  const size_t count = s.tiles();
+  std::vector<std::vector<double>> agree(count, std::vector<double>(count, 0.0));
+  for (size_t t = 0; t < count; ++t) {
+    const std::vector<uint32_t> tiles = s.store.read<uint32_t>(t, "seam.tile"), rows = s.store.read<uint32_t>(t, "seam.row");
+    const Normals normals = s.store.read<Vec3>(t, "seam.normal");
+    std::map<uint32_t, std::vector<size_t>> by_tile;
+    for (size_t j = 0; j < tiles.size(); ++j) by_tile[tiles[j]].push_back(j);
+    for (const auto& [u, entries] : by_tile) {
+      const Normals theirs = s.store.read<Vec3>(u, "oriented");  // one tile's at a time
+      for (const size_t j : entries) {
+        const double dot = normals[j].dot(theirs.at(rows[j]));
+        agree[t][u] += dot;
+        agree[u][t] += dot;
+      }
+    }
+  }
+  // A maximum spanning tree over |agreement|, from the tile whose box reaches highest.
+  size_t root = 0;
+  for (size_t t = 1; t < count; ++t)
+    if (s.boxes[t].upper.z() > s.boxes[root].upper.z()) root = t;
+  s.turns.assign(count, 1.0);
+  std::vector<uint8_t> reached(count, 0);
+  reached[root] = 1;
+  for (;;) {
+    double best = 0;
+    size_t from = count, to = count;
+    for (size_t t = 0; t < count; ++t)
+      if (reached[t])
+        for (size_t u = 0; u < count; ++u)
+          if (!reached[u] && std::abs(agree[t][u]) > best) {
+            best = std::abs(agree[t][u]);
+            from = t;
+            to = u;
+          }
+    if (to == count) break;
+    reached[to] = 1;
+    s.turns[to] = agree[from][to] < 0 ? -s.turns[from] : s.turns[from];
+  }
+  return static_cast<size_t>(s.total_sums("partial.orient").at(0));
+}
+
 void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals& normals, std::vector<float>& scores,
                             std::vector<uint8_t>& feature) const {
   const State& s = *state_;
@@ -569,13 +641,14 @@ void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals&
     const auto high = std::lower_bound(index.begin(), index.end(), first + count);
     if (low == high) continue;
     const Points position = s.store.read<Vec3>(t, "position");
-    const Normals reported = s.store.read<Vec3>(t, "reported");
+    const Normals reported = s.store.read<Vec3>(t, s.turns.empty() ? "reported" : "oriented");
+    const double turn = s.turns.empty() ? 1.0 : s.turns[t];
     const std::vector<float> score = s.store.read<float>(t, "score");
     const std::vector<uint8_t> flag = s.store.read<uint8_t>(t, "feature");
     for (auto it = low; it != high; ++it) {
       const size_t r = static_cast<size_t>(it - index.begin()), i = *it - first;
       points[i] = position[r];
-      normals[i] = reported[r];
+      normals[i] = turn * reported[r];
       scores[i] = score[r];
       feature[i] = flag[r];
     }

@@ -61,8 +61,14 @@ class TiledFilter {
   /// Runs the passes; `on_pass` after each (on every rank).
   void run(const std::function<void(int iteration, const TiledPassSummary&)>& on_pass = {},
            const TileProgress& on_progress = {});
-  /// The result of input points [first, first + count): final positions, reported normals,
-  /// scores ϖ and feature flags, in input order.
+  /// After run(): orients the normals as orient_normals' "mst" does (geometry/orient_normals.h),
+  /// tile by tile: each tile's tree spans the tile with a halo of 8·r_avg, and the tiles are
+  /// then turned, along a maximum spanning tree of their seams, to agree with their neighbours
+  /// on the halo points they share, from the tile that holds the highest point. Returns the
+  /// points the tiles' trees left unoriented (counted in every tile whose halo holds them).
+  size_t orient_by_tree(int k);
+  /// The result of input points [first, first + count): final positions, reported normals
+  /// (oriented after orient_by_tree), scores ϖ and feature flags, in input order.
   void read_rows(size_t first, size_t count, Points& points, Normals& normals, std::vector<float>& scores,
                  std::vector<uint8_t>& feature) const;
   size_t size() const { return points_; }

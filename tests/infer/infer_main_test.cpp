@@ -12,7 +12,11 @@
 #include <fstream>
 
 #include "fixtures.h"
+#include "geometry/kd_tree.h"
+#include "ground_truth/sample_mesh.h"
 #include "io/point_cloud_io.h"
+#include "io/read_mesh.h"
+#include "noise/gaussian_noise.h"
 
 extern char** environ;
 
@@ -238,4 +242,73 @@ TEST_CASE("dfnf-infer reads PTS, CSV and PCD as other tools write them, and orie
     for (size_t i = 0; i < out.size(); ++i) outward += out.normals[i].dot(out.points[i]) > 0;
     CHECK(std::max(outward, out.size() - outward) >= out.size() - out.size() / 100);
   }
+}
+
+TEST_CASE("dfnf-infer in tiles, on one process and on two ranks, writes the untiled cloud", "[infer][tiles][slow]") {
+  // 6,000 noisy points of a CAD mesh with a colour, in tiles of at most 2,000 (three or more).
+  dfnf::test::TempDir dir;
+  const dfnf::TriangleMesh mesh = dfnf::read_mesh(dfnf::test::real_mesh_path("fandisk"));
+  dfnf::PointCloud noisy;
+  noisy.points = dfnf::add_gaussian_noise(dfnf::sample_mesh_by_area(mesh, {6000, 5}).points, 0.02, 6);
+  std::vector<double> red;
+  for (size_t i = 0; i < noisy.size(); ++i) red.push_back(static_cast<double>(i % 256));
+  noisy.set_scalar("red", red, dfnf::ScalarType::UInt8);
+  dfnf::write_point_cloud(dir.file("in.ply"), noisy);
+  const std::string models = std::string(DFNF_SOURCE_DIR) + "/models/default";
+  const auto infer = [&](const std::string& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> args{DFNF_INFER_BINARY, "-m", models, "-i", dir.file("in.ply"), "-o", dir.file(out), "-k", "2", "-j", "1"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  const Finished whole = run(infer("whole.ply", {}), dir.path.string());
+  REQUIRE(whole.code == 0);
+  const Finished tiled = run(infer("tiled.ply", {"--tile-points", "2000"}), dir.path.string());
+  INFO(tiled.log);
+  REQUIRE(tiled.code == 0);
+  CHECK(tiled.log.find("tiles of at most 2000 points") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("tiled.ply.tiles")));
+  // Two ranks through the script, as a user starts them.
+  const std::string build = std::filesystem::path(DFNF_INFER_BINARY).parent_path().parent_path().string();
+  setenv("DFNF_BUILD_DIR", build.c_str(), 1);
+  setenv("MASTER_PORT", "29517", 1);
+  std::vector<std::string> ranks{"/bin/bash", std::string(DFNF_SOURCE_DIR) + "/scripts/infer_distributed.sh", "2"};
+  const std::vector<std::string> rest = infer("ranks.ply", {"--tile-points", "2000"});
+  ranks.insert(ranks.end(), rest.begin() + 1, rest.end());
+  const Finished two = run(ranks, dir.path.string());
+  unsetenv("DFNF_BUILD_DIR");
+  unsetenv("MASTER_PORT");
+  INFO(two.log);
+  REQUIRE(two.code == 0);
+  CHECK(read_all(dir.file("ranks.ply")) == read_all(dir.file("tiled.ply")));  // the same bytes
+  // Against the whole cloud: the same positions, labels and scores, the same normals up to the
+  // sign that the orientation's trees choose (tile by tile here), oriented as consistently: as
+  // many pairs of 10 nearest neighbours agree in sign, within a point in a hundred.
+  const dfnf::PointCloud a = dfnf::read_point_cloud(dir.file("whole.ply")), b = dfnf::read_point_cloud(dir.file("tiled.ply"));
+  REQUIRE(a.size() == noisy.size());
+  REQUIRE(b.size() == noisy.size());
+  double worst_position = 0, worst_normal = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    worst_position = std::max(worst_position, (a.points[i] - b.points[i]).norm());
+    worst_normal = std::max(worst_normal, std::min((a.normals[i] - b.normals[i]).norm(), (a.normals[i] + b.normals[i]).norm()));
+  }
+  CHECK(worst_position < 1e-12);
+  CHECK(worst_normal < 1e-6);
+  const auto agreeing = [](const dfnf::PointCloud& cloud) {
+    const dfnf::KdTree tree(cloud.points);
+    std::vector<dfnf::Neighbor> near;
+    size_t pairs = 0, agree = 0;
+    for (size_t i = 0; i < cloud.size(); ++i) {
+      tree.knn_search(cloud.points[i], 11, near);
+      for (const dfnf::Neighbor& nb : near)
+        if (nb.first != i) {
+          ++pairs;
+          agree += cloud.normals[i].dot(cloud.normals[nb.first]) > 0;
+        }
+    }
+    return static_cast<double>(agree) / static_cast<double>(pairs);
+  };
+  CHECK(agreeing(b) > agreeing(a) - 0.01);
+  CHECK(a.find_scalar("label")->values == b.find_scalar("label")->values);
+  CHECK(a.find_scalar("quality")->values == b.find_scalar("quality")->values);
+  CHECK(b.find_scalar("red")->values == red);
 }

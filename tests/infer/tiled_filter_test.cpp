@@ -44,7 +44,8 @@ Outcome run_tiled(const Points& cloud, ModelSet& models, const InferenceParams& 
   return out;
 }
 
-double angle_deg(const Vec3& a, const Vec3& b) { return std::acos(std::min(1.0, std::abs(a.dot(b)))) * 180 / M_PI; }
+// The distance between two unit normals up to sign (an angle in radians, for small ones).
+double normal_gap(const Vec3& a, const Vec3& b) { return std::min((a - b).norm(), (a + b).norm()); }
 
 }  // namespace
 
@@ -84,15 +85,15 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
     double worst_angle = 0, worst_move = 0, worst_score = 0;
     for (size_t i = 0; i < noisy.size(); ++i) {
       same_label += tiled.feature[i] == whole.feature[i];
-      worst_angle = std::max(worst_angle, angle_deg(tiled.normals[i], whole.normals[i]));
+      worst_angle = std::max(worst_angle, normal_gap(tiled.normals[i], whole.normals[i]));
       worst_move = std::max(worst_move, (tiled.points[i] - untiled[i]).norm());
       worst_score = std::max(worst_score, static_cast<double>(std::abs(tiled.scores[i] - whole.scores[i])));
     }
-    INFO("worst angle " << worst_angle << "°, worst position " << worst_move / whole.r_avg << " r_avg, worst score "
+    INFO("worst normal " << worst_angle << " rad, worst position " << worst_move / whole.r_avg << " r_avg, worst score "
                         << worst_score);
     CHECK(same_label == noisy.size());
-    CHECK(worst_angle < 1e-4);
-    CHECK(worst_move < 1e-9 * whole.r_avg);
+    CHECK(worst_angle < 1e-6);  // float rounding inside the networks, whose batches differ
+    CHECK(worst_move < 1e-12 * whole.r_avg);
     CHECK(worst_score < 1e-5);
     if (!move) CHECK(tiled.points == noisy);
     CHECK_FALSE(std::filesystem::exists(dir.file(move ? "move" : "still")));  // the tiles are removed
