@@ -111,14 +111,11 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
     cloud = std::move(input_cloud.points);
     carried = {std::move(input_cloud.scalars), input_cloud.viewpoint};
   }
-  progress.update(0, "loading the models", -1);
-  dfnf::ModelSet models = dfnf::load_model_set(model_dir);
-  progress.clear();
   if (orient.method == "auto") {
     const std::optional<dfnf::Vec3>& view = carried.viewpoint;
     orient.method = view ? fmt::format("viewpoint:{},{},{}", view->x(), view->y(), view->z()) : "mst";
   }
-  dfnf::TiledFilter filter(group, tiled, models, params);
+  dfnf::TiledFilter filter(group, tiled, params);
   if (main_rank) {
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
     if (const std::string warning = dfnf::degeneracy_warning(dfnf::detect_degeneracy(cloud), input, cloud.size());
@@ -126,13 +123,17 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
       spdlog::warn("{}", warning);
   }
   filter.load(cloud);
-  dfnf::Points().swap(cloud);  // the tiles hold it now
+  dfnf::Points().swap(cloud);  // the tiles hold it now, before the models take their memory
+  if (main_rank) progress.update(0, "loading the models", -1);
+  dfnf::ModelSet models = dfnf::load_model_set(model_dir);
+  progress.clear();
   if (main_rank)
     spdlog::info("{} tiles of at most {} points in {}, on {} rank{}; normals oriented by {}", filter.tiles(),
                  tiled.tile_points, tiled.folder, group.world_size(), group.world_size() > 1 ? "s" : "", orient.method);
   const int passes = params.move_points ? params.iterations : 1;
   const double setup = seconds_since_start();
   filter.run(
+      models,
       [&](int iteration, const dfnf::TiledPassSummary& pass) {
         if (!main_rank) return;
         progress.clear();

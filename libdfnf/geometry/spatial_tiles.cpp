@@ -12,8 +12,9 @@ namespace dfnf {
 namespace {
 
 // Splits rows[first, last) (a node of box [lower, upper]) into tiles appended to `tiles`.
+// `parts` tiles of about equal counts, each at most max_points.
 void split(const Points& points, std::vector<size_t>& rows, size_t first, size_t last, const Vec3& lower,
-           const Vec3& upper, size_t max_points, std::vector<Tile>& tiles) {
+           const Vec3& upper, size_t parts, std::vector<Tile>& tiles) {
   const size_t count = last - first;
   Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity()), high = -low;
   for (size_t r = first; r < last; ++r) {
@@ -22,15 +23,17 @@ void split(const Points& points, std::vector<size_t>& rows, size_t first, size_t
   }
   int axis = 0;
   (high - low).maxCoeff(&axis);
-  if (count <= max_points || !(high[axis] > low[axis])) {  // small enough, or all points coincide
+  if (parts <= 1 || !(high[axis] > low[axis])) {  // small enough, or all points coincide
     Tile tile{lower, upper, {rows.begin() + static_cast<std::ptrdiff_t>(first), rows.begin() + static_cast<std::ptrdiff_t>(last)}, {}};
     std::sort(tile.core.begin(), tile.core.end());
     tiles.push_back(std::move(tile));
     return;
   }
-  // The median along the axis, ties broken by index, so that the split does not depend on the
-  // order of the rows.
-  const size_t middle = first + count / 2;
+  // The quantile along the axis that leaves ⌊parts/2⌋ tiles' share below it (the median for an
+  // even count of parts), ties broken by index, so that the split does not depend on the order
+  // of the rows.
+  const size_t left_parts = parts / 2;
+  const size_t middle = first + static_cast<size_t>(static_cast<unsigned __int128>(count) * left_parts / parts);
   const auto before = [&](size_t a, size_t b) {
     return points[a][axis] < points[b][axis] || (points[a][axis] == points[b][axis] && a < b);
   };
@@ -40,8 +43,8 @@ void split(const Points& points, std::vector<size_t>& rows, size_t first, size_t
   Vec3 left_upper = upper, right_lower = lower;
   left_upper[axis] = plane;
   right_lower[axis] = plane;
-  split(points, rows, first, middle, lower, left_upper, max_points, tiles);
-  split(points, rows, middle, last, right_lower, upper, max_points, tiles);
+  split(points, rows, first, middle, lower, left_upper, left_parts, tiles);
+  split(points, rows, middle, last, right_lower, upper, parts - left_parts, tiles);
 }
 
 }  // namespace
@@ -63,7 +66,8 @@ std::vector<Tile> make_tiles(const Points& points, const TileParams& params) {
   std::iota(rows.begin(), rows.end(), size_t{0});
   const Vec3 everywhere = Vec3::Constant(std::numeric_limits<double>::infinity());
   std::vector<Tile> tiles;
-  split(points, rows, 0, rows.size(), -everywhere, everywhere, params.max_points, tiles);
+  const size_t parts = (points.size() + params.max_points - 1) / params.max_points;
+  split(points, rows, 0, rows.size(), -everywhere, everywhere, parts, tiles);
   if (params.halo == 0) return tiles;  // no halo: the cores alone
   std::vector<size_t> owner(points.size());
   for (size_t t = 0; t < tiles.size(); ++t)

@@ -1,9 +1,10 @@
 #pragma once
 /// \file
 /// Spatial tiles of a point cloud, each with a halo: the points a tile's computation needs but
-/// does not own. The cloud's box is split in two at the median of its longest side, again and
-/// again, until every part holds at most `max_points` points (a part whose points all coincide
-/// is not split); each part is a tile. Every point is the *core* of exactly one tile. A tile's
+/// does not own. The cloud is to make T = ⌈N / max_points⌉ tiles of about N / T points each: its
+/// box is split across its longest side at the quantile that leaves ⌊T/2⌋ tiles' share of the
+/// points below the plane, and each side again for its own share of tiles, until a part is to
+/// make one tile (a part whose points all coincide is not split). Every point is the *core* of exactly one tile. A tile's
 /// *halo* is every other point within `halo` (> 0; none for 0) of the tile's box, so that any ball of radius
 /// `halo` about a core point holds only core and halo points: a computation whose result at a
 /// point depends on the points within `halo` of it gives, on core + halo, the result it gives on

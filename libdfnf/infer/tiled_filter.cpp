@@ -84,11 +84,10 @@ struct LocalSet {
 }  // namespace
 
 struct TiledFilter::State {
-  State(Distributed& g, const TiledRunParams& r, ModelSet& m, const InferenceParams& p)
-      : group(g), run(r), models(m), params(p), store(r.folder) {}
+  State(Distributed& g, const TiledRunParams& r, const InferenceParams& p) : group(g), run(r), params(p), store(r.folder) {}
   Distributed& group;
   TiledRunParams run;
-  ModelSet& models;
+  ModelSet* models = nullptr;  // during run()
   InferenceParams params;
   TileStore store;
   std::vector<Box> boxes;
@@ -219,10 +218,10 @@ struct TiledFilter::State {
   }
 };
 
-TiledFilter::TiledFilter(Distributed& group, const TiledRunParams& run, ModelSet& models, const InferenceParams& params) {
+TiledFilter::TiledFilter(Distributed& group, const TiledRunParams& run, const InferenceParams& params) {
   if (run.tile_points < 1000) throw Error("tiles: tile_points must be at least 1000, not " + std::to_string(run.tile_points));
   if (run.folder.empty()) throw Error("tiles: no folder for the tiles was given");
-  state_ = std::make_unique<State>(group, run, models, params);
+  state_ = std::make_unique<State>(group, run, params);
 }
 
 TiledFilter::~TiledFilter() { remove_tiles(); }
@@ -258,8 +257,10 @@ void TiledFilter::load(const Points& cloud) {
   s.read_boxes();
 }
 
-void TiledFilter::run(const std::function<void(int, const TiledPassSummary&)>& on_pass, const TileProgress& on_progress) {
+void TiledFilter::run(ModelSet& models, const std::function<void(int, const TiledPassSummary&)>& on_pass,
+                      const TileProgress& on_progress) {
   State& s = *state_;
+  s.models = &models;
   const InferenceParams& params = s.params;
   if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
   if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
@@ -268,8 +269,8 @@ void TiledFilter::run(const std::function<void(int, const TiledPassSummary&)>& o
   s.progress = on_progress;
   const size_t n = points_;
   StageTimes& t = times_;
-  const double threshold = feature_threshold(params, s.models);
-  const double map_radius_scale = s.models.classifier.config.height_map.radius_scale;
+  const double threshold = feature_threshold(params, *s.models);
+  const double map_radius_scale = s.models->classifier.config.height_map.radius_scale;
   NormalVotingParams voting = params.voting;
   voting.threads = params.threads;
 
@@ -318,9 +319,9 @@ void TiledFilter::run(const std::function<void(int, const TiledPassSummary&)>& o
     const double map_reach = map_radius_scale * r_avg * (1 + kReachMargin);
     s.sweep("classify", map_reach, [&](size_t tile, const LocalSet& local, double) {
       const KdTree tree(local.points);
-      const PassMaps maps(local.points, tree, r_avg, s.models, params.threads);
+      const PassMaps maps(local.points, tree, r_avg, *s.models, params.threads);
       PassResult pass;
-      classify_points(maps, s.models, params, threshold, &local.core, pass, t);
+      classify_points(maps, *s.models, params, threshold, &local.core, pass, t);
       const std::vector<uint8_t> feature = local.core_values(pass.feature);
       s.store.write(tile, "score", local.core_values(pass.scores));
       s.store.write(tile, "feature", feature);
@@ -334,12 +335,12 @@ void TiledFilter::run(const std::function<void(int, const TiledPassSummary&)>& o
     const bool fallback = params.vote && params.no_rival_fallback;
     s.sweep("normals", map_reach + r_avg * (1 + kReachMargin), [&](size_t tile, const LocalSet& local, double) {
       const KdTree tree(local.points);
-      const PassMaps maps(local.points, tree, r_avg, s.models, params.threads);
+      const PassMaps maps(local.points, tree, r_avg, *s.models, params.threads);
       PassResult pass;
       pass.scores = local.column<float>(s.store, "score");
       pass.feature = local.column<uint8_t>(s.store, "feature");
       Normals plain;
-      estimate_point_normals(local.points, tree, maps, s.models, params, r_avg, &local.core, pass, plain, t);
+      estimate_point_normals(local.points, tree, maps, *s.models, params, r_avg, &local.core, pass, plain, t);
       s.store.write(tile, "net_normal", local.core_values(pass.normals));
       s.store.write(tile, "secondary", local.core_values(pass.secondary));
       s.store.write(tile, "membership", local.core_values(pass.membership));

@@ -51,15 +51,16 @@ using TileProgress = std::function<void(int pass, int passes, const char* stage,
 
 class TiledFilter {
  public:
-  /// Throws dfnf::Error for tile_points = 0, or a folder that cannot be made.
-  TiledFilter(Distributed& group, const TiledRunParams& run, ModelSet& models, const InferenceParams& params);
+  /// Throws dfnf::Error for tile_points below 1000, or a folder that cannot be made.
+  TiledFilter(Distributed& group, const TiledRunParams& run, const InferenceParams& params);
   ~TiledFilter();
 
   /// Rank 0 passes the input cloud (the others an empty one): splits it into tiles in the
   /// folder. Every rank then learns the tiles' boxes.
   void load(const Points& cloud);
-  /// Runs the passes; `on_pass` after each (on every rank).
-  void run(const std::function<void(int iteration, const TiledPassSummary&)>& on_pass = {},
+  /// Runs the passes with `models` (which load() does not need: a caller may free the input
+  /// before loading them); `on_pass` after each (on every rank).
+  void run(ModelSet& models, const std::function<void(int iteration, const TiledPassSummary&)>& on_pass = {},
            const TileProgress& on_progress = {});
   /// After run(): orients the normals as orient_normals' "mst" does (geometry/orient_normals.h),
   /// tile by tile: each tile's tree spans the tile with a halo of 8·r_avg, and the tiles are

@@ -36,10 +36,10 @@ Outcome run_tiled(const Points& cloud, ModelSet& models, const InferenceParams& 
   run.tile_points = tile_points;
   run.folder = folder;
   Outcome out;
-  TiledFilter tiled(single, run, models, params);
+  TiledFilter tiled(single, run, params);
   tiled.load(cloud);
   out.tiles = tiled.tiles();
-  tiled.run([&](int, const TiledPassSummary& pass) { out.passes.push_back(pass); });
+  tiled.run(models, [&](int, const TiledPassSummary& pass) { out.passes.push_back(pass); });
   tiled.read_rows(0, cloud.size(), out.points, out.normals, out.scores, out.feature);
   return out;
 }
@@ -101,14 +101,13 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
 }
 
 TEST_CASE("tiled runs check their parameters", "[infer][tiles][errors]") {
-  ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
   Distributed single;
   test::TempDir dir;
   TiledRunParams run;
   run.folder = dir.file("tiles");
   run.tile_points = 10;
-  REQUIRE_THROWS_WITH(TiledFilter(single, run, models, {}), Contains("tile_points") && Contains("1000"));
+  REQUIRE_THROWS_WITH(TiledFilter(single, run, {}), Contains("tile_points") && Contains("1000"));
   run.tile_points = 1000;
-  TiledFilter tiled(single, run, models, {});
+  TiledFilter tiled(single, run, {});
   REQUIRE_THROWS_WITH(tiled.load({}), Contains("empty"));
 }
