@@ -58,6 +58,12 @@ dfnf::PointCloud to_output(const dfnf::Points& points, const dfnf::PassResult& p
   return cloud;
 }
 
+void warn_replaced_fields(const std::string& input, const CarriedOver& carried) {
+  for (const char* name : {"quality", "label", "outlier"})
+    if (std::any_of(carried.scalars.begin(), carried.scalars.end(), [&](const dfnf::ScalarField& f) { return f.name == name; }))
+      spdlog::warn("{}: its property '{}' is replaced by dfnf's in the output", input, name);
+}
+
 // OUTPUT_iterK.EXT, the cloud after pass K (--save-iterations).
 std::string iteration_path(const std::string& output, int iteration) {
   const std::filesystem::path out(output);
@@ -118,6 +124,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
   dfnf::TiledFilter filter(group, tiled, params);
   if (main_rank) {
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
+    warn_replaced_fields(input, carried);
     if (const std::string warning = dfnf::degeneracy_warning(dfnf::detect_degeneracy(cloud), input, cloud.size());
         !warning.empty())
       spdlog::warn("{}", warning);
@@ -143,6 +150,10 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
           spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", pass.noise,
                        pass.noise / pass.r_avg, params.max_shift * pass.noise);
         if (!pass.stopped.empty()) spdlog::info("filtering stopped: {}", pass.stopped);
+        if (pass.stragglers > 0)
+          spdlog::info("{} isolated points (neighbours beyond 4 × their tile's typical reach) were computed from their "
+                       "tile's halo",
+                       pass.stragglers);
       },
       [&](int pass, int planned, const char* stage, size_t tile, size_t tiles) {
         if (!main_rank) return;
@@ -158,7 +169,8 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
                         eta);
       });
   size_t unoriented = 0;
-  const bool by_tree = orient.method == "mst";
+  // Rank 0 alone knows whether the input gives the scanner's position: its choice holds for all.
+  const bool by_tree = group.sum(main_rank && orient.method == "mst" ? 1.0 : 0.0) > 0;
   if (by_tree) unoriented = filter.orient_by_tree(orient.k);
   if (!main_rank) return dfnf::kExitOk;
   progress.finish(fmt::format("done in {:.1f} s", seconds_since_start()));
@@ -318,9 +330,7 @@ int main(int argc, char** argv) {
       orient.method = view ? fmt::format("viewpoint:{},{},{}", view->x(), view->y(), view->z()) : "mst";
     }
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
-    for (const char* name : {"quality", "label", "outlier"})
-      if (std::any_of(carried.scalars.begin(), carried.scalars.end(), [&](const dfnf::ScalarField& f) { return f.name == name; }))
-        spdlog::warn("{}: its property '{}' is replaced by dfnf's in the output", input, name);
+    warn_replaced_fields(input, carried);
     spdlog::info("normals oriented by {}", orient.method);
     const dfnf::Degeneracy degeneracy = dfnf::detect_degeneracy(cloud);
     if (const std::string warning = dfnf::degeneracy_warning(degeneracy, input, cloud.size()); !warning.empty())

@@ -11,6 +11,7 @@ add_executable(dfnf_geometry_tests
   core/sha256_test.cpp
   core/progress_line_test.cpp
   core/run_main_test.cpp
+  core/exact_sum_test.cpp
   core/global_quantile_test.cpp
   io/pcd_format_test.cpp
   io/point_cloud_io_test.cpp
@@ -28,6 +29,7 @@ add_executable(dfnf_geometry_tests
   geometry/two_plane_fit_test.cpp
   geometry/normal_voting_test.cpp
   geometry/orient_normals_test.cpp
+  geometry/kd_tree_test.cpp
   geometry/spatial_tiles_test.cpp
   render/canvas_test.cpp
   render/point_renderer_test.cpp

@@ -18,12 +18,13 @@ void ExactSum::add(double x) {
     x = high;
   }
   partials_.resize(kept);
-  partials_.push_back(x);
+  if (x != 0) partials_.push_back(x);
 }
 
 void ExactSum::add(const ExactSum& other) {
-  for (const double p : other.partials_) add(p);
-  special_ += other.special_;
+  const ExactSum copy = other;  // other may be *this
+  for (const double p : copy.partials_) add(p);
+  special_ += copy.special_;
 }
 
 ExactSum ExactSum::from_partials(const std::vector<double>& partials) {

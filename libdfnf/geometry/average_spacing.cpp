@@ -14,14 +14,13 @@
 namespace dfnf {
 
 std::vector<double> point_spacings(const Points& points, const KdTree& tree, int k, const std::vector<size_t>* rows,
-                                   int threads, double* reach) {
+                                   int threads, std::vector<double>* reaches) {
   const long n = static_cast<long>(rows ? rows->size() : points.size());
   std::vector<double> per_point(static_cast<size_t>(n));
-  double farthest = 0;
+  if (reaches) reaches->assign(static_cast<size_t>(n), 0.0);
 #pragma omp parallel num_threads(resolve_threads(threads))
   {
     std::vector<Neighbor> neighbors;
-    double local_farthest = 0;
 #pragma omp for schedule(static)
     for (long r = 0; r < n; ++r) {
       const size_t i = rows ? (*rows)[static_cast<size_t>(r)] : static_cast<size_t>(r);
@@ -34,13 +33,12 @@ std::vector<double> point_spacings(const Points& points, const KdTree& tree, int
         sum += std::sqrt(nb.second);
         ++count;
       }
-      if (!neighbors.empty()) local_farthest = std::max(local_farthest, std::sqrt(neighbors.back().second));
+      if (reaches)
+        (*reaches)[static_cast<size_t>(r)] =
+            neighbors.size() > static_cast<size_t>(k) ? std::sqrt(neighbors.back().second) : std::numeric_limits<double>::infinity();
       per_point[static_cast<size_t>(r)] = count ? sum / count : 0.0;
     }
-#pragma omp critical
-    farthest = std::max(farthest, local_farthest);
   }
-  if (reach) *reach = farthest;
   return per_point;
 }
 

@@ -42,11 +42,11 @@ double compute_average_spacing(const Points& points, const AverageSpacingParams&
 
 /// The pieces of compute_average_spacing, for a run that holds the cloud in parts (tiles):
 /// d_i of the points `rows` (every point when null), in that order, over the points `tree`
-/// indexes. `reach`, when given, receives the largest distance the answer looked at (the
-/// farthest k-th neighbour): a part that holds every point within `reach` of its rows gives the
-/// d_i of the whole cloud.
+/// indexes. `reaches`, when given, receives per row the distance its answer looked at (its k-th
+/// neighbour's; ∞ where the points hold fewer than k others): a part that holds every point
+/// within a row's reach of it gives that row the d_i of the whole cloud.
 std::vector<double> point_spacings(const Points& points, const KdTree& tree, int k, const std::vector<size_t>* rows,
-                                   int threads = 0, double* reach = nullptr);
+                                   int threads = 0, std::vector<double>* reaches = nullptr);
 
 /// The d_i that count: within [median / band, median × band]; every one when the median is 0
 /// (over half the points coincide with k others).

@@ -3,6 +3,8 @@
 #include <nanoflann.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "core/error.h"
 
@@ -48,13 +50,27 @@ void KdTree::radius_search(const Vec3& query, double radius, std::vector<Neighbo
 
 void KdTree::knn_search(const Vec3& query, size_t k, std::vector<Neighbor>& out) const {
   k = std::min(k, size());
-  std::vector<size_t> indices(k);
-  std::vector<double> distances(k);
-  const size_t found = impl_->tree.knnSearch(query.data(), k, indices.data(), distances.data());
+  // One more than asked: nanoflann keeps a point only if it is strictly nearer than the worst
+  // kept, so which of several points tied at the k-th distance it keeps depends on the tree's
+  // shape. A tie shows as the (k+1)-th at the k-th's distance; then every point at that
+  // distance is fetched, and the ties go by index.
+  const size_t asked = std::min(k + 1, size());
+  std::vector<size_t> indices(asked);
+  std::vector<double> distances(asked);
+  const size_t found = impl_->tree.knnSearch(query.data(), asked, indices.data(), distances.data());
   out.resize(found);
   for (size_t i = 0; i < found; ++i) out[i] = {indices[i], distances[i]};
-  std::sort(out.begin(), out.end(),
-            [](const Neighbor& a, const Neighbor& b) { return a.second < b.second || (a.second == b.second && a.first < b.first); });
+  const auto by_distance = [](const Neighbor& a, const Neighbor& b) {
+    return a.second < b.second || (a.second == b.second && a.first < b.first);
+  };
+  std::sort(out.begin(), out.end(), by_distance);
+  if (k > 0 && found > k && out[k - 1].second == out[k].second) {
+    nanoflann::SearchParams params(32, 0.0f, /*sorted=*/false);
+    impl_->tree.radiusSearch(query.data(), std::nextafter(out[k - 1].second, std::numeric_limits<double>::infinity()), out,
+                             params);
+    std::sort(out.begin(), out.end(), by_distance);
+  }
+  if (out.size() > k) out.resize(k);
 }
 
 size_t KdTree::nearest(const Vec3& query, double* distance2) const {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -120,37 +121,33 @@ double surface_noise_from_median(double median, int k) {
 }
 
 std::vector<double> surface_noise_samples(const Points& points, const KdTree& tree, const std::vector<size_t>& rows,
-                                          const SurfaceNoiseParams& params, double height, double* reach) {
+                                          const SurfaceNoiseParams& params, double height, std::vector<double>* reaches) {
   const size_t m = static_cast<size_t>(params.k) + 1;
   const long n = static_cast<long>(rows.size());
   std::vector<double> samples(rows.size(), -1.0);
-  double farthest = 0;
+  if (reaches) reaches->assign(rows.size(), std::numeric_limits<double>::infinity());
 #pragma omp parallel num_threads(resolve_threads(params.threads))
   {
     std::vector<Neighbor> found;
     Frame frame;
-    double local_farthest = 0;
 #pragma omp for schedule(dynamic, 256)
     for (long i = 0; i < n; ++i) {
       const Vec3& p = points[rows[static_cast<size_t>(i)]];
       tree.knn_search(p, m, found);
-      if (found.empty()) continue;
+      if (found.size() < m) continue;  // too few points: no sample, and an infinite reach
+      const double reach = height > 0 ? std::sqrt(found.back().second + height * height) * (1 + 1e-12)
+                                      : std::sqrt(found.back().second);
+      if (reaches) (*reaches)[static_cast<size_t>(i)] = reach;
       if (height > 0) {
-        const double radius = std::sqrt(found.back().second + height * height) * (1 + 1e-12);
-        local_farthest = std::max(local_farthest, radius);
-        tree.radius_search(p, radius, found);
+        tree.radius_search(p, reach, found);
         if (!principal_frame(points, found, frame)) continue;
         keep_cylinder(points, p, frame, m, found);
-      } else {
-        local_farthest = std::max(local_farthest, std::sqrt(found.back().second));
-        if (!principal_frame(points, found, frame)) continue;
+      } else if (!principal_frame(points, found, frame)) {
+        continue;
       }
       samples[static_cast<size_t>(i)] = quadric_residual(points, found, frame);
     }
-#pragma omp critical
-    farthest = std::max(farthest, local_farthest);
   }
-  if (reach) *reach = farthest;
   return samples;
 }
 

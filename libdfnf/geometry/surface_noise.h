@@ -54,13 +54,15 @@ double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& pa
 /// order; each pass takes the median of the samples ≥ 0 of all of them.
 ///   - surface_noise_samples: s_p of the points `rows` of `points` (indexed by `tree`), in that
 ///     order, by the k-nearest fit when `height` ≤ 0, else by the cylinder of that half-height
-///     (the next pass's height is height_span × the σ̂ before); −1 for a degenerate fit. `reach`
-///     receives the largest distance looked at: a part holding every point within it of its
-///     rows gives the whole cloud's samples;
+///     (the next pass's height is height_span × the σ̂ before); −1 for a degenerate fit.
+///     `reaches` receives per row the distance its fit looked at (∞ where the points hold too
+///     few): a part holding every point within a row's reach of it gives that row the whole
+///     cloud's sample;
 ///   - surface_noise_from_median: σ̂ from the median sample.
 size_t surface_noise_stride(size_t points, const SurfaceNoiseParams& params);
 std::vector<double> surface_noise_samples(const Points& points, const KdTree& tree, const std::vector<size_t>& rows,
-                                          const SurfaceNoiseParams& params, double height, double* reach = nullptr);
+                                          const SurfaceNoiseParams& params, double height,
+                                          std::vector<double>* reaches = nullptr);
 double surface_noise_from_median(double median, int k);
 
 }  // namespace dfnf

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 
@@ -27,17 +29,17 @@ void TileStore::write_bytes(size_t tile, const std::string& column, const void* 
   });
 }
 
-std::vector<char> TileStore::read_bytes(size_t tile, const std::string& column, size_t value_size) const {
+void TileStore::read_bytes(size_t tile, const std::string& column, size_t value_size,
+                           const std::function<void*(size_t)>& buffer) const {
   const std::string file = path(tile, column);
   std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw Error(file + ": a tile's column is missing (was the tiles' folder removed during the run?)");
   const std::streamsize size = in.tellg();
   if (size < 0 || static_cast<size_t>(size) % value_size != 0)
     throw Error(file + ": a tile's column of " + std::to_string(size) + " bytes, not a whole number of values");
-  std::vector<char> bytes(static_cast<size_t>(size));
+  void* data = buffer(static_cast<size_t>(size));
   in.seekg(0);
-  if (size > 0 && !in.read(bytes.data(), size)) throw Error(file + ": cannot read a tile's column");
-  return bytes;
+  if (size > 0 && !in.read(static_cast<char*>(data), size)) throw Error(file + ": cannot read a tile's column");
 }
 
 void TileStore::rename(size_t tile, const std::string& from, const std::string& to) const {
@@ -46,17 +48,19 @@ void TileStore::rename(size_t tile, const std::string& from, const std::string& 
   if (error) throw Error(path(tile, from) + ": cannot rename a tile's column (" + error.message() + ")");
 }
 
-void TileStore::remove(size_t tiles) const noexcept {
+void TileStore::remove() const noexcept {
   std::error_code error;
-  const std::string prefix = "t";
-  for (const auto& entry : fs::directory_iterator(folder_, error)) {
-    const std::string name = entry.path().filename().string();
+  const std::string temporary = ".dfnf-tmp-" + std::to_string(::getpid()) + "-";
+  fs::directory_iterator entry(folder_, error), end;
+  std::vector<fs::path> doomed;
+  for (; !error && entry != end; entry.increment(error)) {
+    const std::string name = entry->path().filename().string();
     const size_t dot = name.find('.');
-    if (name.rfind(prefix, 0) != 0 || dot == std::string::npos || dot < 2) continue;
-    const std::string number = name.substr(1, dot - 1);
-    if (number.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (std::stoull(number) < tiles) fs::remove(entry.path(), error);
+    const bool column = name.size() > 1 && name[0] == 't' && dot != std::string::npos && dot > 1 &&
+                        name.find_first_not_of("0123456789", 1) == dot;
+    if (column || name.rfind(temporary, 0) == 0) doomed.push_back(entry->path());
   }
+  for (const fs::path& file : doomed) fs::remove(file, error);
   fs::remove(folder_, error);  // only if empty
 }
 

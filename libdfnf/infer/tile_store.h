@@ -7,6 +7,7 @@
 /// column or the whole new one. The ranks of a run on several processes share the folder (one
 /// machine, or a file system they all mount).
 #include <cstring>
+#include <functional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -34,22 +35,28 @@ class TileStore {
   template <class T>
   std::vector<T> read(size_t tile, const std::string& column) const {
     static_assert(kRawBytes<T>);
-    const std::vector<char> bytes = read_bytes(tile, column, sizeof(T));
-    std::vector<T> values(bytes.size() / sizeof(T));
-    if (!bytes.empty()) std::memcpy(static_cast<void*>(values.data()), bytes.data(), bytes.size());
+    std::vector<T> values;
+    read_bytes(tile, column, sizeof(T), [&](size_t size) {
+      values.resize(size / sizeof(T));
+      return static_cast<void*>(values.data());
+    });
     return values;
   }
   /// Renames column `from` of `tile` to `to`, replacing it.
   void rename(size_t tile, const std::string& from, const std::string& to) const;
-  /// Removes every column of tiles [0, tiles) and the folder if it is then empty; throws nothing.
-  void remove(size_t tiles) const noexcept;
+  /// Removes every column (t<N>.<name>) and this process's temporaries from the folder, and
+  /// the folder if it is then empty: the folder is the run's own (infer/tiled_filter.h checks
+  /// that it was new or empty). Throws nothing.
+  void remove() const noexcept;
 
   const std::string& folder() const { return folder_; }
   std::string path(size_t tile, const std::string& column) const;
 
  private:
   void write_bytes(size_t tile, const std::string& column, const void* data, size_t size) const;
-  std::vector<char> read_bytes(size_t tile, const std::string& column, size_t value_size) const;
+  // Reads the column into the buffer that `buffer(size)` returns for its size in bytes.
+  void read_bytes(size_t tile, const std::string& column, size_t value_size,
+                  const std::function<void*(size_t)>& buffer) const;
   std::string folder_;
 };
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <map>
 
@@ -35,6 +36,29 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A fixed reach is widened by this share, so that a neighbour at exactly the radius is in.
 constexpr double kReachMargin = 1e-6;
+// A point whose neighbours lie farther than this × the tile's median reach (an isolated point,
+// as the spacing band would call it) does not widen the halo: it is computed from the points
+// the halo holds, and counted.
+constexpr double kStragglerReach = 4.0;
+
+// The reach a tile's halo must cover for `reaches` (one per row): the largest that is at most
+// kStragglerReach × their median; `stragglers` receives how many lie beyond `halo` and that.
+double certified_reach(const std::vector<double>& reaches, double halo, size_t* stragglers) {
+  if (reaches.empty()) return 0;
+  std::vector<double> sorted = reaches;
+  const auto middle = sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2);
+  std::nth_element(sorted.begin(), middle, sorted.end());
+  const double cap = kStragglerReach * *middle;
+  double needed = 0;
+  size_t beyond = 0;
+  for (const double r : reaches) {
+    if (std::isnan(r)) throw Error("tiles: a neighbourhood of NaN size (NaN coordinates?)");
+    if (r <= cap) needed = std::max(needed, r);
+    else if (r > halo) ++beyond;
+  }
+  if (stragglers) *stragglers = beyond;
+  return needed;
+}
 
 struct Box {
   Vec3 lower = Vec3::Constant(kInfinity), upper = Vec3::Constant(-kInfinity);
@@ -95,7 +119,11 @@ struct TiledFilter::State {
   int pass = 0, planned = 1;
   TileProgress progress;
   double r_avg = 0;            // the last pass's
-  std::vector<double> turns;   // after orient_by_tree: ±1 per tile
+  size_t stragglers = 0;       // this pass's, the most of any stage (certified_reach)
+  size_t stage_stragglers = 0;
+  void count_stragglers(size_t count) { stage_stragglers += count; }
+  std::vector<double> turns;       // after orient_by_tree, on rank 0: ±1 per part of a tile
+  std::vector<size_t> part_first;  // tile t's parts are turns[part_first[t] ...]
 
   size_t tiles() const { return boxes.size(); }
   bool mine(size_t t) const { return static_cast<int>(t % static_cast<size_t>(group.world_size())) == group.rank(); }
@@ -149,11 +177,13 @@ struct TiledFilter::State {
         const LocalSet local = gather(t, h);
         const double needed = work(t, local, h);
         if (needed <= h || local.complete) break;
+        if (!(needed >= 0)) throw Error("tiles: a stage asked for a halo of " + std::to_string(needed));
         h = std::max(needed * 1.25, h * 1.5);
       }
       sufficed[t] = h;
     }
-    group.barrier();
+    stragglers = std::max(stragglers, static_cast<size_t>(group.sum(static_cast<double>(stage_stragglers))));
+    stage_stragglers = 0;
     if (progress) progress(pass, planned, stage, tiles(), tiles());
   }
 
@@ -221,6 +251,12 @@ struct TiledFilter::State {
 TiledFilter::TiledFilter(Distributed& group, const TiledRunParams& run, const InferenceParams& params) {
   if (run.tile_points < 1000) throw Error("tiles: tile_points must be at least 1000, not " + std::to_string(run.tile_points));
   if (run.folder.empty()) throw Error("tiles: no folder for the tiles was given");
+  // Everything in the folder at the end is then the run's own, and removing it removes no file
+  // of the user's.
+  std::error_code error;
+  if (group.is_main() && std::filesystem::exists(run.folder, error) &&
+      !(std::filesystem::is_directory(run.folder, error) && std::filesystem::is_empty(run.folder, error)))
+    throw Error(run.folder + ": the tiles' folder must be new or empty (a killed run's tiles? remove them)");
   state_ = std::make_unique<State>(group, run, params);
 }
 
@@ -229,7 +265,7 @@ TiledFilter::~TiledFilter() { remove_tiles(); }
 size_t TiledFilter::tiles() const { return state_->tiles(); }
 
 void TiledFilter::remove_tiles() noexcept {
-  if (state_ && state_->group.is_main()) state_->store.remove(state_->tiles());
+  if (state_ && state_->group.is_main()) state_->store.remove();
 }
 
 void TiledFilter::load(const Points& cloud) {
@@ -293,10 +329,15 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       throw Error("the cloud has " + std::to_string(n) + " points; computing r_avg needs more than k = " + std::to_string(k));
     s.sweep("spacing", 0.0, [&](size_t tile, const LocalSet& local, double halo) {
       const KdTree tree(local.points);
-      double reach = 0;
-      const std::vector<double> d = point_spacings(local.points, tree, k, &local.core, params.threads, &reach);
-      if (reach <= halo || local.complete) s.store.write(tile, "spacing", d);
-      return reach;
+      std::vector<double> reaches;
+      const std::vector<double> d = point_spacings(local.points, tree, k, &local.core, params.threads, &reaches);
+      size_t stragglers = 0;
+      const double needed = certified_reach(reaches, halo, &stragglers);
+      if (needed <= halo || local.complete) {
+        s.store.write(tile, "spacing", d);
+        s.count_stragglers(local.complete ? 0 : stragglers);
+      }
+      return needed;
     });
     band = spacing_band(s.median("spacing", 0.0), params.spacing.band);
     for (size_t tile = 0; tile < s.tiles(); ++tile)
@@ -399,12 +440,17 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
         for (size_t r = 0; r < local.core.size(); ++r)
           if (local.index[local.core[r]] % stride == 0 && typical[r]) rows.push_back(local.core[r]);
         const KdTree tree(local.points);
-        double reach = 0;
-        std::vector<double> samples = surface_noise_samples(local.points, tree, rows, noise_params, height, &reach);
+        std::vector<double> reaches;
+        std::vector<double> samples = surface_noise_samples(local.points, tree, rows, noise_params, height, &reaches);
         for (double& v : samples)
           if (!(v >= 0)) v = kNaN;
-        if (reach <= halo || local.complete) s.store.write(tile, "surface_sample", samples);
-        return reach;
+        size_t stragglers = 0;
+        const double needed = certified_reach(reaches, halo, &stragglers);
+        if (needed <= halo || local.complete) {
+          s.store.write(tile, "surface_sample", samples);
+          s.count_stragglers(local.complete ? 0 : stragglers);
+        }
+        return needed;
       });
       const double middle = s.median("surface_sample", kNaN);
       sigma = std::isnan(middle) ? 0.0 : surface_noise_from_median(middle, noise_params.k);
@@ -434,10 +480,11 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     if (update_params.sheet_scale > 0) {
       s.sweep("sheet noise", 0.0, [&](size_t tile, const LocalSet& local, double halo) {
         const std::vector<uint32_t> table = nearest_neighbor_table(local.points, k, params.threads);
-        const std::vector<double> reach = reaches(local, table);
-        double needed = 0;
-        for (const size_t i : local.core) needed = std::max(needed, reach[i]);
+        const std::vector<double> reach = local.core_values(reaches(local, table));
+        size_t stragglers = 0;
+        const double needed = certified_reach(reach, halo, &stragglers);
         if (needed > halo && !local.complete) return needed;
+        s.count_stragglers(local.complete ? 0 : stragglers);
         const Normals sharp = local.column<Vec3>(s.store, "sharp");
         const NormalNoiseSamples samples = normal_noise_samples(local.points, sharp, table, k, &local.core, params.threads);
         const std::vector<uint8_t> typical = typical_rows(tile);
@@ -467,21 +514,22 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
         // A point's position after j updates is right when it and all its table neighbours
         // were right after j − 1, and its table is the whole cloud's: its k-th neighbour lies
         // nearer than the halo's edge.
+        // After the first update a point is right where its table is; each further update
+        // asks the same of its neighbours. Stragglers (certified_reach) are taken as right.
         const std::vector<double> reach = reaches(local, table);
+        const double needed = certified_reach(local.core_values(reach), kInfinity, nullptr);
         std::vector<uint8_t> right(local.points.size()), next;
         for (size_t i = 0; i < right.size(); ++i) {
           const Box& box = s.boxes[tile];
           const double inside = halo - std::sqrt(squared_distance_to_box(local.points[i], box.lower, box.upper));
-          right[i] = reach[i] < inside;
+          right[i] = reach[i] < inside || reach[i] > needed;
         }
-        for (int hop = 0; hop < hops; ++hop) {
+        for (int hop = 1; hop < hops; ++hop) {
           next = right;
           for (size_t i = 0; i < right.size(); ++i)
             for (size_t slot = 0; slot < kk && next[i]; ++slot) next[i] = right[table[i * kk + slot]];
           right.swap(next);
         }
-        double needed = 0;
-        for (const size_t i : local.core) needed = std::max(needed, reach[i]);
         for (const size_t i : local.core)
           if (!right[i]) return std::max(halo * 1.5, needed * (hops + 1));
       }
@@ -537,8 +585,9 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   TiledPassSummary summary;
   for (int iteration = 1; iteration <= passes; ++iteration) {
     s.pass = iteration;
+    s.stragglers = 0;
     estimate();
-    summary = {r_avg, 0.0, 0.0, n, features, ""};
+    summary = {r_avg, 0.0, 0.0, n, features, 0, ""};
     if (params.move_points) {
       const auto begin = Clock::now();
       if (adaptive && iteration == 1) noise = surface_noise();
@@ -548,6 +597,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       if (adaptive) summary.stopped = adaptive_stop_reason(params, iteration, passes, summary.moved, travelled, noise);
       t.update += since(begin);
     }
+    summary.stragglers = s.stragglers;
     if (on_pass) on_pass(iteration, summary);
     if (!summary.stopped.empty()) {
       s.planned = iteration + 1;
@@ -560,70 +610,125 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   }
 }
 
+namespace {
+
+// The MST orientation runs on parts of at most this many points, each with its halo: CGAL's
+// tree takes some 1.4 KiB per point (270 MiB for 200,000 points), which a whole tile of
+// 500,000 would make the run's peak.
+constexpr size_t kOrientPartPoints = 100000;
+
+}  // namespace
+
 size_t TiledFilter::orient_by_tree(int k) {
   State& s = *state_;
   OrientParams orient;
   orient.method = "mst";
   orient.k = k;
+  const double halo = 8 * s.r_avg, h2 = halo * halo;
   s.pass = s.planned;
-  s.sweep("orienting", 8 * s.r_avg, [&](size_t tile, const LocalSet& local, double) {
-    Normals normals = local.column<Vec3>(s.store, "reported");
+  s.sweep("orienting", halo, [&](size_t tile, const LocalSet& local, double) {
+    const Normals reported = local.column<Vec3>(s.store, "reported");
+    std::vector<long> core_row(local.points.size(), -1);
+    for (size_t r = 0; r < local.core.size(); ++r) core_row[local.core[r]] = static_cast<long>(r);
+    TileParams split;
+    split.max_points = kOrientPartPoints;
+    const std::vector<Tile> parts = make_tiles(local.core_values(local.points), split);
+    std::vector<uint32_t> part_of(local.core.size()), seam_tile, seam_row, seam_part;
+    Normals oriented(local.core.size()), seam_normal;
+    std::vector<double> tops;
     ExactSum left;
-    left.add(static_cast<double>(orient_normals(local.points, normals, orient)));
-    std::vector<uint32_t> seam_tile, seam_row;
-    Normals seam_normal;
-    for (size_t i = 0; i < local.points.size(); ++i)
-      if (local.source[i].first != tile) {
-        seam_tile.push_back(local.source[i].first);
-        seam_row.push_back(local.source[i].second);
-        seam_normal.push_back(normals[i]);
+    for (size_t p = 0; p < parts.size(); ++p) {
+      Box box;
+      for (const size_t r : parts[p].core) {
+        box.add(local.points[local.core[r]]);
+        part_of[r] = static_cast<uint32_t>(p);
       }
-    s.store.write(tile, "oriented", local.core_values(normals));
+      tops.push_back(box.upper.z());
+      std::vector<size_t> members;
+      for (size_t i = 0; i < local.points.size(); ++i)
+        if (squared_distance_to_box(local.points[i], box.lower, box.upper) <= h2) members.push_back(i);
+      Points points(members.size());
+      Normals normals(members.size());
+      for (size_t m = 0; m < members.size(); ++m) {
+        points[m] = local.points[members[m]];
+        normals[m] = reported[members[m]];
+      }
+      left.add(static_cast<double>(orient_normals(points, normals, orient)));
+      for (size_t m = 0; m < members.size(); ++m) {
+        const size_t i = members[m];
+        if (core_row[i] >= 0 && part_of[static_cast<size_t>(core_row[i])] == p) {
+          oriented[static_cast<size_t>(core_row[i])] = normals[m];
+        } else {
+          seam_tile.push_back(local.source[i].first);
+          seam_row.push_back(local.source[i].second);
+          seam_part.push_back(static_cast<uint32_t>(p));
+          seam_normal.push_back(normals[m]);
+        }
+      }
+    }
+    s.store.write(tile, "oriented", oriented);
+    s.store.write(tile, "part", part_of);
+    s.store.write(tile, "part.top", tops);
     s.store.write(tile, "seam.tile", seam_tile);
     s.store.write(tile, "seam.row", seam_row);
+    s.store.write(tile, "seam.part", seam_part);
     s.store.write(tile, "seam.normal", seam_normal);
     s.write_sums(tile, "partial.orient", {left});
     return 0.0;
   });
-  // Agreement between tiles t and u: the sum of n_t·n_u over the points either one's halo
-  // shares with the other's core (positive: the same orientation).
+  if (!s.group.is_main()) return 0;  // rank 0 alone turns the parts and writes the output
+  // The parts of every tile are the nodes: tile t's part p is node first[t] + p.
   const size_t count = s.tiles();
-  std::vector<std::vector<double>> agree(count, std::vector<double>(count, 0.0));
+  std::vector<size_t> first(count + 1, 0);
+  std::vector<double> top;
   for (size_t t = 0; t < count; ++t) {
-    const std::vector<uint32_t> tiles = s.store.read<uint32_t>(t, "seam.tile"), rows = s.store.read<uint32_t>(t, "seam.row");
+    const std::vector<double> tops = s.store.read<double>(t, "part.top");
+    first[t + 1] = first[t] + tops.size();
+    top.insert(top.end(), tops.begin(), tops.end());
+  }
+  const size_t nodes = first[count];
+  // Agreement between two parts: the sum of n·n' over the points one's halo shares with the
+  // other's core (positive: the same orientation).
+  std::vector<std::vector<double>> agree(nodes, std::vector<double>(nodes, 0.0));
+  for (size_t t = 0; t < count; ++t) {
+    const std::vector<uint32_t> tiles = s.store.read<uint32_t>(t, "seam.tile"), rows = s.store.read<uint32_t>(t, "seam.row"),
+                                parts = s.store.read<uint32_t>(t, "seam.part");
     const Normals normals = s.store.read<Vec3>(t, "seam.normal");
     std::map<uint32_t, std::vector<size_t>> by_tile;
     for (size_t j = 0; j < tiles.size(); ++j) by_tile[tiles[j]].push_back(j);
     for (const auto& [u, entries] : by_tile) {
       const Normals theirs = s.store.read<Vec3>(u, "oriented");  // one tile's at a time
+      const std::vector<uint32_t> their_part = s.store.read<uint32_t>(u, "part");
       for (const size_t j : entries) {
+        const size_t self = first[t] + parts[j], other = first[u] + their_part.at(rows[j]);
+        if (self == other) continue;
         const double dot = normals[j].dot(theirs.at(rows[j]));
-        agree[t][u] += dot;
-        agree[u][t] += dot;
+        agree[self][other] += dot;
+        agree[other][self] += dot;
       }
     }
   }
-  // A maximum spanning tree over |agreement|, from the tile whose box reaches highest.
-  size_t root = 0;
-  for (size_t t = 1; t < count; ++t)
-    if (s.boxes[t].upper.z() > s.boxes[root].upper.z()) root = t;
-  s.turns.assign(count, 1.0);
-  std::vector<uint8_t> reached(count, 0);
-  reached[root] = 1;
-  for (;;) {
-    double best = 0;
-    size_t from = count, to = count;
-    for (size_t t = 0; t < count; ++t)
-      if (reached[t])
-        for (size_t u = 0; u < count; ++u)
-          if (!reached[u] && std::abs(agree[t][u]) > best) {
-            best = std::abs(agree[t][u]);
-            from = t;
-            to = u;
-          }
-    if (to == count) break;
-    reached[to] = 1;
-    s.turns[to] = agree[from][to] < 0 ? -s.turns[from] : s.turns[from];
+  // Prim's maximum spanning tree over |agreement|, from the part that reaches highest.
+  const size_t root = static_cast<size_t>(std::max_element(top.begin(), top.end()) - top.begin());
+  s.part_first = first;
+  s.turns.assign(nodes, 1.0);
+  std::vector<uint8_t> reached(nodes, 0);
+  std::vector<double> best(nodes, 0.0);
+  std::vector<size_t> parent(nodes, nodes);
+  size_t at = root;
+  for (size_t step = 0; step < nodes; ++step) {
+    reached[at] = 1;
+    if (parent[at] < nodes) s.turns[at] = agree[parent[at]][at] < 0 ? -s.turns[parent[at]] : s.turns[parent[at]];
+    for (size_t u = 0; u < nodes; ++u)
+      if (!reached[u] && std::abs(agree[at][u]) > best[u]) {
+        best[u] = std::abs(agree[at][u]);
+        parent[u] = at;
+      }
+    size_t next = nodes;
+    for (size_t u = 0; u < nodes; ++u)
+      if (!reached[u] && best[u] > 0 && (next == nodes || best[u] > best[next])) next = u;
+    if (next == nodes) break;  // the rest shares no seam with what is reached: each keeps its own trees
+    at = next;
   }
   return static_cast<size_t>(s.total_sums("partial.orient").at(0));
 }
@@ -642,14 +747,15 @@ void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals&
     const auto high = std::lower_bound(index.begin(), index.end(), first + count);
     if (low == high) continue;
     const Points position = s.store.read<Vec3>(t, "position");
-    const Normals reported = s.store.read<Vec3>(t, s.turns.empty() ? "reported" : "oriented");
-    const double turn = s.turns.empty() ? 1.0 : s.turns[t];
+    const bool turned = !s.turns.empty();
+    const Normals reported = s.store.read<Vec3>(t, turned ? "oriented" : "reported");
+    const std::vector<uint32_t> part = turned ? s.store.read<uint32_t>(t, "part") : std::vector<uint32_t>{};
     const std::vector<float> score = s.store.read<float>(t, "score");
     const std::vector<uint8_t> flag = s.store.read<uint8_t>(t, "feature");
     for (auto it = low; it != high; ++it) {
       const size_t r = static_cast<size_t>(it - index.begin()), i = *it - first;
       points[i] = position[r];
-      normals[i] = turn * reported[r];
+      normals[i] = turned ? s.turns[s.part_first[t] + part[r]] * reported[r] : reported[r];
       scores[i] = score[r];
       feature[i] = flag[r];
     }

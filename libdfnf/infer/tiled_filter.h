@@ -13,12 +13,16 @@
 ///     hops) and the noise fits: measured on the part and checked, the tile being loaded again
 ///     with a wider halo until they fit;
 ///   - the maps: r (+ r_avg for a perturbed centre); voting: max(R_v, R_f)·r_avg.
+/// A point whose neighbours lie beyond 4 × its tile's median reach (an isolated point) does not
+/// widen the halo: it is computed from the points the halo holds (TiledPassSummary::stragglers).
 /// The quantities of the whole cloud (r_avg and its band, the medians behind σ̂ of the voting,
 /// of the update and of the surface, the RMS moves) are reduced over the tiles between sweeps:
-/// medians exactly (core/global_quantile.h), sums tile by tile in tile order. So every point's
-/// result equals filter_point_cloud's up to the rounding of those sums, and does not depend on
-/// the number of ranks. Rank r runs the tiles t with t mod world_size = r; rank 0 splits the
-/// input and reads the result.
+/// medians exactly (core/global_quantile.h), sums exactly (core/exact_sum.h), and every
+/// neighbourhood is read in index order (geometry/kd_tree.h). So every point but the stragglers
+/// gets filter_point_cloud's bits, except that the networks see other batches, whose float
+/// sums may round differently (a score within rounding of the threshold could then flip its
+/// label); and nothing depends on the number of ranks. Rank r runs the tiles t with
+/// t mod world_size = r; rank 0 splits the input and reads the result.
 #include <functional>
 #include <memory>
 #include <string>
@@ -35,13 +39,16 @@ class TileStore;
 
 struct TiledRunParams {
   size_t tile_points = 500000;  ///< core points per tile, at most
-  std::string folder;           ///< the TileStore's folder, shared by the ranks; removed at the end
+  std::string folder;           ///< the TileStore's folder, new or empty, shared by the ranks; removed at the end
 };
 
 /// What the log reports of each pass (the per-point fields of PassResult stay in the tiles).
 struct TiledPassSummary {
   double r_avg = 0, noise = 0, moved = 0;
   size_t points = 0, features = 0;
+  /// Points whose neighbours lie beyond 4 × their tile's median reach (isolated ones): computed
+  /// from the points within their tile's halo, not from the whole cloud; the most of any stage.
+  size_t stragglers = 0;
   std::string stopped;
 };
 
@@ -51,7 +58,8 @@ using TileProgress = std::function<void(int pass, int passes, const char* stage,
 
 class TiledFilter {
  public:
-  /// Throws dfnf::Error for tile_points below 1000, or a folder that cannot be made.
+  /// Throws dfnf::Error for tile_points below 1000, or a folder that exists and is not empty
+  /// (rank 0 checks) or cannot be made.
   TiledFilter(Distributed& group, const TiledRunParams& run, const InferenceParams& params);
   ~TiledFilter();
 

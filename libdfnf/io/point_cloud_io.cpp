@@ -72,6 +72,8 @@ void write_point_cloud_in_chunks(const std::string& path, size_t total, const Cl
     const bool float_coordinates = options.precision == CoordinatePrecision::Float ||
                                    (options.precision == CoordinatePrecision::Default && ext == "pcd");
     const PlyWriteOptions ply{options.binary, float_coordinates};
+    bool layout_normals = false;
+    std::vector<std::pair<std::string, ScalarType>> layout;
     for (size_t first = 0; first < total || first == 0; first += chunk_size) {
       const size_t count = std::min(chunk_size, total - first);
       const PointCloud& rows = chunk(first, count);
@@ -79,6 +81,15 @@ void write_point_cloud_in_chunks(const std::string& path, size_t total, const Cl
         throw Error(fmt::format("{}: a chunk of {} points where {} were due", path, rows.size(), count));
       if (rows.has_normals() && rows.normals.size() != count)
         throw Error(fmt::format("{}: {} normals for {} points", path, rows.normals.size(), count));
+      if (first == 0) {
+        layout_normals = rows.has_normals();
+        for (const ScalarField& field : rows.scalars) layout.emplace_back(field.name, field.type);
+      } else {
+        bool same = rows.has_normals() == layout_normals && rows.scalars.size() == layout.size();
+        for (size_t f = 0; same && f < layout.size(); ++f)
+          same = rows.scalars[f].name == layout[f].first && rows.scalars[f].type == layout[f].second;
+        if (!same) throw Error(path + ": a chunk whose fields differ from the first chunk's");
+      }
       if (ext == "ply") {
         if (first == 0) write_ply_point_cloud_header(out, total, rows, ply);
         write_ply_point_cloud_rows(out, rows, ply);

@@ -1,6 +1,9 @@
 #define USE_C10D_GLOO
 #include "train/distributed.h"
 
+#include <chrono>
+#include <thread>
+
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
@@ -33,7 +36,19 @@ Distributed::Distributed(const std::string& master_addr, int master_port, int ra
     options.isServer = rank == 0;
     options.numWorkers = static_cast<size_t>(world_size);
     options.timeout = timeout;
+    options.waitWorkers = false;  // the check-in below reports a missing rank itself
     impl_->store = c10::make_intrusive<c10d::TCPStore>(master_addr, options);
+    // Every rank checks in before the group connects, so that a missing rank is reported after
+    // `timeout_s` (the group's own connection waits as long as a collective may).
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    int64_t joined = impl_->store->add("dfnf/joined", 1);
+    while (joined < world_size) {
+      if (std::chrono::steady_clock::now() > deadline)
+        throw Error("only " + std::to_string(joined) + " of WORLD_SIZE = " + std::to_string(world_size) +
+                    " ranks joined within " + std::to_string(static_cast<int>(timeout_s)) + " s");
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      joined = impl_->store->add("dfnf/joined", 0);
+    }
     const double collective_s = collective_timeout_s > 0 ? collective_timeout_s : timeout_s;
     auto gloo = c10d::ProcessGroupGloo::Options::create(std::chrono::milliseconds(static_cast<long>(collective_s * 1000)));
     // Loopback for local ranks; otherwise the interface this host's name resolves to.

@@ -108,6 +108,13 @@ TEST_CASE("tiled runs check their parameters", "[infer][tiles][errors]") {
   run.tile_points = 10;
   REQUIRE_THROWS_WITH(TiledFilter(single, run, {}), Contains("tile_points") && Contains("1000"));
   run.tile_points = 1000;
-  TiledFilter tiled(single, run, {});
-  REQUIRE_THROWS_WITH(tiled.load({}), Contains("empty"));
+  {
+    TiledFilter tiled(single, run, {});
+    REQUIRE_THROWS_WITH(tiled.load({}), Contains("empty"));
+  }
+  // A folder that holds a file of the user's is refused, and the file left alone.
+  std::filesystem::create_directories(dir.file("tiles"));
+  test::write_text(dir.file("tiles/t0.position"), "mine");
+  REQUIRE_THROWS_WITH(TiledFilter(single, run, {}), Contains("tiles") && Contains("new or empty"));
+  CHECK(std::filesystem::exists(dir.file("tiles/t0.position")));
 }
