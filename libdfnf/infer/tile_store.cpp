@@ -1,5 +1,6 @@
 #include "infer/tile_store.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -30,16 +31,19 @@ void TileStore::write_bytes(size_t tile, const std::string& column, const void* 
 }
 
 void TileStore::read_bytes(size_t tile, const std::string& column, size_t value_size,
-                           const std::function<void*(size_t)>& buffer) const {
+                           const std::function<void*(size_t)>& buffer, size_t offset, size_t length) const {
   const std::string file = path(tile, column);
   std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw Error(file + ": a tile's column is missing (was the tiles' folder removed during the run?)");
   const std::streamsize size = in.tellg();
   if (size < 0 || static_cast<size_t>(size) % value_size != 0)
     throw Error(file + ": a tile's column of " + std::to_string(size) + " bytes, not a whole number of values");
-  void* data = buffer(static_cast<size_t>(size));
-  in.seekg(0);
-  if (size > 0 && !in.read(static_cast<char*>(data), size)) throw Error(file + ": cannot read a tile's column");
+  const size_t begin = std::min(offset, static_cast<size_t>(size));
+  const size_t bytes = std::min(length, static_cast<size_t>(size) - begin);
+  void* data = buffer(bytes);
+  in.seekg(static_cast<std::streamoff>(begin));
+  if (bytes > 0 && !in.read(static_cast<char*>(data), static_cast<std::streamsize>(bytes)))
+    throw Error(file + ": cannot read a tile's column");
 }
 
 void TileStore::rename(size_t tile, const std::string& from, const std::string& to) const {

@@ -42,6 +42,17 @@ class TileStore {
     });
     return values;
   }
+  /// Values [first, first + count) of a column (fewer where it ends sooner).
+  template <class T>
+  std::vector<T> read_range(size_t tile, const std::string& column, size_t first, size_t count) const {
+    static_assert(kRawBytes<T>);
+    std::vector<T> values;
+    read_bytes(tile, column, sizeof(T), [&](size_t size) {
+      values.resize(size / sizeof(T));
+      return static_cast<void*>(values.data());
+    }, first * sizeof(T), count * sizeof(T));
+    return values;
+  }
   /// Renames column `from` of `tile` to `to`, replacing it.
   void rename(size_t tile, const std::string& from, const std::string& to) const;
   /// Removes every column (t<N>.<name>) and this process's temporaries from the folder, and
@@ -54,9 +65,10 @@ class TileStore {
 
  private:
   void write_bytes(size_t tile, const std::string& column, const void* data, size_t size) const;
-  // Reads the column into the buffer that `buffer(size)` returns for its size in bytes.
-  void read_bytes(size_t tile, const std::string& column, size_t value_size,
-                  const std::function<void*(size_t)>& buffer) const;
+  // Reads bytes [offset, offset + length) of the column (all of it by default, fewer where it
+  // ends sooner) into the buffer that `buffer(size)` returns for their size.
+  void read_bytes(size_t tile, const std::string& column, size_t value_size, const std::function<void*(size_t)>& buffer,
+                  size_t offset = 0, size_t length = static_cast<size_t>(-1)) const;
   std::string folder_;
 };
 

@@ -124,6 +124,8 @@ struct TiledFilter::State {
   void count_stragglers(size_t count) { stage_stragglers += count; }
   std::vector<double> turns;       // after orient_by_tree, on rank 0: ±1 per part of a tile
   std::vector<size_t> part_first;  // tile t's parts are turns[part_first[t] ...]
+  mutable std::vector<size_t> cursor;  // read_rows: per tile, the first row not yet read
+  mutable size_t next_first = 0;
 
   size_t tiles() const { return boxes.size(); }
   bool mine(size_t t) const { return static_cast<int>(t % static_cast<size_t>(group.world_size())) == group.rank(); }
@@ -741,24 +743,43 @@ void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals&
   normals.assign(count, Vec3::UnitZ());
   scores.assign(count, 0.0f);
   feature.assign(count, 0);
-  for (size_t t = 0; t < s.tiles(); ++t) {
-    const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "index");
-    const auto low = std::lower_bound(index.begin(), index.end(), first);
-    const auto high = std::lower_bound(index.begin(), index.end(), first + count);
-    if (low == high) continue;
-    const Points position = s.store.read<Vec3>(t, "position");
-    const bool turned = !s.turns.empty();
-    const Normals reported = s.store.read<Vec3>(t, turned ? "oriented" : "reported");
-    const std::vector<uint32_t> part = turned ? s.store.read<uint32_t>(t, "part") : std::vector<uint32_t>{};
-    const std::vector<float> score = s.store.read<float>(t, "score");
-    const std::vector<uint8_t> flag = s.store.read<uint8_t>(t, "feature");
-    for (auto it = low; it != high; ++it) {
-      const size_t r = static_cast<size_t>(it - index.begin()), i = *it - first;
-      points[i] = position[r];
-      normals[i] = turned ? s.turns[s.part_first[t] + part[r]] * reported[r] : reported[r];
-      scores[i] = score[r];
-      feature[i] = flag[r];
+  // Each tile's rows are in input order, so consecutive calls go on from where the last one
+  // stopped in every tile: the whole output reads each column once.
+  if (s.cursor.size() != s.tiles() || first != s.next_first) {
+    s.cursor.assign(s.tiles(), 0);
+    for (size_t t = 0; t < s.tiles(); ++t) {
+      const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "index");
+      s.cursor[t] = static_cast<size_t>(std::lower_bound(index.begin(), index.end(), first) - index.begin());
     }
+  }
+  s.next_first = first + count;
+  constexpr size_t kBlock = 1 << 16;
+  const bool turned = !s.turns.empty();
+  for (size_t t = 0; t < s.tiles(); ++t) {
+    std::vector<uint64_t> index;
+    for (size_t at = s.cursor[t];;) {
+      const std::vector<uint64_t> block = s.store.read_range<uint64_t>(t, "index", at, kBlock);
+      size_t used = 0;
+      while (used < block.size() && block[used] < first + count) ++used;
+      index.insert(index.end(), block.begin(), block.begin() + static_cast<std::ptrdiff_t>(used));
+      at += used;
+      if (used < block.size() || block.size() < kBlock) break;
+    }
+    if (index.empty()) continue;
+    const size_t from = s.cursor[t], rows = index.size();
+    const Points position = s.store.read_range<Vec3>(t, "position", from, rows);
+    const Normals reported = s.store.read_range<Vec3>(t, turned ? "oriented" : "reported", from, rows);
+    const std::vector<uint32_t> part = turned ? s.store.read_range<uint32_t>(t, "part", from, rows) : std::vector<uint32_t>{};
+    const std::vector<float> score = s.store.read_range<float>(t, "score", from, rows);
+    const std::vector<uint8_t> flag = s.store.read_range<uint8_t>(t, "feature", from, rows);
+    for (size_t r = 0; r < rows; ++r) {
+      const size_t i = index[r] - first;
+      points[i] = position.at(r);
+      normals[i] = turned ? s.turns[s.part_first[t] + part.at(r)] * reported.at(r) : reported.at(r);
+      scores[i] = score.at(r);
+      feature[i] = flag.at(r);
+    }
+    s.cursor[t] = from + rows;
   }
 }
 

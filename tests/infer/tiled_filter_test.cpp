@@ -41,6 +41,20 @@ Outcome run_tiled(const Points& cloud, ModelSet& models, const InferenceParams& 
   out.tiles = tiled.tiles();
   tiled.run(models, [&](int, const TiledPassSummary& pass) { out.passes.push_back(pass); });
   tiled.read_rows(0, cloud.size(), out.points, out.normals, out.scores, out.feature);
+  // Read again in chunks, as an output is written: the same rows.
+  Points points;
+  Normals normals;
+  std::vector<float> scores;
+  std::vector<uint8_t> feature;
+  for (size_t first = 0; first < cloud.size(); first += 777) {
+    const size_t count = std::min<size_t>(777, cloud.size() - first);
+    tiled.read_rows(first, count, points, normals, scores, feature);
+    for (size_t i = 0; i < count; ++i) {
+      CHECK(points[i] == out.points[first + i]);
+      CHECK(normals[i] == out.normals[first + i]);
+      CHECK(scores[i] == out.scores[first + i]);
+    }
+  }
   return out;
 }
 
