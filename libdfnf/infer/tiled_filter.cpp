@@ -122,6 +122,18 @@ struct TiledFilter::State {
   size_t stragglers = 0;       // this pass's, the most of any stage (certified_reach)
   size_t stage_stragglers = 0;
   void count_stragglers(size_t count) { stage_stragglers += count; }
+  // Writes a k-nearest stage's answers when their reaches fit the halo (certified_reach) and
+  // returns the reach they need, for sweep().
+  double write_certified(size_t tile, const LocalSet& local, double halo, const std::vector<double>& reaches,
+                         const std::string& column, const std::vector<double>& values) {
+    size_t beyond = 0;
+    const double needed = certified_reach(reaches, halo, &beyond);
+    if (needed <= halo || local.complete) {
+      store.write(tile, column, values);
+      count_stragglers(local.complete ? 0 : beyond);
+    }
+    return needed;
+  }
   std::vector<double> turns;       // after orient_by_tree, on rank 0: ±1 per part of a tile
   std::vector<size_t> part_first;  // tile t's parts are turns[part_first[t] ...]
   mutable std::vector<size_t> cursor;  // read_rows: per tile, the first row not yet read
@@ -333,13 +345,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       const KdTree tree(local.points);
       std::vector<double> reaches;
       const std::vector<double> d = point_spacings(local.points, tree, k, &local.core, params.threads, &reaches);
-      size_t stragglers = 0;
-      const double needed = certified_reach(reaches, halo, &stragglers);
-      if (needed <= halo || local.complete) {
-        s.store.write(tile, "spacing", d);
-        s.count_stragglers(local.complete ? 0 : stragglers);
-      }
-      return needed;
+      return s.write_certified(tile, local, halo, reaches, "spacing", d);
     });
     band = spacing_band(s.median("spacing", 0.0), params.spacing.band);
     for (size_t tile = 0; tile < s.tiles(); ++tile)
@@ -446,13 +452,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
         std::vector<double> samples = surface_noise_samples(local.points, tree, rows, noise_params, height, &reaches);
         for (double& v : samples)
           if (!(v >= 0)) v = kNaN;
-        size_t stragglers = 0;
-        const double needed = certified_reach(reaches, halo, &stragglers);
-        if (needed <= halo || local.complete) {
-          s.store.write(tile, "surface_sample", samples);
-          s.count_stragglers(local.complete ? 0 : stragglers);
-        }
-        return needed;
+        return s.write_certified(tile, local, halo, reaches, "surface_sample", samples);
       });
       const double middle = s.median("surface_sample", kNaN);
       sigma = std::isnan(middle) ? 0.0 : surface_noise_from_median(middle, noise_params.k);
