@@ -19,6 +19,8 @@ void tune_allocator() {
   mallopt(M_TOP_PAD, 64 << 20);
 }
 
+void release_free_memory() { malloc_trim(0); }
+
 namespace {
 
 // The file that provides sgemm_ to this process: the BLAS that LibTorch's calls land in.

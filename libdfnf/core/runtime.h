@@ -10,6 +10,12 @@ namespace dfnf {
 /// docs/platform.md). Call before any tensor or large buffer exists.
 void tune_allocator();
 
+/// Hands the heap's free pages back to the kernel (malloc_trim). tune_allocator keeps them, so
+/// a process's resident memory is its heap's high-water mark; a run that works on one part at
+/// a time (a tile) calls this between parts, so that the parts' differing sizes do not
+/// fragment the heap into more than the largest part needs.
+void release_free_memory();
+
 /// A field of /proc/self/status in MiB ("VmHWM": the peak resident set so far, "VmRSS": the
 /// current one); −1 where the field cannot be read.
 double process_status_mib(const std::string& field);

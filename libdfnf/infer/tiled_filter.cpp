@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/exact_sum.h"
 #include "core/global_quantile.h"
+#include "core/runtime.h"
 #include "core/threads.h"
 #include "filter/position_update.h"
 #include "geometry/average_spacing.h"
@@ -195,6 +196,7 @@ struct TiledFilter::State {
         h = std::max(needed * 1.25, h * 1.5);
       }
       sufficed[t] = h;
+      release_free_memory();  // the next tile's arrays, of other sizes, start from a trimmed heap
     }
     stragglers = std::max(stragglers, static_cast<size_t>(group.sum(static_cast<double>(stage_stragglers))));
     stage_stragglers = 0;
