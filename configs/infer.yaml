@@ -24,6 +24,8 @@ voting:
   fit_radius: 5.0           # R_f, × r_avg
   fit_normal_sigma: 0.7
   fit_iterations: 3
+  min_fit_weight: 3.0       # a refit whose supporters weigh less keeps the candidate's normal
+  rival_angle: 30.0         # degrees: candidates this far from the winner are another face
   normal_sigma: 0.35
   tolerance_scale: 3.5      # τ = this × σ̂
   min_tolerance: 0.2        # × r_avg

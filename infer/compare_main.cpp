@@ -25,6 +25,7 @@
 #include "core/run_main.h"
 #include "core/runtime.h"
 #include "core/threads.h"
+#include "inference_options.h"
 #include "data/dataset_config.h"
 #include "data/labeled_cloud.h"
 #include "evaluation/comparison_tables.h"
@@ -87,6 +88,13 @@ int main(int argc, char** argv) {
   std::vector<double> levels, outliers{0.0};
   double outlier_radius = 0.05;
   dfnf::ComparisonParams params;
+  dfnf::InferenceOptions inference;
+  try {
+    params.inference = inference.preload(argc, argv);
+  } catch (const dfnf::Error& e) {
+    std::fprintf(stderr, "dfnf-compare: %s\n", e.what());
+    return dfnf::kExitError;
+  }
   bool no_dfnf = false, no_oracle = false;
   app.add_option("-d,--dataset", datasets, "dataset folders (with manifest.tsv); several are compared in turn")
       ->required()->delimiter(',');
@@ -108,23 +116,10 @@ int main(int argc, char** argv) {
   app.add_option("--filters", params.filter_methods, "filter baselines")->delimiter(',')->capture_default_str();
   app.add_flag("--no-dfnf", no_dfnf, "baselines only");
   app.add_flag("--no-oracle", no_oracle, "skip the oracle and floor updates and the exact-surface reference");
-  app.add_option("-k,--iterations", params.inference.iterations, "kappa for the oracle and the floor, and at most for dfnf; given here, dfnf runs exactly this many passes "
-                 "(the baselines': --baselines)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1000));
-  app.add_option("--threshold", params.inference.feature_threshold,
-                 "feature score threshold; 0 = the one stored with the classifier (chosen on its validation meshes), "
-                 "1 or more = no feature points")
-      ->capture_default_str()
-      ->check(dfnf::non_negative());
-  bool no_perturb = false;
-  app.add_flag("--no-perturb", no_perturb, "dfnf without the perturbation of feature points");
+  inference.add_to(app, params.inference,
+                   "kappa for the oracle and the floor, and at most for dfnf; given here, dfnf runs exactly this many "
+                   "passes (the baselines': --baselines)");
   app.add_flag("--outlier-step", params.outlier_step, "dfnf flags statistical outliers first (dfnf-infer --outliers)");
-  bool no_vote = false, sharp_normals = false, no_fallback = false;
-  app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
-  app.add_flag("--no-fallback", no_fallback,
-               "vote at every point, also where its ball holds no second face (default there: the non-feature net's normal)");
-  app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
   app.add_option("--tables", tables, "tables to write")->delimiter(',')->capture_default_str();
   app.add_option("--label", label_kind, "row label: mesh, points or outliers")->capture_default_str();
   app.add_option("--title", title, "Markdown title")->capture_default_str();
@@ -137,11 +132,7 @@ int main(int argc, char** argv) {
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);
   params.dfnf = !no_dfnf;
-  if (app.count("--iterations") > 0) params.inference.adaptive = false;
-  params.inference.perturb = !no_perturb;
-  params.inference.vote = !no_vote;
-  params.inference.no_rival_fallback = !no_fallback;
-  params.inference.hedge = !sharp_normals;
+  inference.apply(app, params.inference);
   for (auto* names : {&params.normal_methods, &params.filter_methods})  // --filters "" means none
     names->erase(std::remove(names->begin(), names->end(), std::string()), names->end());
   params.oracle = !no_oracle;

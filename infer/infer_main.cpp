@@ -23,6 +23,7 @@
 #include "core/run_main.h"
 #include "core/runtime.h"
 #include "core/threads.h"
+#include "inference_options.h"
 #include "filter/statistical_outliers.h"
 #include "geometry/cloud_degeneracy.h"
 #include "geometry/orient_normals.h"
@@ -71,6 +72,40 @@ std::string iteration_path(const std::string& output, int iteration) {
       .string();
 }
 
+// The log lines of one pass: its scales and moves, the noise it measured (first pass), why
+// filtering stopped, and the tiles' isolated points.
+void log_pass(int iteration, int passes, double r_avg, double feature_share, double moved, double noise,
+              const std::string& stopped, size_t stragglers, const dfnf::InferenceParams& params) {
+  spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes, r_avg,
+               100.0 * feature_share, moved);
+  if (iteration == 1 && params.adaptive && params.move_points)
+    spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", noise,
+                 noise / r_avg, params.max_shift * noise);
+  if (!stopped.empty()) spdlog::info("filtering stopped: {}", stopped);
+  if (stragglers > 0)
+    spdlog::info("{} isolated points (neighbours beyond 4 × their tile's typical reach) were computed from their "
+                 "tile's halo",
+                 stragglers);
+}
+
+// The closing table: seconds per stage, the peak memory, the output written.
+void print_stage_times(const dfnf::StageTimes& times, double total, const char* whose, const std::string& output,
+                       size_t points) {
+  std::printf("\nstage%-12sseconds\n", whose);
+  std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"
+              "  of it voting   %7.2f\nposition update  %7.2f\ntotal            %7.2f\n",
+              times.spacing, times.classify, times.perturb, times.normals, times.voting, times.update, total);
+  std::printf("peak memory      %7.0f MiB%s\nwrote %s (%zu points)\n", dfnf::process_status_mib("VmHWM"),
+              *whose ? " (rank 0)" : "", output.c_str(), points);
+}
+
+// --orient auto: toward the scanner where the input gives its position, else mst.
+void resolve_orient(dfnf::OrientParams& orient, const CarriedOver& carried) {
+  if (orient.method != "auto") return;
+  const std::optional<dfnf::Vec3>& view = carried.viewpoint;
+  orient.method = view ? fmt::format("viewpoint:{},{},{}", view->x(), view->y(), view->z()) : "mst";
+}
+
 // Ranks wait this long for the slowest one at each step of a tiled run (a tile's networks, or
 // rank 0 reading a large input).
 constexpr double kCollectiveTimeout = 24 * 3600.0;
@@ -117,10 +152,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
     cloud = std::move(input_cloud.points);
     carried = {std::move(input_cloud.scalars), input_cloud.viewpoint};
   }
-  if (orient.method == "auto") {
-    const std::optional<dfnf::Vec3>& view = carried.viewpoint;
-    orient.method = view ? fmt::format("viewpoint:{},{},{}", view->x(), view->y(), view->z()) : "mst";
-  }
+  resolve_orient(orient, carried);
   dfnf::TiledFilter filter(group, tiled, params);
   if (main_rank) {
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
@@ -144,16 +176,8 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
       [&](int iteration, const dfnf::TiledPassSummary& pass) {
         if (!main_rank) return;
         progress.clear();
-        spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes, pass.r_avg,
-                     100.0 * pass.features / pass.points, pass.moved);
-        if (iteration == 1 && params.adaptive && params.move_points)
-          spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", pass.noise,
-                       pass.noise / pass.r_avg, params.max_shift * pass.noise);
-        if (!pass.stopped.empty()) spdlog::info("filtering stopped: {}", pass.stopped);
-        if (pass.stragglers > 0)
-          spdlog::info("{} isolated points (neighbours beyond 4 × their tile's typical reach) were computed from their "
-                       "tile's halo",
-                       pass.stragglers);
+        log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points, pass.moved, pass.noise,
+                 pass.stopped, pass.stragglers, params);
       },
       [&](int pass, int planned, const char* stage, size_t tile, size_t tiles) {
         if (!main_rank) return;
@@ -197,13 +221,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
         return rows;
       },
       write_options);
-  const dfnf::StageTimes& times = filter.times();
-  std::printf("\nstage (rank 0)   seconds\n");
-  std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"
-              "  of it voting   %7.2f\nposition update  %7.2f\ntotal            %7.2f\n",
-              times.spacing, times.classify, times.perturb, times.normals, times.voting, times.update, seconds_since_start());
-  std::printf("peak memory      %7.0f MiB (rank 0)\nwrote %s (%zu points)\n", dfnf::process_status_mib("VmHWM"),
-              output.c_str(), filter.size());
+  print_stage_times(filter.times(), seconds_since_start(), " (rank 0)", output, filter.size());
   return dfnf::kExitOk;
 }
 
@@ -214,25 +232,15 @@ int main(int argc, char** argv) {
   if (dfnf::refuse_low_address_space("dfnf-infer")) return dfnf::kExitError;
   CLI::App app{"dfnf-infer: feature-preserving normal estimation and point cloud filtering"};
   std::string model_dir = dfnf::default_model_folder(), input, output;
-  // --config is read before the other options are declared, so that those given on the
-  // command line override the file: CLI11 writes into `params` only what was given.
-  std::string config_path;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--config" && a + 1 < argc) config_path = argv[a + 1];
-    else if (arg.rfind("--config=", 0) == 0) config_path = arg.substr(9);
-  }
+  dfnf::InferenceOptions inference;
   dfnf::InferenceParams params;
-  if (!config_path.empty()) {
-    try {
-      params = dfnf::load_inference_config(config_path);
-    } catch (const dfnf::Error& e) {
-      std::fprintf(stderr, "dfnf-infer: %s\n", e.what());
-      return dfnf::kExitError;  // a config file is input: exit 1, as for every binary
-    }
+  try {
+    params = inference.preload(argc, argv);
+  } catch (const dfnf::Error& e) {
+    std::fprintf(stderr, "dfnf-infer: %s\n", e.what());
+    return dfnf::kExitError;  // a config file is input: exit 1, as for every binary
   }
   bool normals_only = false, save_iterations = false;
-  app.add_option("--config", config_path, "inference parameters (YAML, like configs/infer.yaml); options given here override it");
   app.add_option("-m,--model", model_dir,
                  "folder with classifier/, feature/, nonfeature/ best.pt (default: $DFNF_MODELS, else ./models/default, "
                  "else the shipped models beside the binary)")
@@ -250,11 +258,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "double", "float"}));
   app.add_flag("--normals-only", normals_only, "estimate normals in one pass, without moving points");
-  app.add_option("-k,--iterations", params.iterations,
-                 "kappa: classify/normals/update passes; given here, exactly this many (by default at most this many, "
-                 "stopping when a pass moves the points by less than the noise calls for)")
-      ->capture_default_str()
-      ->check(CLI::Range(1, 1000));
+  inference.add_to(app, params,
+                   "kappa: classify/normals/update passes; given here, exactly this many (by default at most this many, "
+                   "stopping when a pass moves the points by less than the noise calls for)");
   app.add_flag("--save-iterations", save_iterations, "also write OUTPUT_iterK.ply after each pass");
   dfnf::OrientParams orient;
   orient.method = "auto";
@@ -266,16 +272,6 @@ int main(int argc, char** argv) {
   app.add_flag("--outliers", flag_outliers,
                "flag statistical outliers first (property 'outlier'): they stay out of every neighbourhood, "
                "then move onto the filtered surface; none is dropped");
-  bool no_vote = false, sharp_normals = false, no_fallback = false;
-  app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
-  app.add_flag("--no-fallback", no_fallback,
-               "vote at every point, also where its ball holds no second face (default there: the non-feature net's normal)");
-  app.add_flag("--sharp-normals", sharp_normals, "report the sharp normals that drive the update, not the hedged ones");
-  app.add_option("--threshold", params.feature_threshold,
-                 "feature score threshold; 0 = the one stored with the classifier (chosen on its validation meshes), "
-                 "1 or more = no feature points")
-      ->capture_default_str()
-      ->check(dfnf::non_negative());
   app.add_option("-j,--threads", params.threads, "threads, 0 = all cores")->capture_default_str()->check(dfnf::non_negative());
   dfnf::TiledRunParams tiled;
   tiled.tile_points = 0;
@@ -289,10 +285,7 @@ int main(int argc, char** argv) {
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);
   params.move_points = !normals_only;
-  if (app.count("--iterations") > 0) params.adaptive = false;
-  params.vote = !no_vote;
-  params.no_rival_fallback = !no_fallback;
-  params.hedge = !sharp_normals;
+  inference.apply(app, params);
   dfnf::CloudWriteOptions write_options;
   write_options.precision = precision == "float"    ? dfnf::CoordinatePrecision::Float
                   : precision == "double" ? dfnf::CoordinatePrecision::Double
@@ -325,10 +318,7 @@ int main(int argc, char** argv) {
     progress.clear();
     dfnf::Points cloud = std::move(input_cloud.points);
     const CarriedOver carried{std::move(input_cloud.scalars), input_cloud.viewpoint};
-    if (orient.method == "auto") {
-      const std::optional<dfnf::Vec3>& view = carried.viewpoint;
-      orient.method = view ? fmt::format("viewpoint:{},{},{}", view->x(), view->y(), view->z()) : "mst";
-    }
+    resolve_orient(orient, carried);
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
     warn_replaced_fields(input, carried);
     spdlog::info("normals oriented by {}", orient.method);
@@ -373,12 +363,8 @@ int main(int argc, char** argv) {
           size_t features = 0;
           for (uint8_t f : pass.feature) features += f;
           progress.clear();  // log lines never run over the progress line
-          spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes,
-                       pass.r_avg, 100.0 * features / points.size(), pass.moved);
-          if (iteration == 1 && params.adaptive && params.move_points)
-            spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", pass.noise,
-                         pass.noise / pass.r_avg, params.max_shift * pass.noise);
-          if (!pass.stopped.empty()) spdlog::info("filtering stopped: {}", pass.stopped);
+          log_pass(iteration, passes, pass.r_avg, static_cast<double>(features) / points.size(), pass.moved, pass.noise,
+                   pass.stopped, 0, params);
           if (save_iterations)
             dfnf::write_point_cloud(iteration_path(output, iteration), to_output(points, pass, flags, carried), write_options);
         },
@@ -388,13 +374,7 @@ int main(int argc, char** argv) {
     if (const size_t left = dfnf::orient_normals(result.points, result.normals, orient))
       spdlog::warn("--orient {}: {} points were not reached and keep their sign", orient.method, left);
     dfnf::write_point_cloud(output, result, write_options);
-    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("\nstage            seconds\n");
-    std::printf("r_avg + kd-tree  %7.2f\nclassify         %7.2f\nperturb          %7.2f\nnormals          %7.2f\n"
-                "  of it voting   %7.2f\nposition update  %7.2f\ntotal            %7.2f\n",
-                times.spacing, times.classify, times.perturb, times.normals, times.voting, times.update, total);
-    std::printf("peak memory      %7.0f MiB\nwrote %s (%zu points)\n", dfnf::process_status_mib("VmHWM"), output.c_str(),
-                result.size());
+    print_stage_times(times, seconds_since_start(), "", output, result.size());
     return dfnf::kExitOk;
   });
 }

@@ -4,6 +4,7 @@
 # held-out meshes (dragknob, cow, cad1-0000..0009). Writes build/diagnosis/VARIANT/feature/
 # (metrics.csv, loss.png) and prints a Markdown table of the validation curves.
 #   scripts/learning_diagnosis.sh [EPOCHS] > docs/tuning/learning_diagnosis.md
+# (binaries from $DFNF_BUILD_DIR, default build/; DFNF_DIAGNOSIS_VARIANTS picks variants)
 # Variants:
 #   pair          the default: unordered pair + membership (loss.feature_target: pair)
 #   widest        pair, on labels whose pair is the widest of the patch (ground_truth.pair_rule:
@@ -16,6 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 epochs=${1:-10}
+bin=${DFNF_BUILD_DIR:-build}
 [ -f build/datasets/train/manifest.tsv ] || { echo "learning_diagnosis.sh: build the dataset first (scripts/train_default.sh)" >&2; exit 1; }
 out=build/diagnosis
 mkdir -p "$out"
@@ -34,7 +36,7 @@ variants=${DFNF_DIAGNOSIS_VARIANTS:-"pair widest ordered signed real-only width3
 if [[ " $variants " == *" widest "* ]] && [ ! -f build/datasets/train-widest/manifest.tsv ]; then
   sed -e 's#^  pair_rule: .*#  pair_rule: widest#' -e 's#^  output: .*#  output: build/datasets/train-widest#' \
     configs/dataset.yaml > "$out/dataset-widest.yaml"
-  ./build/train/dfnf-dataset --config "$out/dataset-widest.yaml" --levels 0.005,0.01,0.015,0.02 --procedural 300 >&2
+  "$bin/train/dfnf-dataset" --config "$out/dataset-widest.yaml" --levels 0.005,0.01,0.015,0.02 --procedural 300 >&2
 fi
 for v in $variants; do
   [ -f "$out/$v/feature/metrics.csv" ] && [ "$(($(wc -l < "$out/$v/feature/metrics.csv") - 1))" -ge "$epochs" ] && continue
@@ -49,7 +51,7 @@ for v in $variants; do
   fi
   resume=()
   [ -d "$out/$v/feature" ] && resume=(--resume)
-  ./build/train/dfnf-train --config "$config" --models feature --epochs "$epochs" -o "$out/$v" "${resume[@]}" >&2
+  "$bin/train/dfnf-train" --config "$config" --models feature --epochs "$epochs" -o "$out/$v" "${resume[@]}" >&2
 done
 echo "# The feature net's diagnosis"
 echo

@@ -82,14 +82,15 @@ if(DFNF_BUILD_LEARNING)
     train/kill_resume_test.cpp
     train/train_main_test.cpp
     infer/inference_config_test.cpp
+    infer/inference_options_test.cpp
     infer/infer_main_test.cpp
     infer/model_set_test.cpp
     infer/point_cloud_filter_test.cpp
     infer/tiled_filter_test.cpp
     evaluation/compare_methods_test.cpp
   )
-  target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2 nlohmann_json::nlohmann_json)
+  target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/infer)
+  target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2 nlohmann_json::nlohmann_json CLI11::CLI11)
   target_compile_definitions(dfnf_learning_tests PRIVATE DFNF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DFNF_DISTRIBUTED_HELPER="$<TARGET_FILE:dfnf_distributed_helper>" DFNF_TRAIN_BINARY="$<TARGET_FILE:dfnf-train>"
     DFNF_INFER_BINARY="$<TARGET_FILE:dfnf-infer>")

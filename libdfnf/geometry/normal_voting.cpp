@@ -27,6 +27,9 @@ struct Kernels {
   double inv_sigma2, inv_tau2;
   double fit_inv_sigma2;  // the refit's normal agreement, against the refitted normal
   int fit_iterations;
+  double min_fit_weight;  // a refit with less total weight keeps the candidate's normal
+  double rival_cosine;    // candidates with |n·m| below this are another face
+  bool differ(const Vec3& a, const Vec3& b) const { return std::abs(a.dot(b)) < rival_cosine; }
   static double agreement(const Vec3& n, const Vec3& c, double inv) {
     const double cosine = n.dot(c);
     return std::exp(-(1 - cosine * cosine) * inv);
@@ -80,7 +83,7 @@ Plane refit_step(const Plane& current, const std::vector<Voter>& voters, const N
     total += weights[j];
     centroid += weights[j] * voters[j].offset;
   }
-  if (total < 3) return {c, total > 0 ? Vec3(centroid / total) : Vec3(delta * c)};  // too few: no stable plane
+  if (total < kernels.min_fit_weight) return {c, total > 0 ? Vec3(centroid / total) : Vec3(delta * c)};  // too few: no stable plane
   centroid /= total;
   Mat3 covariance = Mat3::Zero();
   for (size_t j = 0; j < voters.size(); ++j) {
@@ -110,16 +113,14 @@ double half_plane_distance(const Plane& plane, const Vec3& foot, const Vec3& lin
   return (delta * plane.normal - foot).dot(across) >= 0 ? std::abs(delta) : foot.norm();
 }
 
-bool differs_by_30_degrees(const Vec3& a, const Vec3& b) { return std::abs(a.dot(b)) < std::cos(M_PI / 6); }
-
-// Whether the ball holds a second face: a candidate 30° or more from the winner whose plane
+// Whether the ball holds a second face: a candidate rival_angle or more from the winner whose plane
 // scores at least `share` × the winner's, wherever the plane lies. The plane's distance to p is
 // left out: it decides which face p is on, not whether the ball holds two. With it, a point of a
 // filtered cloud one r_avg from an edge saw no second face (τ is small there) and took the
 // non-feature net's normal, rounded by the edge in its patch.
-bool has_second_face(const Vote& winner, const std::vector<Vote>& votes, double share) {
+bool has_second_face(const Vote& winner, const std::vector<Vote>& votes, const Kernels& kernels, double share) {
   for (const Vote& vote : votes)
-    if (differs_by_30_degrees(vote.normal, winner.normal) && vote.plane_score > share * winner.plane_score) return true;
+    if (kernels.differ(vote.normal, winner.normal) && vote.plane_score > share * winner.plane_score) return true;
   return false;
 }
 
@@ -135,7 +136,7 @@ Vec3 decide_face(Plane& sharp, const Vote& winner, const std::vector<Vote>& vote
                  const Normals& normals, const Kernels& kernels, const HedgeScales& scales) {
   const Vote* rival = nullptr;
   for (const Vote& vote : votes)
-    if (differs_by_30_degrees(vote.normal, winner.normal) && vote.score > 0 &&
+    if (kernels.differ(vote.normal, winner.normal) && vote.score > 0 &&
         (!rival || vote.support > rival->support))
       rival = &vote;
   if (!rival) return sharp.normal;
@@ -225,7 +226,8 @@ void vote_normals_given_noise(const Points& points, const KdTree& tree, double r
   const bool hedging = noise > params.exact_noise * r_avg;
   const HedgeScales scales{params.edge_scale * tangential_spacing, params.stray_scale * noise / r_avg, params.credible_rival};
   const Kernels kernels{1 / (params.normal_sigma * params.normal_sigma), 1 / (tau * tau),
-                        1 / (params.fit_normal_sigma * params.fit_normal_sigma), std::max(1, params.fit_iterations)};
+                        1 / (params.fit_normal_sigma * params.fit_normal_sigma), std::max(1, params.fit_iterations),
+                        params.min_fit_weight, std::cos(params.rival_angle * M_PI / 180)};
   const Normals input = normals;
   if (hedged) *hedged = normals;
 #pragma omp parallel num_threads(resolve_threads(params.threads))
@@ -250,7 +252,7 @@ void vote_normals_given_noise(const Points& points, const KdTree& tree, double r
       for (const Vote& vote : votes)
         if (vote.score > 0 && (!winner || vote.score > winner->score)) winner = &vote;
       if (!winner) continue;
-      if (no_rival_normals && !has_second_face(*winner, votes, params.second_face)) {
+      if (no_rival_normals && !has_second_face(*winner, votes, kernels, params.second_face)) {
         normals[i] = (*no_rival_normals)[i];
         if (hedged) (*hedged)[i] = (*no_rival_normals)[i];
         continue;

@@ -16,7 +16,7 @@
 /// refitted by weighted PCA of its supporters within R_f, in fit_iterations reweighted steps.
 ///
 /// Near an edge the winner is weighed against the rival face (the best-supported candidate
-/// 30° or more away, refitted alike): the sharp normal, which drives the position update, is
+/// rival_angle or more away, refitted alike): the sharp normal, which drives the position update, is
 /// the face whose half plane is nearer to p, when the rival's vote scores at least
 /// credible_rival × the winner's. The hedged normal turns the likelier face towards the other by
 /// min(q, 1 − q) of the angle between them, the minimiser of the expected squared angle, with
@@ -41,6 +41,8 @@ struct NormalVotingParams {
   double fit_radius = 5.0;       ///< R_f, × r_avg: the refit's ball and spatial scale
   double fit_normal_sigma = 0.7; ///< the refit's normal agreement, against the refitted normal
   int fit_iterations = 3;        ///< reweighted PCA steps of the refit
+  double min_fit_weight = 3.0;   ///< a refit whose supporters weigh less in total keeps the candidate's normal
+  double rival_angle = 30.0;     ///< degrees, in (0, 90): candidates this far from the winner are another face
   double normal_sigma = 0.35;    ///< σ_n, as in the position update
   double tolerance_scale = 3.5;  ///< τ = this × the estimated noise scale σ̂
   double min_tolerance = 0.2;    ///< τ ≥ this × r_avg (a noise-free cloud still needs a band)
@@ -66,7 +68,7 @@ double estimate_plane_noise(const Points& points, const Normals& normals, const 
 ///   - typical: null or N flags, the points whose median sets σ̂ (see estimate_plane_noise);
 ///   - hedged: when given, resized to N×3 and filled with the hedged normals;
 ///   - no_rival_normals: when given (N×3), a point whose ball holds no second face (no
-///     candidate 30° or more from the winner whose plane scores second_face × the winner's)
+///     candidate rival_angle or more from the winner whose plane scores second_face × the winner's)
 ///     takes (*no_rival_normals)[i] as both its sharp and its hedged normal: on a smooth or
 ///     flat stretch a plane refit has nothing to decide and, on a curved surface, is biased
 ///     by the curvature.

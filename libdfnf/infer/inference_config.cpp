@@ -62,6 +62,10 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   }
   vo.read("fit_iterations", v.fit_iterations);
   require(v.fit_iterations >= 0, vo, "fit_iterations", "0 or positive");
+  vo.read("min_fit_weight", v.min_fit_weight);
+  require(v.min_fit_weight >= 0, vo, "min_fit_weight", "0 or positive");
+  vo.read("rival_angle", v.rival_angle);
+  require(v.rival_angle > 0 && v.rival_angle < 90, vo, "rival_angle", "between 0 and 90 degrees");
   const std::pair<const char*, double*> shares[] = {
       {"credible_rival", &v.credible_rival}, {"second_face", &v.second_face}, {"exact_noise", &v.exact_noise}};
   for (const auto& [key, value] : shares) {

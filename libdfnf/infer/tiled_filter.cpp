@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <type_traits>
 
 #include "core/error.h"
 #include "core/exact_sum.h"
@@ -29,6 +30,13 @@
 namespace dfnf {
 
 namespace {
+
+// A zero of a column's type (Eigen's vectors are left uninitialised by their default constructor).
+template <class T>
+T zero_of() {
+  if constexpr (std::is_arithmetic_v<T>) return T(0);
+  else return T::Zero();
+}
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
@@ -88,7 +96,11 @@ struct LocalSet {
   bool complete = false;                              // holds the whole cloud
 
   template <class T>
-  std::vector<T> column(const TileStore& store, const std::string& name, T fill = T()) const {
+  std::vector<T> column(const TileStore& store, const std::string& name) const {
+    return column<T>(store, name, zero_of<T>());
+  }
+  template <class T>
+  std::vector<T> column(const TileStore& store, const std::string& name, const T& fill) const {
     std::vector<T> values(points.size(), fill);
     std::map<uint32_t, std::vector<size_t>> by_tile;
     for (size_t i = 0; i < source.size(); ++i) by_tile[source[i].first].push_back(i);

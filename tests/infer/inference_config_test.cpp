@@ -30,6 +30,8 @@ TEST_CASE("configs/infer.yaml holds exactly InferenceParams' defaults", "[infer]
   CHECK(v.fit_radius == dv.fit_radius);
   CHECK(v.fit_normal_sigma == dv.fit_normal_sigma);
   CHECK(v.fit_iterations == dv.fit_iterations);
+  CHECK(v.min_fit_weight == dv.min_fit_weight);
+  CHECK(v.rival_angle == dv.rival_angle);
   CHECK(v.normal_sigma == dv.normal_sigma);
   CHECK(v.tolerance_scale == dv.tolerance_scale);
   CHECK(v.min_tolerance == dv.min_tolerance);
@@ -58,6 +60,8 @@ TEST_CASE("an inference config sets what it names and rejects bad keys and value
   CHECK_THROWS_WITH(parse_inference_config("inference: {total_shift: -1}\n", "t.yaml"), Contains("inference.total_shift"));
   CHECK_THROWS_WITH(parse_inference_config("voting: {credible_rival: -1}\n", "t.yaml"), Contains("voting.credible_rival"));
   CHECK_THROWS_WITH(parse_inference_config("voting: {second_face: -1}\n", "t.yaml"), Contains("voting.second_face"));
+  CHECK_THROWS_WITH(parse_inference_config("voting: {rival_angle: 90}\n", "t.yaml"), Contains("voting.rival_angle"));
+  CHECK_THROWS_WITH(parse_inference_config("voting: {min_fit_weight: -1}\n", "t.yaml"), Contains("voting.min_fit_weight"));
   CHECK_THROWS_WITH(parse_inference_config("update: {k: many}\n", "t.yaml"), Contains("update.k"));
   CHECK_THROWS_AS(load_inference_config("no/such/infer.yaml"), Error);
 }
