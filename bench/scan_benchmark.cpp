@@ -10,9 +10,11 @@
 //                              [--fixed-passes 6] [--configs a.yaml,b.yaml] [--filters jet-smooth,...]
 // --configs: one dfnf row per inference config (configs/infer.yaml's keys), named by its file
 // stem, in place of the defaults' row; --filters none: no classical rows.
-// Scans default to libcgal-demo's building.ply, hippo2.ply, ball.ply, poste_france.xyz, radar.xyz
-// and point_set_3.xyz (datasets/get_meshes.sh puts them under $DFNF_CACHE/data/points_3).
+// Scans default to libcgal-demo's kitten.xyz, oni.ply, hippo1.ply, hippo2.ply, ball.ply,
+// poste_france.xyz, radar.xyz, building.ply and point_set_3.xyz (datasets/get_meshes.sh puts them
+// under $DFNF_CACHE/data/points_3). Log lines go to stderr.
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -41,7 +43,8 @@ int main(int argc, char** argv) {
   tune_allocator();
   CLI::App app{"filters on real scans, the clean scan as its own reference"};
   const std::string points_dir = std::filesystem::path(default_meshes_dir()).parent_path().string() + "/points_3";
-  std::vector<std::string> scans{"building.ply", "hippo2.ply", "ball.ply", "poste_france.xyz", "radar.xyz", "point_set_3.xyz"};
+  std::vector<std::string> scans{"kitten.xyz",       "oni.ply",   "hippo1.ply",   "hippo2.ply",     "ball.ply",
+                                 "poste_france.xyz", "radar.xyz", "building.ply", "point_set_3.xyz"};
   std::vector<double> levels{0, 0.005, 0.01};
   std::vector<std::string> filters{"jet-smooth", "bilateral", "pca+update"};
   std::string model_dir = "models/default", baselines_path = "configs/baselines.yaml";
@@ -58,6 +61,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("-j,--threads", threads)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_mt("scan_benchmark"));  // stdout holds the table alone
   try {
     configure_torch_runtime(threads);
     ModelSet models = load_model_set(model_dir);

@@ -2,13 +2,14 @@
 // camera (libdfnf/render).
 //
 //   dfnf-render --input noisy.ply --title "noisy input" --input out.ply --title dfnf -o panels.png
-//               [--color shade|features|error] [--dataset DIR --mesh NAME --level 0.01] [--max-error 30]
+//               [--color shade|features|score|error] [--dataset DIR --mesh NAME --level 0.01] [--max-error 30]
 //   dfnf-render --input out.ply --color error ... -o coloured.ply
 //
-// -o NAME.ply writes the one input cloud instead, with the colour map (features or error) as
+// -o NAME.ply writes the one input cloud instead, with the colour map (features, score or error) as
 // uchar red, green and blue per point, to open in MeshLab or CloudCompare.
 // shade: grey, lit by each cloud's normals (PCA normals, k = 20, when a cloud has none);
 // features: the same, with the `label` = 1 points (dfnf's feature points) in red;
+// score: the classifier's score ϖ (dfnf-infer's `quality` field, 0 to 1) as a heat map;
 // error: the angle between each point's normal and its surface-GT normal (the dataset's clean
 // samples), as a heat map with a colour bar.
 #include <CLI/CLI.hpp>
@@ -44,6 +45,15 @@ std::vector<dfnf::Rgb> colors_for(const dfnf::PointCloud& cloud, const std::stri
           ++count;
         }
     caption_suffix = label ? fmt::format(" ({:.0f} % red)", 100.0 * count / cloud.size()) : "";
+  } else if (mode == "score") {
+    const dfnf::ScalarField* quality = cloud.find_scalar("quality");
+    if (!quality) throw dfnf::Error("--color score needs the 'quality' field that dfnf-infer writes (the feature score)");
+    double sum = 0;
+    for (size_t i = 0; i < cloud.size(); ++i) {
+      colors[i] = dfnf::heat_color(quality->values[i]);
+      sum += quality->values[i];
+    }
+    caption_suffix = fmt::format(" (mean score {:.2f})", cloud.size() ? sum / cloud.size() : 0.0);
   } else if (mode == "error") {
     if (!scorer) throw dfnf::Error("--color error needs --dataset, --mesh and --level for the ground truth");
     if (!cloud.has_normals()) throw dfnf::Error("--color error needs normals in every input");
@@ -51,7 +61,7 @@ std::vector<dfnf::Rgb> colors_for(const dfnf::PointCloud& cloud, const std::stri
     for (size_t i = 0; i < cloud.size(); ++i) colors[i] = dfnf::heat_color(angles[i] * 180 / M_PI / max_error_deg);
     caption_suffix = fmt::format(" (RMS {:.1f} deg)", dfnf::summarize_normal_error(angles).rms_angle_deg);
   } else if (mode != "shade") {
-    throw dfnf::Error("--color must be shade, features or error, not '" + mode + "'");
+    throw dfnf::Error("--color must be shade, features, score or error, not '" + mode + "'");
   }
   return colors;
 }
@@ -71,7 +81,7 @@ int main(int argc, char** argv) {
   app.add_option("-t,--title", titles, "a caption per input (default: the file name)");
   app.add_option("-o,--output", output, "PNG to write, or PLY: the one input with the colours as red, green, blue")
       ->required();
-  app.add_option("--color", mode, "shade, features or error")->capture_default_str();
+  app.add_option("--color", mode, "shade, features (label = 1 in red), score (the quality field as a heat map) or error")->capture_default_str();
   app.add_option("--dataset", dataset, "dataset folder, for --color error");
   app.add_option("--mesh", mesh, "mesh name in the dataset");
   app.add_option("--level", level, "noise level in the dataset")->capture_default_str()->check(CLI::Range(0.0, 1.0));
@@ -91,7 +101,7 @@ int main(int argc, char** argv) {
     if (coloured_cloud && inputs.size() != 1)
       throw dfnf::Error(fmt::format("-o {}: a coloured PLY takes one --input, not {}", output, inputs.size()));
     if (coloured_cloud && mode == "shade")
-      throw dfnf::Error(fmt::format("-o {}: a coloured PLY needs --color features or error; with shade every point "
+      throw dfnf::Error(fmt::format("-o {}: a coloured PLY needs --color features, score or error; with shade every point "
                                     "would be the same grey, and a viewer shades the points itself",
                                     output));
     if (!titles.empty() && titles.size() != inputs.size())
@@ -136,12 +146,13 @@ int main(int argc, char** argv) {
       captions.push_back((titles.empty() ? std::filesystem::path(inputs[k]).stem().string() : titles[k]) + suffix);
     }
     dfnf::Canvas figure = dfnf::side_by_side(panels, captions);
-    if (mode == "error") {  // room for the colour bar on the right
+    if (mode == "error" || mode == "score") {  // room for the colour bar on the right
       dfnf::Canvas framed(figure.width() + 150, figure.height());
       for (int y = 0; y < figure.height(); ++y)
         for (int x = 0; x < figure.width(); ++x) framed.set(x, y, figure.get(x, y));
-      dfnf::draw_color_bar(framed, figure.width() + 20, 70, 24, figure.height() - 120, "0", fmt::format("{:g}", max_error),
-                           "deg");
+      const bool error = mode == "error";
+      dfnf::draw_color_bar(framed, figure.width() + 20, 70, 24, figure.height() - 120, "0",
+                           error ? fmt::format("{:g}", max_error) : "1", error ? "deg" : "score");
       figure = std::move(framed);
     }
     figure.save_png(output);

@@ -9,7 +9,7 @@
 # Across machines, start one dfnf-infer per rank yourself, with the same arguments, the same
 # MASTER_ADDR (rank 0's address) and MASTER_PORT, its own RANK and the common WORLD_SIZE; the
 # tiles' folder (--tiles, default OUTPUT.tiles) must be one that every machine mounts
-# (docs/pipeline.md, "Tiles"). Threads per rank: --threads, default all cores.
+# (docs/method.md, "Tiles"). Threads per rank: --threads, default all cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 n=${1:?usage: scripts/infer_distributed.sh N [dfnf-infer arguments...]}

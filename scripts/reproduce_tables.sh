@@ -14,7 +14,9 @@
 #   results/outliers_step.md  the same with dfnf's outlier step (dfnf-infer --outliers);
 #   results/scans.md     real scans (libcgal-demo's data/points_3): harm on the clean scan, and
 #                        the noise removed at 0.5 % and 1 % against the classical filters.
-# About 40 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/).
+# About 45 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/);
+# DFNF_TABLES=cad,scans (a comma list of cad, smooth, virtual_scans, density, outliers, scans)
+# remakes only those.
 #   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,6 +28,12 @@ build=${DFNF_BUILD_DIR:-build}
 bin=$build/infer/dfnf-compare
 mkdir -p results/raw build/datasets
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
+tables=${DFNF_TABLES:-all}
+written=""
+want() { [[ ",$tables," == *",all,"* || ",$tables," == *",$1,"* ]]; }
+for t in ${tables//,/ }; do
+  case $t in all|cad|smooth|virtual_scans|density|outliers|scans) ;; *) echo "DFNF_TABLES: unknown table '$t'" >&2; exit 2 ;; esac
+done
 note() { echo "Made by \`scripts/reproduce_tables.sh $model\` ($1) at commit $commit on $(date -u +%Y-%m-%d), $(nproc) cores."; }
 
 test_set=build/datasets/test_tables
@@ -36,58 +44,76 @@ group() { sed -n "/^# $1/,/^# $2/p" datasets/splits/test.txt | grep -v '^#' | gr
 cad=$(group CAD smooth)
 smooth=$(sed -n '/^# smooth/,$p' datasets/splits/test.txt | grep -v '^#' | grep -v '^$' | paste -sd, -)
 
-"$bin" -d "$test_set" -m "$model" --mesh "$cad" --levels 0.01,0.015 \
-  --title "CAD-like test meshes" --note "$(note "dfnf-compare --mesh $cad --levels 0.01,0.015")" \
-  -o results/cad.md --jsonl results/raw/cad.jsonl
-"$bin" -d "$test_set" -m "$model" --mesh "$smooth" --levels 0.01,0.015 \
-  --tables normals,filtered-normals,rmse,chamfer,iterations,timing \
-  --title "Smooth test meshes" --note "$(note "dfnf-compare --mesh $smooth --levels 0.01,0.015")" \
-  -o results/smooth.md --jsonl results/raw/smooth.jsonl
+if want cad; then
+  "$bin" -d "$test_set" -m "$model" --mesh "$cad" --levels 0.01,0.015 \
+    --title "CAD-like test meshes" --note "$(note "dfnf-compare --mesh $cad --levels 0.01,0.015")" \
+    -o results/cad.md --jsonl results/raw/cad.jsonl
+  written+=" results/cad.md"
+fi
+if want smooth; then
+  "$bin" -d "$test_set" -m "$model" --mesh "$smooth" --levels 0.01,0.015 \
+    --tables normals,filtered-normals,rmse,chamfer,iterations,timing \
+    --title "Smooth test meshes" --note "$(note "dfnf-compare --mesh $smooth --levels 0.01,0.015")" \
+    -o results/smooth.md --jsonl results/raw/smooth.jsonl
+  written+=" results/smooth.md"
+fi
 
 # Virtual scans of the test meshes (ground_truth/virtual_scan.h): four viewpoints, occlusion,
 # grazing samples dropped, 0.5 % range noise along the lines of sight.
-scan_set=build/datasets/test_virtual_scans
-[ -f "$scan_set/manifest.tsv" ] ||
-  "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/test.txt --output "$scan_set" \
-    --levels 0.005 --scan-viewpoints 4 >/dev/null
-"$bin" -d "$scan_set" -m "$model" --levels 0.005 --tables normals,filtered-normals,rmse,chamfer,timing \
-  --title "Virtual scans of the test meshes" \
-  --note "$(note "dfnf-dataset --scan-viewpoints 4, dfnf-compare --levels 0.005")" \
-  -o results/virtual_scans.md --jsonl results/raw/virtual_scans.jsonl
+if want virtual_scans; then
+  scan_set=build/datasets/test_virtual_scans
+  [ -f "$scan_set/manifest.tsv" ] ||
+    "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/test.txt --output "$scan_set" \
+      --levels 0.005 --scan-viewpoints 4 >/dev/null
+  "$bin" -d "$scan_set" -m "$model" --levels 0.005 --tables normals,filtered-normals,rmse,chamfer,timing \
+    --title "Virtual scans of the test meshes" \
+    --note "$(note "dfnf-dataset --scan-viewpoints 4, dfnf-compare --levels 0.005")" \
+    -o results/virtual_scans.md --jsonl results/raw/virtual_scans.jsonl
+  written+=" results/virtual_scans.md"
+fi
 
-densities=()
-for n in 10000 50000 100000; do
-  dir=build/datasets/density_$n
-  [ -f "$dir/manifest.tsv" ] || { echo fandisk > build/datasets/density.txt
-    "$build/train/dfnf-dataset" --config configs/dataset.yaml --split build/datasets/density.txt --output "$dir" \
-      --num-points $n --levels 0.01 >/dev/null; }
-  densities+=("$dir")
-done
-"$bin" -d "$(IFS=,; echo "${densities[*]}")" -m "$model" --mesh fandisk --levels 0.01 --label points \
-  --filters jet-smooth,bilateral,pca+update,bf+update,pca+lu2018 --tables normals,filtered-normals,rmse,chamfer,timing \
-  --title "Density: fandisk at 1 % noise" --note "$(note "dfnf-compare on 10K, 50K and 100K points; WLOP left out for time")" \
-  -o results/density.md --jsonl results/raw/density.jsonl
+if want density; then
+  densities=()
+  for n in 10000 50000 100000; do
+    dir=build/datasets/density_$n
+    [ -f "$dir/manifest.tsv" ] || { echo fandisk > build/datasets/density.txt
+      "$build/train/dfnf-dataset" --config configs/dataset.yaml --split build/datasets/density.txt --output "$dir" \
+        --num-points $n --levels 0.01 >/dev/null; }
+    densities+=("$dir")
+  done
+  "$bin" -d "$(IFS=,; echo "${densities[*]}")" -m "$model" --mesh fandisk --levels 0.01 --label points \
+    --filters jet-smooth,bilateral,pca+update,bf+update,pca+lu2018 --tables normals,filtered-normals,rmse,chamfer,timing \
+    --title "Density: fandisk at 1 % noise" --note "$(note "dfnf-compare on 10K, 50K and 100K points; WLOP left out for time")" \
+    -o results/density.md --jsonl results/raw/density.jsonl
+  written+=" results/density.md"
+fi
 
-"$bin" -d "$test_set" -m "$model" --mesh fandisk --levels 0.01 --outliers 0,0.03,0.06,0.09 --label outliers \
-  --tables normals,filtered-normals,rmse,chamfer,classification \
-  --title "Outliers: fandisk at 1 % noise, a share of points displaced by up to 5 % of D" \
-  --note "$(note "dfnf-compare --outliers 0,0.03,0.06,0.09")" -o results/outliers.md --jsonl results/raw/outliers.jsonl
-"$bin" -d "$test_set" -m "$model" --mesh fandisk --levels 0.01 --outliers 0,0.03,0.06,0.09 --label outliers \
-  --outlier-step --normals "" --filters "" --no-oracle --tables normals,filtered-normals,rmse,chamfer,classification \
-  --title "Outliers, with dfnf's statistical outlier step (dfnf-infer --outliers)" \
-  --note "$(note "dfnf-compare --outliers 0,0.03,0.06,0.09 --outlier-step")" -o results/outliers_step.md \
-  --jsonl results/raw/outliers_step.jsonl
+if want outliers; then
+  "$bin" -d "$test_set" -m "$model" --mesh fandisk --levels 0.01 --outliers 0,0.03,0.06,0.09 --label outliers \
+    --tables normals,filtered-normals,rmse,chamfer,classification \
+    --title "Outliers: fandisk at 1 % noise, a share of points displaced by up to 5 % of D" \
+    --note "$(note "dfnf-compare --outliers 0,0.03,0.06,0.09")" -o results/outliers.md --jsonl results/raw/outliers.jsonl
+  "$bin" -d "$test_set" -m "$model" --mesh fandisk --levels 0.01 --outliers 0,0.03,0.06,0.09 --label outliers \
+    --outlier-step --normals "" --filters "" --no-oracle --tables normals,filtered-normals,rmse,chamfer,classification \
+    --title "Outliers, with dfnf's statistical outlier step (dfnf-infer --outliers)" \
+    --note "$(note "dfnf-compare --outliers 0,0.03,0.06,0.09 --outlier-step")" -o results/outliers_step.md \
+    --jsonl results/raw/outliers_step.jsonl
+  written+=" results/outliers.md results/outliers_step.md"
+fi
 # Real scans (bench/scan_benchmark): the clean scan is its own reference; harm, then 0.5 % and
 # 1 % noise against the classical filters.
-scans=kitten.xyz,oni.ply,hippo1.ply,hippo2.ply,ball.ply
-{
-  echo "# Real scans: harm on the clean scan, and noise removed at 0.5 % and 1 %"
-  echo
-  echo "$(note "scan_benchmark --scans $scans --levels 0,0.005,0.01")"
-  echo "RMS distance to the clean scan's surface ÷ its spacing (level 0: the harm of filtering the clean scan);"
-  echo "Chamfer ×1e-5. The classical filters run as configs/baselines.yaml sets them ([docs/evaluation.md](../docs/evaluation.md#real-scans))."
-  echo
-  "$build/bench/scan_benchmark" --scans "$scans" --levels 0,0.005,0.01 --model "$model" 2>/dev/null
-} > results/scans.md.tmp
-mv results/scans.md.tmp results/scans.md
-echo "wrote results/cad.md results/smooth.md results/density.md results/outliers.md results/outliers_step.md results/scans.md"
+if want scans; then
+  scans=kitten.xyz,oni.ply,hippo1.ply,hippo2.ply,ball.ply,poste_france.xyz,radar.xyz,building.ply,point_set_3.xyz
+  {
+    echo "# Real scans: harm on the clean scan, and noise removed at 0.5 % and 1 %"
+    echo
+    echo "$(note "scan_benchmark --scans $scans --levels 0,0.005,0.01")"
+    echo "RMS distance to the clean scan's surface ÷ its spacing (level 0: the harm of filtering the clean scan);"
+    echo "Chamfer ×1e-5. The classical filters run as configs/baselines.yaml sets them ([docs/evaluation.md](../docs/evaluation.md#real-scans))."
+    echo
+    "$build/bench/scan_benchmark" --scans "$scans" --levels 0,0.005,0.01 --model "$model"
+  } > results/scans.md.tmp
+  mv results/scans.md.tmp results/scans.md
+  written+=" results/scans.md"
+fi
+echo "wrote$written"

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// One training (or test) cloud made from a mesh: the clean samples, the noisy cloud and the
-/// labels of every noisy point (docs/pipeline.md, "Ground truth").
+/// labels of every noisy point (docs/method.md, "Ground truth").
 ///
 /// Pipeline, per mesh:  weld coincident vertices (polygon soups) → rotate the mesh by a random R → sample N points by area (GT normal =
 /// face normal) → detect sharp vertices and edges → keep those that are creases at the

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Training labels of every noisy point (paper §4, "Training labels"; docs/pipeline.md,
+/// Training labels of every noisy point (paper §4, "Training labels"; docs/method.md,
 /// "Ground truth").
 ///
 /// For noisy point p with patch χ = the noisy points within r = patch_radius·r_avg:

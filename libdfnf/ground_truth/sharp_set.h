@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The ground-truth sharp set Ψ of a mesh (paper §4, "Training labels"; docs/pipeline.md).
+/// The ground-truth sharp set Ψ of a mesh (paper §4, "Training labels"; docs/method.md).
 ///
 /// A vertex is sharp when the angle between its Thürmer normal and one of its incident face
 /// normals exceeds the threshold (18°). An edge is sharp by the same test applied to a point

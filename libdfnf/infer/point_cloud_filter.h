@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// dfnf inference (paper §6-7; docs/pipeline.md). One pass:
+/// dfnf inference (paper §6-7; docs/method.md). One pass:
 ///   1. r_avg and a kd-tree of the current cloud;
 ///   2. height maps of every point, 32×32 for the classifier → score ϖ;
 ///   3. feature set: ϖ > ϖ_t (the classifier's stored threshold unless one is given);

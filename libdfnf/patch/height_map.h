@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Height maps of spherical patches (paper §4, Fig. 2; docs/pipeline.md, "Height maps").
+/// Height maps of spherical patches (paper §4, Fig. 2; docs/method.md, "Height maps").
 ///
 /// For a centre p (a cloud point, or a perturbed copy p̃ of one):
 ///   1. χ = the cloud points within r = radius_scale·r_avg of p (kd-tree radius search);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Moving normals between the world frame and a patch's eigen-space (paper §6;
-/// docs/pipeline.md, "Height maps"): n_local = Eᵀ n, and back n = E n_local.
+/// docs/method.md, "Height maps"): n_local = Eᵀ n, and back n = E n_local.
 #include "core/types.h"
 
 namespace dfnf {

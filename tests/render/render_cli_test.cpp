@@ -23,6 +23,9 @@ TEST_CASE("dfnf-render -o x.ply colours the cloud per point for MeshLab and Clou
   std::vector<double> label(cloud.size(), 0);
   for (size_t i = 0; i < 90; ++i) label[i] = 1;
   cloud.set_scalar("label", label, dfnf::ScalarType::UInt8);
+  std::vector<double> quality(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) quality[i] = static_cast<double>(i) / (cloud.size() - 1);
+  cloud.set_scalar("quality", quality);
   dfnf::write_point_cloud(dir.file("in.ply"), cloud);
   REQUIRE(run("-i " + dir.file("in.ply") + " --color features -o " + dir.file("out.ply"), dir.file("log")) == 0);
   const dfnf::PointCloud out = dfnf::read_point_cloud(dir.file("out.ply"));
@@ -36,6 +39,23 @@ TEST_CASE("dfnf-render -o x.ply colours the cloud per point for MeshLab and Clou
   CHECK(out.find_scalar("green")->values[0] == 40);
   CHECK(out.find_scalar("red")->values[500] == 176);  // the others: grey-blue
   CHECK(out.find_scalar("label")->values == label);   // the input's fields stay
+  SECTION("--color score: the quality field as a heat map, low and high apart") {
+    REQUIRE(run("-i " + dir.file("in.ply") + " --color score -o " + dir.file("score.ply"), dir.file("log")) == 0);
+    const dfnf::PointCloud scored = dfnf::read_point_cloud(dir.file("score.ply"));
+    REQUIRE(scored.find_scalar("red"));
+    const auto& red = scored.find_scalar("red")->values;
+    const auto& blue = scored.find_scalar("blue")->values;
+    CHECK(blue.front() > red.front());  // score 0: the cold end
+    CHECK(red.back() > blue.back());    // score 1: the hot end
+    dfnf::PointCloud bare;
+    bare.points = cloud.points;
+    dfnf::write_point_cloud(dir.file("bare.ply"), bare);
+    CHECK(run("-i " + dir.file("bare.ply") + " --color score -o " + dir.file("bare_score.ply"), dir.file("log")) == 1);
+    std::ifstream log(dir.file("log"));
+    const std::string text((std::istreambuf_iterator<char>(log)), {});
+    CHECK(text.find("'quality'") != std::string::npos);
+    CHECK_FALSE(std::ifstream(dir.file("bare_score.ply")).good());
+  }
   SECTION("wrong extensions and two inputs are errors, and nothing is written") {
     CHECK(run("-i " + dir.file("in.ply") + " -o " + dir.file("x.jpg"), dir.file("log")) == 1);
     CHECK(run("-i " + dir.file("in.ply") + " -i " + dir.file("in.ply") + " -o " + dir.file("two.ply"), dir.file("log")) == 1);
@@ -45,7 +65,7 @@ TEST_CASE("dfnf-render -o x.ply colours the cloud per point for MeshLab and Clou
     CHECK(run("-i " + dir.file("in.ply") + " -o " + dir.file("grey.ply"), dir.file("log")) == 1);  // --color shade
     std::ifstream shade_log(dir.file("log"));
     const std::string shade_text((std::istreambuf_iterator<char>(shade_log)), {});
-    CHECK(shade_text.find("--color features or error") != std::string::npos);
+    CHECK(shade_text.find("--color features, score or error") != std::string::npos);
     CHECK_FALSE(std::ifstream(dir.file("grey.ply")).good());
     CHECK_FALSE(std::ifstream(dir.file("x.jpg")).good());
     CHECK_FALSE(std::ifstream(dir.file("two.ply")).good());
