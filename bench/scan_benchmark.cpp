@@ -12,7 +12,10 @@
 // stem, in place of the defaults' row; --filters none: no classical rows.
 // Scans default to libcgal-demo's kitten.xyz, oni.ply, hippo1.ply, hippo2.ply, ball.ply,
 // poste_france.xyz, radar.xyz, building.ply and point_set_3.xyz (datasets/get_meshes.sh puts them
-// under $DFNF_CACHE/data/points_3). Log lines go to stderr.
+// under $DFNF_CACHE/data/points_3), then two synthetic scans of smooth shapes with fine relief
+// (ground_truth/relief_shapes.h), bumpy-sphere and engraved-plate: 30,000 area samples, kept
+// where one of four viewpoints sees them (ground_truth/virtual_scan.h), without noise. Log
+// lines go to stderr.
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -20,6 +23,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "baselines/baseline_config.h"
 #include "baselines/normal_baselines.h"
@@ -28,6 +32,8 @@
 #include "core/runtime.h"
 #include "core/triangle_mesh.h"
 #include "data/dataset_config.h"
+#include "ground_truth/relief_shapes.h"
+#include "ground_truth/virtual_scan.h"
 #include "infer/inference_config.h"
 #include "infer/model_set.h"
 #include "infer/point_cloud_filter.h"
@@ -39,18 +45,36 @@
 
 using namespace dfnf;
 
+namespace {
+
+// A synthetic scan of a relief shape by name, without noise; no value for any other name.
+std::optional<Points> relief_scan(const std::string& name) {
+  TriangleMesh mesh;
+  if (name == "bumpy-sphere") mesh = make_bumpy_sphere();
+  else if (name == "engraved-plate") mesh = make_engraved_plate();
+  else return std::nullopt;
+  VirtualScanParams scan;
+  scan.samples = 30000;
+  scan.viewpoints = 4;
+  scan.range_noise = 0;
+  return virtual_scan(mesh, scan).clean;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   tune_allocator();
   CLI::App app{"filters on real scans, the clean scan as its own reference"};
   const std::string points_dir = std::filesystem::path(default_meshes_dir()).parent_path().string() + "/points_3";
   std::vector<std::string> scans{"kitten.xyz",       "oni.ply",   "hippo1.ply",   "hippo2.ply",     "ball.ply",
-                                 "poste_france.xyz", "radar.xyz", "building.ply", "point_set_3.xyz"};
+                                 "poste_france.xyz", "radar.xyz", "building.ply", "point_set_3.xyz",
+                                 "bumpy-sphere",     "engraved-plate"};
   std::vector<double> levels{0, 0.005, 0.01};
   std::vector<std::string> filters{"jet-smooth", "bilateral", "pca+update"};
   std::string model_dir = "models/default", baselines_path = "configs/baselines.yaml";
   std::vector<std::string> configs;
   int reference_k = 20, threads = 0, fixed_passes = 0;
-  app.add_option("--scans", scans, "scan files (a bare name is looked up in " + points_dir + ")")->delimiter(',');
+  app.add_option("--scans", scans, "scan files (a bare name is looked up in " + points_dir + "), or bumpy-sphere, engraved-plate")->delimiter(',');
   app.add_option("--levels", levels, "noise levels, × the bounding-box diagonal (0 = the clean scan)")->delimiter(',');
   app.add_option("--filters", filters, "classical filters (none: no classical rows)")->delimiter(',');
   app.add_option("--configs", configs, "inference configs, one dfnf row each (default: the defaults)")->delimiter(',');
@@ -76,8 +100,9 @@ int main(int argc, char** argv) {
     std::printf("| scan | points | level | method | RMS distance / spacing | Chamfer (1e-5) | seconds |\n");
     std::printf("|---|---|---|---|---|---|---|\n");
     for (const std::string& scan : scans) {
+      const std::optional<Points> synthetic = relief_scan(scan);
       const std::string path = std::filesystem::path(scan).has_parent_path() ? scan : points_dir + "/" + scan;
-      const Points clean = read_point_cloud(path).points;
+      const Points clean = synthetic ? *synthetic : read_point_cloud(path).points;
       PcaNormalParams pca;
       pca.k = reference_k;
       const ScanReference reference(clean, pca_normals(clean, pca, threads));

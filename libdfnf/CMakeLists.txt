@@ -55,6 +55,7 @@ target_link_libraries(dfnf_core
 add_library(dfnf_data STATIC
   ground_truth/point_labels.cpp
   ground_truth/procedural_cad.cpp
+  ground_truth/relief_shapes.cpp
   ground_truth/resolved_creases.cpp
   ground_truth/sample_mesh.cpp
   ground_truth/sharp_set.cpp

@@ -103,7 +103,7 @@ fi
 # Real scans (bench/scan_benchmark): the clean scan is its own reference; harm, then 0.5 % and
 # 1 % noise against the classical filters.
 if want scans; then
-  scans=kitten.xyz,oni.ply,hippo1.ply,hippo2.ply,ball.ply,poste_france.xyz,radar.xyz,building.ply,point_set_3.xyz
+  scans=kitten.xyz,oni.ply,hippo1.ply,hippo2.ply,ball.ply,poste_france.xyz,radar.xyz,building.ply,point_set_3.xyz,bumpy-sphere,engraved-plate
   {
     echo "# Real scans: harm on the clean scan, and noise removed at 0.5 % and 1 %"
     echo
