@@ -28,7 +28,7 @@
 #include "inference_options.h"
 #include "data/dataset_config.h"
 #include "data/labeled_cloud.h"
-#include "evaluation/comparison_tables.h"
+#include "comparison/comparison_tables.h"
 #include "io/point_cloud_io.h"
 #include "noise/outliers.h"
 #include "nn/torch_runtime.h"

@@ -2,7 +2,7 @@
 #   dfnf_core        core, io, geometry, filter, noise, patch   (no Torch)
 #   dfnf_data        ground_truth, data                          (no Torch)
 #   dfnf_evaluation  metrics, baselines, render                  (no Torch)
-#   dfnf_learning    nn, train, infer, evaluation                (LibTorch)
+#   dfnf_learning    nn, train, infer, comparison                (LibTorch)
 add_library(dfnf_core STATIC
   core/atomic_file.cpp
   core/config_node.cpp
@@ -116,8 +116,8 @@ if(DFNF_BUILD_LEARNING)
     infer/point_cloud_filter.cpp
     infer/tile_store.cpp
     infer/tiled_filter.cpp
-    evaluation/compare_methods.cpp
-    evaluation/comparison_tables.cpp
+    comparison/compare_methods.cpp
+    comparison/comparison_tables.cpp
   )
   target_link_libraries(dfnf_learning PUBLIC dfnf_evaluation ${TORCH_LIBRARIES} PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
   target_precompile_headers(dfnf_learning PRIVATE <torch/torch.h>)

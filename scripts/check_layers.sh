@@ -12,7 +12,7 @@ layer_of() {
     core|io|geometry|filter|noise|patch) echo 0 ;;
     ground_truth|data) echo 1 ;;
     metrics|baselines|render) echo 2 ;;
-    nn|train|infer|evaluation) echo 3 ;;
+    nn|train|infer|comparison) echo 3 ;;
     *) echo "check_layers.sh: folder libdfnf/$1 is in no layer" >&2; exit 2 ;;
   esac
 }

@@ -88,7 +88,7 @@ if(DFNF_BUILD_LEARNING)
     infer/model_set_test.cpp
     infer/point_cloud_filter_test.cpp
     infer/tiled_filter_test.cpp
-    evaluation/compare_methods_test.cpp
+    comparison/compare_methods_test.cpp
   )
   target_include_directories(dfnf_learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/infer)
   target_link_libraries(dfnf_learning_tests PRIVATE dfnf_learning Catch2::Catch2 nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "data/labeled_cloud_io.h"
-#include "evaluation/compare_methods.h"
+#include "comparison/compare_methods.h"
 #include "fixtures.h"
 #include "geometry/surface_noise.h"
 #include "ground_truth/sample_mesh.h"

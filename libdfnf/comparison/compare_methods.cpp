@@ -1,4 +1,4 @@
-#include "evaluation/compare_methods.h"
+#include "comparison/compare_methods.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 #include <torch/torch.h>  // before Catch: glog's CHECK must not replace Catch's
 
-#include "evaluation/compare_methods.h"
+#include "comparison/compare_methods.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "data/dataset_config.h"
-#include "evaluation/comparison_tables.h"
+#include "comparison/comparison_tables.h"
 #include "fixtures.h"
 
 using namespace dfnf;

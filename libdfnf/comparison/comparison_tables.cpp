@@ -1,4 +1,4 @@
-#include "evaluation/comparison_tables.h"
+#include "comparison/comparison_tables.h"
 
 #include <fmt/format.h>
 

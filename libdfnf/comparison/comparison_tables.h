@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Markdown tables from method comparisons (evaluation/compare_methods.h): the paper's Table 1
+/// Markdown tables from method comparisons (comparison/compare_methods.h): the paper's Table 1
 /// and Table 2 analogues, classification accuracy, per-iteration errors and timings. One row
 /// per compared cloud, labelled by `label` (the mesh, a point count, an outlier share), and a
 /// mean row. A method that did not run shows "–".
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "evaluation/compare_methods.h"
+#include "comparison/compare_methods.h"
 
 namespace dfnf {
 
