@@ -68,7 +68,7 @@ for v in $variants; do
     { last_loss = $col["train_loss"]; if (best == "" || $col["pair_rms_angle_deg"] < best) { best = $col["pair_rms_angle_deg"];
       member = $col["membership_accuracy"]; sharp = $col["surface_rms_angle_deg"]; pca = $col["pca_rms_angle_deg"] } }
     END { printf "| %s | %.3f → %.3f | %.1f → %.1f | %s | %s | %.1f |\n", v, first_loss, last_loss, first_pair, best,
-          member > 0 ? sprintf("%.3f", member) : "—", sharp > 0 ? sprintf("%.1f", sharp) : "—", pca }' "$out/$v/feature/metrics.csv"
+          (member > 0 ? sprintf("%.3f", member) : "—"), (sharp > 0 ? sprintf("%.1f", sharp) : "—"), pca }' "$out/$v/feature/metrics.csv"
 done
 echo
 echo "Validation pair RMS angle (deg) per epoch:"
