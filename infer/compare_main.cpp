@@ -1,9 +1,9 @@
 // dfnf-compare: dfnf and the classical baselines on the clouds of a dataset, side by side in
-// one process, written as Markdown tables and JSON Lines (libdfnf/evaluation).
+// one process, written as Markdown tables and JSON Lines (libdfnf/comparison).
 //
 //   dfnf-compare --dataset build/datasets/test --model models/default --levels 0.01,0.015
 //                --output results/table1.md [--mesh fandisk,joint] [--outliers 0.03,0.06]
-//                [--baselines configs/baselines.yaml]
+//                [--baselines configs/baselines.yaml] [--config configs/infer.yaml]
 //                [--tables normals,filtered-normals,rmse,chamfer,classification,iterations,timing]
 #include <CLI/CLI.hpp>
 

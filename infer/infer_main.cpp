@@ -284,7 +284,7 @@ int main(int argc, char** argv) {
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);
-  params.move_points = !normals_only;
+  if (normals_only) params.move_points = false;
   inference.apply(app, params);
   dfnf::CloudWriteOptions write_options;
   write_options.precision = precision == "float"    ? dfnf::CoordinatePrecision::Float

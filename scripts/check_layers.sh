@@ -2,7 +2,7 @@
 # Checks that no layer of libdfnf/ includes a layer above it, and that only the learning
 # layer's headers include LibTorch where nothing below needs it:
 #   dfnf_core (core io geometry filter noise patch) < dfnf_data (ground_truth data)
-#   < dfnf_evaluation (metrics baselines render) < dfnf_learning (nn train infer evaluation).
+#   < dfnf_evaluation (metrics baselines render) < dfnf_learning (nn train infer comparison).
 # Prints each offending include and exits 1; run by ctest (test_layers).
 #   scripts/check_layers.sh
 set -euo pipefail

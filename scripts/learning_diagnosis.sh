@@ -55,7 +55,7 @@ for v in $variants; do
 done
 echo "# The feature net's diagnosis"
 echo
-echo "Made by \`scripts/learning_diagnosis.sh $epochs\`: each variant changes one thing of configs/cpu.yaml's"
+echo "Made by \`DFNF_DIAGNOSIS_VARIANTS=\"$variants\" scripts/learning_diagnosis.sh $epochs\`: each variant changes one thing of configs/cpu.yaml's"
 echo "feature net and trains it for $epochs epochs of 36,000 patches; validation on dragknob, cow and"
 echo "the procedural shapes cad1-0000 to cad1-0009 (the pair RMS over all of them: \`build/analysis/validation_breakdown\`"
 echo "splits it by mesh and noise level)."
@@ -70,6 +70,9 @@ for v in $variants; do
     END { printf "| %s | %.3f → %.3f | %.1f → %.1f | %s | %s | %.1f |\n", v, first_loss, last_loss, first_pair, best,
           (member > 0 ? sprintf("%.3f", member) : "—"), (sharp > 0 ? sprintf("%.1f", sharp) : "—"), pca }' "$out/$v/feature/metrics.csv"
 done
+echo
+echo "For \`ordered\` the last column is the patch's PCA normal against the dominant normal alone."
+echo "What the figures say is in docs/learning.md (\"Targets that are well posed\")."
 echo
 echo "Validation pair RMS angle (deg) per epoch:"
 echo

@@ -12,15 +12,23 @@
 #   results/density.md   fandisk at 10K, 50K and 100K points (1 % noise);
 #   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers;
 #   results/outliers_step.md  the same with dfnf's outlier step (dfnf-infer --outliers);
-#   results/scans.md     real scans (libcgal-demo's data/points_3): harm on the clean scan, and
+#   results/scans.md     real scans (libcgal-demo's data/points_3) and two synthetic scans of
+#                        relief shapes: harm on the clean scan, and
 #                        the noise removed at 0.5 % and 1 % against the classical filters.
-# About 45 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/);
+# About 70 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/);
 # DFNF_TABLES=cad,scans (a comma list of cad, smooth, virtual_scans, density, outliers, scans)
 # remakes only those.
 #   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/default)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:-models/default}
+tables=${DFNF_TABLES:-all}
+written=""
+want() { [[ ",$tables," == *",all,"* || ",$tables," == *",$1,"* ]]; }
+[ -n "${tables//,/}" ] || { echo "DFNF_TABLES: no table named" >&2; exit 2; }
+for t in ${tables//,/ }; do
+  case $t in all|cad|smooth|virtual_scans|density|outliers|scans) ;; *) echo "DFNF_TABLES: unknown table '$t'" >&2; exit 2 ;; esac
+done
 bash scripts/setup.sh
 bash datasets/get_meshes.sh >/dev/null
 bash scripts/build.sh -DDFNF_BUILD_TESTS=OFF -DDFNF_BUILD_BENCH=ON   # bench/: the scan benchmark
@@ -28,16 +36,10 @@ build=${DFNF_BUILD_DIR:-build}
 bin=$build/infer/dfnf-compare
 mkdir -p results/raw build/datasets
 commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
-tables=${DFNF_TABLES:-all}
-written=""
-want() { [[ ",$tables," == *",all,"* || ",$tables," == *",$1,"* ]]; }
-for t in ${tables//,/ }; do
-  case $t in all|cad|smooth|virtual_scans|density|outliers|scans) ;; *) echo "DFNF_TABLES: unknown table '$t'" >&2; exit 2 ;; esac
-done
 note() { echo "Made by \`scripts/reproduce_tables.sh $model\` ($1) at commit $commit on $(date -u +%Y-%m-%d), $(nproc) cores."; }
 
 test_set=build/datasets/test_tables
-[ -f "$test_set/manifest.tsv" ] ||
+{ want cad || want smooth || want outliers; } && [ ! -f "$test_set/manifest.tsv" ] &&
   "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/test.txt --output "$test_set" \
     --levels 0.01,0.015 >/dev/null
 group() { sed -n "/^# $1/,/^# $2/p" datasets/splits/test.txt | grep -v '^#' | grep -v '^$' | paste -sd, -; }
