@@ -178,6 +178,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
         progress.clear();
         log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points, pass.moved, pass.noise,
                  pass.stopped, pass.stragglers, params);
+        spdlog::info("largest tile with its halo: {} points", pass.largest_tile);
       },
       [&](int pass, int planned, const char* stage, size_t tile, size_t tiles) {
         if (!main_rank) return;

@@ -49,6 +49,8 @@ constexpr double kReachMargin = 1e-6;
 // as the spacing band would call it) does not widen the halo: it is computed from the points
 // the halo holds, and counted.
 constexpr double kStragglerReach = 4.0;
+// The update's halo in the next pass: this × the reach its dependency cone needed in this one.
+constexpr double kNextPassMargin = 1.1;
 
 // The reach a tile's halo must cover for `reaches` (one per row): the largest that is at most
 // kStragglerReach × their median; `stragglers` receives how many lie beyond `halo` and that.
@@ -134,6 +136,8 @@ struct TiledFilter::State {
   double r_avg = 0;            // the last pass's
   size_t stragglers = 0;       // this pass's, the most of any stage (certified_reach)
   size_t stage_stragglers = 0;
+  size_t largest_local = 0;    // this pass's, on this rank: the most points a tile was loaded with
+  double next_halo = 0;        // set by a sweep's work that knows a narrower halo for the next pass
   void count_stragglers(size_t count) { stage_stragglers += count; }
   // Writes a k-nearest stage's answers when their reaches fit the halo (certified_reach) and
   // returns the reach they need, for sweep().
@@ -188,6 +192,14 @@ struct TiledFilter::State {
   }
   size_t points_total = 0;
 
+  // The largest of `value` over the ranks (one sum per rank: the group reduces sums only).
+  size_t max_over_ranks(size_t value) {
+    size_t largest = 0;
+    for (int r = 0; r < group.world_size(); ++r)
+      largest = std::max(largest, static_cast<size_t>(group.sum(r == group.rank() ? static_cast<double>(value) : 0.0)));
+    return largest;
+  }
+
   // Runs `work(t, local, halo)` on each of this rank's tiles, loaded with a halo of `halo` or
   // wider: work returns the reach its answers needed, and a tile whose reach exceeds its halo
   // is loaded again with a wider one (work must then have written nothing). Then waits for
@@ -202,12 +214,14 @@ struct TiledFilter::State {
       double h = std::max(halo, sufficed[t]);
       for (;;) {
         const LocalSet local = gather(t, h);
+        largest_local = std::max(largest_local, local.points.size());
         const double needed = work(t, local, h);
         if (needed <= h || local.complete) break;
         if (!(needed >= 0)) throw Error("tiles: a stage asked for a halo of " + std::to_string(needed));
         h = std::max(needed * 1.25, h * 1.5);
       }
-      sufficed[t] = h;
+      sufficed[t] = next_halo > 0 ? std::min(next_halo, h) : h;
+      next_halo = 0;
       release_free_memory();  // the next tile's arrays, of other sizes, start from a trimmed heap
     }
     stragglers = std::max(stragglers, static_cast<size_t>(group.sum(static_cast<double>(stage_stragglers))));
@@ -546,8 +560,33 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
             for (size_t slot = 0; slot < kk && next[i]; ++slot) next[i] = right[table[i * kk + slot]];
           right.swap(next);
         }
+        // Too narrow: first ask for hops + 1 typical reaches (a hop reaches about the median
+        // k-th neighbour, and the last hop's tables one more), which sweep() widens by a
+        // quarter; after that, for a halo wider by half each time.
+        std::vector<double> core_reach = local.core_values(reach);
+        const auto middle = core_reach.begin() + static_cast<std::ptrdiff_t>(core_reach.size() / 2);
+        std::nth_element(core_reach.begin(), middle, core_reach.end());
+        const double guess = *middle * (hops + 1);
         for (const size_t i : local.core)
-          if (!right[i]) return std::max(halo * 1.5, needed * (hops + 1));
+          if (!right[i]) return halo < guess ? guess : halo * 1.2;
+        // It fits. The next pass first tries what this one needed, with a margin for the moves:
+        // the farthest point (from the core's box) of the core's dependency cone, plus its reach.
+        std::vector<uint8_t> cone(local.points.size(), 0), wider;
+        for (const size_t i : local.core) cone[i] = 1;
+        for (int hop = 1; hop < hops; ++hop) {
+          wider = cone;
+          for (size_t i = 0; i < cone.size(); ++i)
+            if (cone[i])
+              for (size_t slot = 0; slot < kk; ++slot) wider[table[i * kk + slot]] = 1;
+          cone.swap(wider);
+        }
+        double cone_reach = 0;
+        for (size_t i = 0; i < cone.size(); ++i)
+          if (cone[i] && reach[i] <= needed) {
+            const Box& box = s.boxes[tile];
+            cone_reach = std::max(cone_reach, std::sqrt(squared_distance_to_box(local.points[i], box.lower, box.upper)) + reach[i]);
+          }
+        s.next_halo = kNextPassMargin * cone_reach;
       }
       Points points = local.points;
       const Normals sharp = local.column<Vec3>(s.store, "sharp");
@@ -603,7 +642,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     s.pass = iteration;
     s.stragglers = 0;
     estimate();
-    summary = {r_avg, 0.0, 0.0, n, features, 0, ""};
+    summary = {r_avg, 0.0, 0.0, n, features, 0, 0, ""};
     if (params.move_points) {
       const auto begin = Clock::now();
       if (adaptive && iteration == 1) noise = surface_noise();
@@ -614,6 +653,8 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       t.update += since(begin);
     }
     summary.stragglers = s.stragglers;
+    summary.largest_tile = s.max_over_ranks(s.largest_local);
+    s.largest_local = 0;
     if (on_pass) on_pass(iteration, summary);
     if (!summary.stopped.empty()) {
       s.planned = iteration + 1;
