@@ -72,6 +72,16 @@ std::string iteration_path(const std::string& output, int iteration) {
       .string();
 }
 
+// The files a run writes: OUTPUT and, with --save-iterations, one per pass.
+std::vector<dfnf::OutputPath> output_paths(const std::string& output, const dfnf::InferenceParams& params,
+                                           bool save_iterations) {
+  std::vector<dfnf::OutputPath> outputs{{output, "--output", {"ply", "pcd", "xyz"}}};
+  const int passes = params.move_points ? params.iterations : 1;
+  if (save_iterations)
+    for (int k = 1; k <= passes; ++k) outputs.push_back({iteration_path(output, k), "--save-iterations", {"ply", "pcd", "xyz"}});
+  return outputs;
+}
+
 // The log lines of one pass: its scales and moves, the noise it measured (first pass), why
 // filtering stopped, and the tiles' isolated points.
 void log_pass(int iteration, int passes, double r_avg, double feature_share, double moved, double noise,
@@ -128,16 +138,48 @@ double stage_begin(const std::string& stage, double* width) {
   return begin;
 }
 
+// Writes the tiles' cloud to `path` chunk by chunk, in input order, with the input's carried
+// fields; `orient` given: each chunk's normals oriented by it (a viewpoint; mst runs on the tiles).
+void write_tiles(const dfnf::TiledFilter& filter, const std::string& path, const CarriedOver& carried,
+                 const dfnf::OrientParams* orient, const dfnf::CloudWriteOptions& write_options) {
+  dfnf::PointCloud rows;
+  dfnf::PassResult part;
+  CarriedOver slice;
+  dfnf::write_point_cloud_in_chunks(
+      path, filter.size(),
+      [&](size_t first, size_t count) -> const dfnf::PointCloud& {
+        dfnf::Points points;
+        filter.read_rows(first, count, points, part.normals, part.scores, part.feature);
+        slice.viewpoint = carried.viewpoint;
+        slice.scalars.resize(carried.scalars.size());
+        for (size_t f = 0; f < carried.scalars.size(); ++f) {
+          const dfnf::ScalarField& whole = carried.scalars[f];
+          const auto begin = whole.values.begin() + static_cast<std::ptrdiff_t>(first);
+          slice.scalars[f].name = whole.name;
+          slice.scalars[f].type = whole.type;
+          slice.scalars[f].values.assign(begin, begin + static_cast<std::ptrdiff_t>(count));
+        }
+        rows = to_output(points, part, nullptr, slice);
+        if (orient) dfnf::orient_normals(rows.points, rows.normals, *orient);
+        return rows;
+      },
+      write_options);
+}
+
 // dfnf-infer over tiles (infer/tiled_filter.h), on one process or on every rank of the group:
 // rank 0 reads the input and writes the output chunk by chunk; every rank runs its tiles.
 int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const std::string& model_dir,
               const std::string& input, const std::string& output, const dfnf::CloudReadOptions& read_options,
-              const dfnf::CloudWriteOptions& write_options, const dfnf::InferenceParams& params, dfnf::OrientParams orient) {
+              const dfnf::CloudWriteOptions& write_options, const dfnf::InferenceParams& params, dfnf::OrientParams orient,
+              bool save_iterations) {
   const bool main_rank = group.is_main();
   if (orient.method != "auto") dfnf::check_orient_method(orient.method);
   dfnf::check_column_map(read_options.columns);
-  if (main_rank)
-    dfnf::check_outputs({{output, "--output", {"ply", "pcd", "xyz"}}, {tiled.folder, "--tiles", {}, true}}, {{input, "--input"}});
+  if (main_rank) {
+    std::vector<dfnf::OutputPath> outputs = output_paths(output, params, save_iterations);
+    outputs.push_back({tiled.folder, "--tiles", {}, true});
+    dfnf::check_outputs(outputs, {{input, "--input"}});
+  }
   dfnf::configure_torch_runtime(params.threads);
   const auto start = std::chrono::steady_clock::now();
   const auto seconds_since_start = [&] {
@@ -174,11 +216,14 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
   filter.run(
       models,
       [&](int iteration, const dfnf::TiledPassSummary& pass) {
-        if (!main_rank) return;
-        progress.clear();
-        log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points, pass.moved, pass.noise,
-                 pass.stopped, pass.stragglers, params);
-        spdlog::info("largest tile with its halo: {} points", pass.largest_tile);
+        if (main_rank) {
+          progress.clear();
+          log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points, pass.moved,
+                   pass.noise, pass.stopped, pass.stragglers, params);
+          spdlog::info("largest tile with its halo: {} points", pass.largest_tile);
+          if (save_iterations) write_tiles(filter, iteration_path(output, iteration), carried, nullptr, write_options);
+        }
+        if (save_iterations) group.barrier();  // no rank moves a point before rank 0 has written them
       },
       [&](int pass, int planned, const char* stage, size_t tile, size_t tiles) {
         if (!main_rank) return;
@@ -200,28 +245,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
   if (!main_rank) return dfnf::kExitOk;
   progress.finish(fmt::format("done in {:.1f} s", seconds_since_start()));
   if (unoriented > 0) spdlog::warn("--orient mst: {} points were not reached and keep their sign", unoriented);
-  dfnf::PointCloud rows;
-  dfnf::PassResult part;
-  CarriedOver slice;
-  dfnf::write_point_cloud_in_chunks(
-      output, filter.size(),
-      [&](size_t first, size_t count) -> const dfnf::PointCloud& {
-        dfnf::Points points;
-        filter.read_rows(first, count, points, part.normals, part.scores, part.feature);
-        slice.viewpoint = carried.viewpoint;
-        slice.scalars.resize(carried.scalars.size());
-        for (size_t f = 0; f < carried.scalars.size(); ++f) {
-          const dfnf::ScalarField& whole = carried.scalars[f];
-          const auto begin = whole.values.begin() + static_cast<std::ptrdiff_t>(first);
-          slice.scalars[f].name = whole.name;
-          slice.scalars[f].type = whole.type;
-          slice.scalars[f].values.assign(begin, begin + static_cast<std::ptrdiff_t>(count));
-        }
-        rows = to_output(points, part, nullptr, slice);
-        if (!by_tree) dfnf::orient_normals(rows.points, rows.normals, orient);
-        return rows;
-      },
-      write_options);
+  write_tiles(filter, output, carried, by_tree ? nullptr : &orient, write_options);
   print_stage_times(filter.times(), seconds_since_start(), " (rank 0)", output, filter.size());
   return dfnf::kExitOk;
 }
@@ -298,17 +322,13 @@ int main(int argc, char** argv) {
     if (tiled.tile_points > 0) {
       if (tiled.folder.empty()) tiled.folder = output + ".tiles";
       if (flag_outliers) throw dfnf::Error("--outliers cannot be used with --tile-points or several ranks yet");
-      if (save_iterations) throw dfnf::Error("--save-iterations cannot be used with --tile-points or several ranks");
-      return run_tiled(*group, tiled, model_dir, input, output, read_options, write_options, params, orient);
+      return run_tiled(*group, tiled, model_dir, input, output, read_options, write_options, params, orient,
+                       save_iterations);
     }
     if (orient.method != "auto") dfnf::check_orient_method(orient.method);
     dfnf::check_column_map(read_options.columns);
     const int passes = params.move_points ? params.iterations : 1;
-    std::vector<dfnf::OutputPath> outputs{{output, "--output", {"ply", "pcd", "xyz"}}};
-    if (save_iterations)
-      for (int k = 1; k <= passes; ++k)
-        outputs.push_back({iteration_path(output, k), "--save-iterations", {"ply", "pcd", "xyz"}});
-    dfnf::check_outputs(outputs, {{input, "--input"}});
+    dfnf::check_outputs(output_paths(output, params, save_iterations), {{input, "--input"}});
     dfnf::configure_torch_runtime(params.threads);
     const auto start = std::chrono::steady_clock::now();
     dfnf::ProgressLine progress("dfnf-infer");

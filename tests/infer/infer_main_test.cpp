@@ -260,7 +260,7 @@ TEST_CASE("dfnf-infer in tiles, on one process and on two ranks, writes the unti
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   };
-  const Finished whole = run(infer("whole.ply", {}), dir.path.string());
+  const Finished whole = run(infer("whole.ply", {"--save-iterations"}), dir.path.string());
   REQUIRE(whole.code == 0);
   const Finished tiled = run(infer("tiled.ply", {"--tile-points", "2000"}), dir.path.string());
   INFO(tiled.log);
@@ -272,7 +272,7 @@ TEST_CASE("dfnf-infer in tiles, on one process and on two ranks, writes the unti
   setenv("DFNF_BUILD_DIR", build.c_str(), 1);
   setenv("MASTER_PORT", "29517", 1);
   std::vector<std::string> ranks{"/bin/bash", std::string(DFNF_SOURCE_DIR) + "/scripts/infer_distributed.sh", "2"};
-  const std::vector<std::string> rest = infer("ranks.ply", {"--tile-points", "2000"});
+  const std::vector<std::string> rest = infer("ranks.ply", {"--tile-points", "2000", "--save-iterations"});
   ranks.insert(ranks.end(), rest.begin() + 1, rest.end());
   const Finished two = run(ranks, dir.path.string());
   unsetenv("DFNF_BUILD_DIR");
@@ -280,6 +280,24 @@ TEST_CASE("dfnf-infer in tiles, on one process and on two ranks, writes the unti
   INFO(two.log);
   REQUIRE(two.code == 0);
   CHECK(read_all(dir.file("ranks.ply")) == read_all(dir.file("tiled.ply")));  // the same bytes
+  // --save-iterations in tiles: each pass's cloud, as the whole cloud's run writes it (its
+  // normals unoriented in both).
+  for (const char* pass : {"_iter1.ply", "_iter2.ply"}) {
+    INFO(pass);
+    const dfnf::PointCloud w = dfnf::read_point_cloud(dir.file(std::string("whole") + pass));
+    const dfnf::PointCloud r = dfnf::read_point_cloud(dir.file(std::string("ranks") + pass));
+    REQUIRE(w.size() == noisy.size());
+    REQUIRE(r.size() == noisy.size());
+    double position = 0, normal = 0;
+    for (size_t i = 0; i < w.size(); ++i) {
+      position = std::max(position, (w.points[i] - r.points[i]).norm());
+      normal = std::max(normal, (w.normals[i] - r.normals[i]).norm());
+    }
+    CHECK(position < 1e-12);
+    CHECK(normal < 1e-6);
+    CHECK(w.find_scalar("label")->values == r.find_scalar("label")->values);
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("ranks_iter3.ply")));
   // Against the whole cloud: the same positions, labels and scores, the same normals up to the
   // sign that the orientation's trees choose (tile by tile here), oriented as consistently: as
   // many pairs of 10 nearest neighbours agree in sign, within a point in a hundred.
