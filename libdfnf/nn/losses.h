@@ -10,6 +10,11 @@ namespace dfnf {
 /// ground_truth/point_labels.h).
 torch::Tensor weighted_l2_loss(const torch::Tensor& output, const torch::Tensor& target, const torch::Tensor& weight);
 
+/// Beyond the paper: the weighted cross-entropy, mean_i −g(θ_i)·Σ_c γ̃_ic·log γ_ic, with γ
+/// clamped to at least 1e-7. output (softmax probabilities), target: B×2; weight: B.
+torch::Tensor weighted_cross_entropy_loss(const torch::Tensor& output, const torch::Tensor& target,
+                                          const torch::Tensor& weight);
+
 /// L_n = mean_i ‖n_i − n̆_i‖². output, target: B×3 or B×6, eigen-space labels with each
 /// 3-vector flipped to z ≥ 0 (patch/patch_frame_labels.h).
 torch::Tensor normal_l2_loss(const torch::Tensor& output, const torch::Tensor& target);

@@ -22,6 +22,8 @@ int TrainConfig::outputs() const {
 
 std::string feature_target_name(FeatureTarget target) { return target == FeatureTarget::Pair ? "pair" : "ordered"; }
 
+std::string classifier_loss_name(ClassifierLoss loss) { return loss == ClassifierLoss::CrossEntropy ? "cross_entropy" : "l2"; }
+
 namespace {
 
 TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_final) {
@@ -60,6 +62,11 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   if (target == "pair") c.loss.feature_target = FeatureTarget::Pair;
   else if (target == "ordered") c.loss.feature_target = FeatureTarget::Ordered;
   else throw Error(loss.where("feature_target") + " must be 'pair' or 'ordered', not '" + target + "'");
+  std::string classifier_loss = classifier_loss_name(c.loss.classifier);
+  loss.read("classifier", classifier_loss);
+  if (classifier_loss == "cross_entropy") c.loss.classifier = ClassifierLoss::CrossEntropy;
+  else if (classifier_loss == "l2") c.loss.classifier = ClassifierLoss::L2;
+  else throw Error(loss.where("classifier") + " must be 'l2' or 'cross_entropy', not '" + classifier_loss + "'");
   loss.read("membership_weight", c.loss.membership_weight);
   loss.read("sign_invariant", c.loss.sign_invariant);
   if (!(c.loss.membership_weight >= 0)) throw Error(loss.where("membership_weight") + " must be 0 or positive");
@@ -149,7 +156,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  patches_per_epoch: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
       "  validation_patches_per_mesh: {}\n  exclude_prefix: \"{}\"\n"
       "augment:\n  swap_axes: {}\n  flip_axes: {}\n"
-      "loss:\n  feature_target: {}\n  membership_weight: {}\n  sign_invariant: {}\n"
+      "loss:\n  feature_target: {}\n  classifier: {}\n  membership_weight: {}\n  sign_invariant: {}\n"
       "optimizer:\n  lr: {}\n  beta1: {}\n  beta2: {}\n  weight_decay: {}\n  lr_decay: {}\n  lr_decay_every: {}\n"
       "run:\n  output: \"{}\"\n  epochs: {}\n  batch_size: {}\n  seed: {}\n  threads: {}\n  loader_threads: {}\n  max_steps: {}\n"
       "  max_minutes: {}\n",
@@ -157,7 +164,8 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       c.height_map.radius_scale,
       frame_center_name(c.height_map.frame_center),
       c.data.manifest, c.data.patches_per_mesh, c.data.patches_per_epoch, val, c.data.validation_fraction, c.data.validation_patches_per_mesh, c.data.exclude_prefix,
-      c.augment.swap_axes, c.augment.flip_axes, feature_target_name(c.loss.feature_target), c.loss.membership_weight, c.loss.sign_invariant,
+      c.augment.swap_axes, c.augment.flip_axes, feature_target_name(c.loss.feature_target), classifier_loss_name(c.loss.classifier),
+      c.loss.membership_weight, c.loss.sign_invariant,
       c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,
       c.optimizer.weight_decay, c.optimizer.lr_decay, c.optimizer.lr_decay_every, c.run.output, c.run.epochs,
       c.run.batch_size, c.run.seed, c.run.threads, c.run.loader_threads, c.run.max_steps, c.run.max_minutes);

@@ -44,8 +44,16 @@ enum class FeatureTarget {
 /// "ordered" or "pair", the names the YAML uses.
 std::string feature_target_name(FeatureTarget target);
 
+/// The classifier's loss: the paper's weighted l2 on the softmax, or the weighted
+/// cross-entropy (nn/losses.h); both weigh a sample by g(θ).
+enum class ClassifierLoss { L2, CrossEntropy };
+
+/// "l2" or "cross_entropy", the names the YAML uses.
+std::string classifier_loss_name(ClassifierLoss loss);
+
 struct LossParams {
   FeatureTarget feature_target = FeatureTarget::Ordered;
+  ClassifierLoss classifier = ClassifierLoss::L2;
   double membership_weight = 0.25;  ///< weight of the membership BCE in the pair loss
   bool sign_invariant = true;       ///< pair loss: each normal's distance ignores its sign
 };

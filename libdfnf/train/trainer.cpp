@@ -74,7 +74,9 @@ Tensors as_tensors(PatchBatch& batch) {
 }
 
 torch::Tensor loss_of(const TrainConfig& config, const torch::Tensor& output, const Tensors& t) {
-  if (config.kind == ModelKind::Classifier) return weighted_l2_loss(output, t.targets, t.weights);
+  if (config.kind == ModelKind::Classifier)
+    return config.loss.classifier == ClassifierLoss::CrossEntropy ? weighted_cross_entropy_loss(output, t.targets, t.weights)
+                                                                  : weighted_l2_loss(output, t.targets, t.weights);
   if (output.size(1) == 7) return pair_normal_loss(output, t.targets, config.loss.membership_weight, config.loss.sign_invariant);
   return normal_l2_loss(output, t.targets);
 }

@@ -26,6 +26,20 @@ TEST_CASE("the weighted l2 loss on hand-computed examples, g at 0, 30 and 90 deg
   CHECK(weighted_l2_loss(target, target, weight).item<double>() == 0.0);
 }
 
+TEST_CASE("the weighted cross-entropy on a hand-computed example", "[nn]") {
+  // Rows (0.8, 0.2) and (0.3, 0.7) against class 0, weights 1 and 2: −(log 0.8 + 2 log 0.3) / 2.
+  const torch::Tensor out = torch::tensor({0.8f, 0.2f, 0.3f, 0.7f}).view({2, 2});
+  const torch::Tensor target = torch::tensor({1.0f, 0.0f, 1.0f, 0.0f}).view({2, 2});
+  const torch::Tensor weight = torch::tensor({1.0f, 2.0f});
+  CHECK(weighted_cross_entropy_loss(out, target, weight).item<double>() ==
+        Approx(-(std::log(0.8) + 2 * std::log(0.3)) / 2).epsilon(1e-6));
+  // A certain wrong answer costs −log 1e-7 (the clamp), not infinity.
+  const torch::Tensor wrong = torch::tensor({0.0f, 1.0f}).view({1, 2});
+  CHECK(weighted_cross_entropy_loss(wrong, target.slice(0, 0, 1), weight.slice(0, 0, 1)).item<double>() ==
+        Approx(-std::log(1e-7)).epsilon(1e-4));
+  REQUIRE_THROWS_AS(weighted_cross_entropy_loss(out, target, torch::ones({3})), Error);
+}
+
 TEST_CASE("the normal l2 loss on a hand-computed example", "[nn]") {
   const torch::Tensor out = torch::tensor({0.0f, 0.0f, 1.0f, 0.6f, 0.0f, 0.8f}).view({2, 3});
   const torch::Tensor target = torch::tensor({0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 1.0f}).view({2, 3});

@@ -44,6 +44,12 @@ TEST_CASE("a ResNet classifier reads back, takes the ResNet's input size and two
   CHECK(configs[0].outputs() == 2);
   const auto back = parse_train_configs(train_config_to_yaml(configs[0]), "resolved");
   CHECK(back[0].classifier_net == ClassifierNet::ResNet);
+  CHECK(back[0].loss.classifier == ClassifierLoss::L2);  // the paper's loss by default
+  const auto entropy = parse_train_configs("models: [classifier]\nloss: {classifier: cross_entropy}\n", "t.yaml");
+  CHECK(entropy[0].loss.classifier == ClassifierLoss::CrossEntropy);
+  CHECK(parse_train_configs(train_config_to_yaml(entropy[0]), "resolved")[0].loss.classifier == ClassifierLoss::CrossEntropy);
+  REQUIRE_THROWS_WITH(parse_train_configs("loss: {classifier: hinge}\n", "t.yaml"),
+                      Contains("loss.classifier") && Contains("hinge"));
   CHECK(parse_train_configs("models: [classifier]\n", "t.yaml")[0].input_size() == 32);  // LeNet, the paper's
   REQUIRE_THROWS_WITH(parse_train_configs("model: {classifier_net: vgg}\n", "t.yaml"),
                       Contains("model.classifier_net") && Contains("vgg"));
