@@ -1,5 +1,6 @@
 // A trained net's validation figures broken down by mesh and noise level: what the single
-// figure in metrics.csv averages over. For each (mesh, level) of the manifest it makes the same
+// figure in metrics.csv averages over. For a classifier, two closing rows choose the threshold
+// as the trainer does, on all the meshes' patches and on the CAD-like ones (all but --smooth). For each (mesh, level) of the manifest it makes the same
 // kind of validation patches the trainer makes (--patches of them, drawn from that
 // mesh's feature points at that level) and prints one Markdown row.
 //
@@ -79,6 +80,18 @@ void write_subset_manifest(const std::vector<ManifestEntry>& all, const Manifest
   write_manifest(path, {row, *other});
 }
 
+// The rows of `meshes` and one row of another mesh (a dataset needs a training mesh).
+void write_meshes_manifest(const std::vector<ManifestEntry>& all, const std::vector<std::string>& meshes,
+                           const std::string& path) {
+  std::vector<ManifestEntry> rows;
+  const auto listed = [&](const ManifestEntry& e) { return std::find(meshes.begin(), meshes.end(), e.mesh) != meshes.end(); };
+  std::copy_if(all.begin(), all.end(), std::back_inserter(rows), listed);
+  const auto other = std::find_if(all.begin(), all.end(), [&](const ManifestEntry& e) { return !listed(e); });
+  if (other == all.end()) throw Error("the manifest holds no mesh but the validation meshes");
+  rows.push_back(*other);
+  write_manifest(path, rows);
+}
+
 std::string level_text(double level) { return fmt::format("{}", level); }
 
 }  // namespace
@@ -154,6 +167,28 @@ int main(int argc, char** argv) {
         t.ceiling += ceiling.membership * v.count;
         t.fit2 += sq(ceiling.pair_rms_deg) * v.count;
         t.count += v.count;
+      }
+    }
+    if (classifier) {
+      // The trainer's figure for the meshes together and for the CAD-like ones: the threshold
+      // chosen on their patches (the highest recall at precision >= 0.85), `patches` per mesh.
+      std::vector<std::string> cad_like;
+      for (const std::string& m : meshes)
+        if (std::find(smooth_meshes.begin(), smooth_meshes.end(), m) == smooth_meshes.end()) cad_like.push_back(m);
+      for (const auto& [group, members] : {std::pair{"all", meshes}, std::pair{"CAD-like", cad_like}}) {
+        if (members.empty()) continue;
+        write_meshes_manifest(all, members, subset);
+        config.data.manifest = subset;
+        PatchDatasetParams params = dataset_params(config);
+        params.validation_meshes = members;
+        params.validation_patches_per_mesh = patches;
+        params.threads = threads;
+        params.height_map.threads = threads;
+        const PatchDataset data(params);
+        const ValidationResult v = validate_model(*loaded.model, config, data, 256);
+        std::printf("| %s, threshold chosen on them: %.2f | | %.3f | %.3f | %zu |\n", group, v.threshold, v.precision,
+                    v.recall, v.count);
+        std::fflush(stdout);
       }
     }
     std::filesystem::remove(subset);

@@ -2,11 +2,12 @@
 # The shipped classifier's and feature net's validation figures per held-out mesh and noise
 # level (build/analysis/validation_breakdown), as Markdown:
 #   scripts/validation_breakdown.sh [MODEL_DIR] > docs/tuning/validation_breakdown.md
-# Needs the dataset of scripts/train_default.sh and a build with benchmarks (scripts/build.sh).
+# Needs the dataset of scripts/train_default.sh and a build with benchmarks (scripts/build.sh;
+# env DFNF_BUILD_DIR: that build, default build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 model=${1:-models/default}
-bin=build/analysis/validation_breakdown
+bin=${DFNF_BUILD_DIR:-build}/analysis/validation_breakdown
 [ -x "$bin" ] || { echo "validation_breakdown.sh: $bin missing: run scripts/build.sh" >&2; exit 1; }
 echo "# Validation per mesh and noise level"
 echo
