@@ -223,7 +223,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
           spdlog::info("largest tile with its halo: {} points", pass.largest_tile);
           if (save_iterations) write_tiles(filter, iteration_path(output, iteration), carried, nullptr, write_options);
         }
-        if (save_iterations) group.barrier();  // no rank moves a point before rank 0 has written them
+        if (save_iterations) group.barrier();  // no rank rewrites a tile's columns before rank 0 has read them
       },
       [&](int pass, int planned, const char* stage, size_t tile, size_t tiles) {
         if (!main_rank) return;

@@ -18,6 +18,10 @@ echo "## Classifier"
 echo
 "$bin" --model "$model/classifier/best.pt" 2>/dev/null | grep -v "^\[20"
 echo
+echo "The last two rows are a draw of their own, 500 patches per mesh (as the trainer validates),"
+echo "with the threshold chosen on them as the trainer chooses it: the highest recall at a"
+echo "precision of at least 0.85; *CAD-like* leaves cow out."
+echo
 echo "## Feature net"
 echo
 echo "Angles are RMS over the patches, in degrees. *pair*: both normals after the best matching;"

@@ -130,7 +130,7 @@ struct TiledFilter::State {
   InferenceParams params;
   TileStore store;
   std::vector<Box> boxes;
-  std::map<std::string, std::vector<double>> last_halo;  // per stage, per tile: the halo that sufficed
+  std::map<std::string, std::vector<double>> last_halo;  // per stage, per tile: the halo to try first in the next pass
   int pass = 0, planned = 1;
   TileProgress progress;
   double r_avg = 0;            // the last pass's
@@ -552,7 +552,9 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
         for (size_t i = 0; i < right.size(); ++i) {
           const Box& box = s.boxes[tile];
           const double inside = halo - std::sqrt(squared_distance_to_box(local.points[i], box.lower, box.upper));
-          right[i] = reach[i] < inside || reach[i] > needed;
+          // A straggler only where the halo can show it is one: its neighbours beyond `needed`
+          // and the halo reaching further than that around it.
+          right[i] = reach[i] < inside || (reach[i] > needed && inside > needed);
         }
         for (int hop = 1; hop < hops; ++hop) {
           next = right;
@@ -566,7 +568,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
         std::vector<double> core_reach = local.core_values(reach);
         const auto middle = core_reach.begin() + static_cast<std::ptrdiff_t>(core_reach.size() / 2);
         std::nth_element(core_reach.begin(), middle, core_reach.end());
-        const double guess = *middle * (hops + 1);
+        const double guess = std::max(*middle, s.r_avg) * (hops + 1);  // never 0, even on coincident points
         for (const size_t i : local.core)
           if (!right[i]) return halo < guess ? guess : halo * 1.2;
         // It fits. The next pass first tries what this one needed, with a margin for the moves:

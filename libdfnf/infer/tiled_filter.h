@@ -49,8 +49,8 @@ struct TiledPassSummary {
   /// Points whose neighbours lie beyond 4 × their tile's median reach (isolated ones): computed
   /// from the points within their tile's halo, not from the whole cloud; the most of any stage.
   size_t stragglers = 0;
-  /// The most points any tile was loaded with, its halo included, in this pass: what bounds
-  /// the memory of a rank.
+  /// The most points any tile was loaded with, its halo included, in this pass: what a
+  /// rank's stages hold at once.
   size_t largest_tile = 0;
   std::string stopped;
 };

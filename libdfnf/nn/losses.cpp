@@ -16,7 +16,7 @@ torch::Tensor weighted_cross_entropy_loss(const torch::Tensor& output, const tor
   if (output.sizes() != target.sizes() || output.dim() != 2 || weight.dim() != 1 || weight.size(0) != output.size(0))
     throw Error("weighted_cross_entropy_loss: output and target must be B×K and weight B; got " + c10::str(output.sizes()) +
                 ", " + c10::str(target.sizes()) + ", " + c10::str(weight.sizes()));
-  return -(weight * (target * output.clamp_min(1e-7).log()).sum(1)).mean();
+  return -(weight * (target * (output + 1e-7).log()).sum(1)).mean();
 }
 
 torch::Tensor normal_l2_loss(const torch::Tensor& output, const torch::Tensor& target) {

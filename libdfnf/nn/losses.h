@@ -10,8 +10,9 @@ namespace dfnf {
 /// ground_truth/point_labels.h).
 torch::Tensor weighted_l2_loss(const torch::Tensor& output, const torch::Tensor& target, const torch::Tensor& weight);
 
-/// Beyond the paper: the weighted cross-entropy, mean_i −g(θ_i)·Σ_c γ̃_ic·log γ_ic, with γ
-/// clamped to at least 1e-7. output (softmax probabilities), target: B×2; weight: B.
+/// Beyond the paper: the weighted cross-entropy, mean_i −g(θ_i)·Σ_c γ̃_ic·log(γ_ic + 1e-7)
+/// (finite, with a gradient, where γ_ic is 0). output (softmax probabilities), target: B×2;
+/// weight: B. Only the classifier reads loss.classifier.
 torch::Tensor weighted_cross_entropy_loss(const torch::Tensor& output, const torch::Tensor& target,
                                           const torch::Tensor& weight);
 

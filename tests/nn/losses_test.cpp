@@ -33,7 +33,7 @@ TEST_CASE("the weighted cross-entropy on a hand-computed example", "[nn]") {
   const torch::Tensor weight = torch::tensor({1.0f, 2.0f});
   CHECK(weighted_cross_entropy_loss(out, target, weight).item<double>() ==
         Approx(-(std::log(0.8) + 2 * std::log(0.3)) / 2).epsilon(1e-6));
-  // A certain wrong answer costs −log 1e-7 (the clamp), not infinity.
+  // A certain wrong answer costs −log 1e-7, not infinity.
   const torch::Tensor wrong = torch::tensor({0.0f, 1.0f}).view({1, 2});
   CHECK(weighted_cross_entropy_loss(wrong, target.slice(0, 0, 1), weight.slice(0, 0, 1)).item<double>() ==
         Approx(-std::log(1e-7)).epsilon(1e-4));
