@@ -1,6 +1,7 @@
 // A trained net's validation figures broken down by mesh and noise level: what the single
 // figure in metrics.csv averages over. For a classifier, two closing rows choose the threshold
-// as the trainer does, on all the meshes' patches and on the CAD-like ones (all but --smooth). For each (mesh, level) of the manifest it makes the same
+// as the trainer does, on all the meshes' patches and on the CAD-like ones (all but --smooth).
+// For each (mesh, level) of the manifest it makes the same
 // kind of validation patches the trainer makes (--patches of them, drawn from that
 // mesh's feature points at that level) and prints one Markdown row.
 //
@@ -74,22 +75,27 @@ Ceiling oracle_two_plane_membership(const std::string& cloud_path, double r_avg,
 
 // The manifest of one cloud, for the validation patches, plus one cloud of another mesh: the
 // dataset needs a training mesh. Written next to the full manifest, whose paths it shares.
-void write_subset_manifest(const std::vector<ManifestEntry>& all, const ManifestEntry& row, const std::string& path) {
-  const auto other = std::find_if(all.begin(), all.end(), [&](const ManifestEntry& e) { return e.mesh != row.mesh; });
-  if (other == all.end()) throw Error("the manifest holds no mesh but " + row.mesh);
-  write_manifest(path, {row, *other});
-}
-
-// The rows of `meshes` and one row of another mesh (a dataset needs a training mesh).
-void write_meshes_manifest(const std::vector<ManifestEntry>& all, const std::vector<std::string>& meshes,
-                           const std::string& path) {
-  std::vector<ManifestEntry> rows;
-  const auto listed = [&](const ManifestEntry& e) { return std::find(meshes.begin(), meshes.end(), e.mesh) != meshes.end(); };
-  std::copy_if(all.begin(), all.end(), std::back_inserter(rows), listed);
-  const auto other = std::find_if(all.begin(), all.end(), [&](const ManifestEntry& e) { return !listed(e); });
+// `rows` and one row of a mesh they do not hold (a dataset needs a training mesh).
+void write_manifest_with_other(const std::vector<ManifestEntry>& all, std::vector<ManifestEntry> rows, const std::string& path) {
+  const auto held = [&](const ManifestEntry& e) {
+    return std::any_of(rows.begin(), rows.end(), [&](const ManifestEntry& r) { return r.mesh == e.mesh; });
+  };
+  const auto other = std::find_if(all.begin(), all.end(), [&](const ManifestEntry& e) { return !held(e); });
   if (other == all.end()) throw Error("the manifest holds no mesh but the validation meshes");
   rows.push_back(*other);
   write_manifest(path, rows);
+}
+
+// The validation patches of `meshes` (patches per mesh) from the manifest at `subset`.
+PatchDataset validation_data(TrainConfig config, const std::string& subset, const std::vector<std::string>& meshes,
+                             size_t patches, int threads) {
+  config.data.manifest = subset;
+  PatchDatasetParams params = dataset_params(config);
+  params.validation_meshes = meshes;
+  params.validation_patches_per_mesh = patches;
+  params.threads = threads;
+  params.height_map.threads = threads;
+  return PatchDataset(params);
 }
 
 std::string level_text(double level) { return fmt::format("{}", level); }
@@ -135,14 +141,8 @@ int main(int argc, char** argv) {
     const std::vector<ManifestEntry> all = read_manifest(manifest);
     for (const ManifestEntry& row : all) {
       if (std::find(meshes.begin(), meshes.end(), row.mesh) == meshes.end()) continue;
-      write_subset_manifest(all, row, subset);
-      config.data.manifest = subset;
-      PatchDatasetParams params = dataset_params(config);
-      params.validation_meshes = {row.mesh};
-      params.validation_patches_per_mesh = patches;
-      params.threads = threads;
-      params.height_map.threads = threads;
-      const PatchDataset data(params);
+      write_manifest_with_other(all, {row}, subset);
+      const PatchDataset data = validation_data(config, subset, {row.mesh}, patches, threads);
       const ValidationResult v = validate_model(*loaded.model, config, data, 256, threshold);
       if (classifier) {
         std::printf("| %s | %s | %.3f | %.3f | %zu |\n", row.mesh.c_str(), level_text(row.level).c_str(), v.precision, v.recall, v.count);
@@ -177,14 +177,12 @@ int main(int argc, char** argv) {
         if (std::find(smooth_meshes.begin(), smooth_meshes.end(), m) == smooth_meshes.end()) cad_like.push_back(m);
       for (const auto& [group, members] : {std::pair{"all", meshes}, std::pair{"CAD-like", cad_like}}) {
         if (members.empty()) continue;
-        write_meshes_manifest(all, members, subset);
-        config.data.manifest = subset;
-        PatchDatasetParams params = dataset_params(config);
-        params.validation_meshes = members;
-        params.validation_patches_per_mesh = patches;
-        params.threads = threads;
-        params.height_map.threads = threads;
-        const PatchDataset data(params);
+        std::vector<ManifestEntry> rows;
+        std::copy_if(all.begin(), all.end(), std::back_inserter(rows), [&](const ManifestEntry& e) {
+          return std::find(members.begin(), members.end(), e.mesh) != members.end();
+        });
+        write_manifest_with_other(all, rows, subset);
+        const PatchDataset data = validation_data(config, subset, members, patches, threads);
         const ValidationResult v = validate_model(*loaded.model, config, data, 256);
         std::printf("| %s, threshold chosen on them: %.2f | | %.3f | %.3f | %zu |\n", group, v.threshold, v.precision,
                     v.recall, v.count);
