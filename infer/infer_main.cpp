@@ -84,10 +84,14 @@ std::vector<dfnf::OutputPath> output_paths(const std::string& output, const dfnf
 
 // The log lines of one pass: its scales and moves, the noise it measured (first pass), why
 // filtering stopped, and the tiles' isolated points.
-void log_pass(int iteration, int passes, double r_avg, double feature_share, double moved, double noise,
-              const std::string& stopped, size_t stragglers, const dfnf::InferenceParams& params) {
+void log_pass(int iteration, int passes, double r_avg, double feature_share, double flat_share, double moved,
+              double noise, const std::string& stopped, size_t stragglers, const dfnf::InferenceParams& params) {
   spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes, r_avg,
                100.0 * feature_share, moved);
+  if (params.flat_thickness > 0)
+    spdlog::info("{:.1f} % of the points on flat patches (at most {:g} x the median thickness): their PCA normal, "
+                 "no networks",
+                 100.0 * flat_share, params.flat_thickness);
   if (iteration == 1 && params.adaptive && params.move_points)
     spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", noise,
                  noise / r_avg, params.max_shift * noise);
@@ -141,15 +145,16 @@ double stage_begin(const std::string& stage, double* width) {
 // Writes the tiles' cloud to `path` chunk by chunk, in input order, with the input's carried
 // fields; `orient` given: each chunk's normals oriented by it (a viewpoint; mst runs on the tiles).
 void write_tiles(const dfnf::TiledFilter& filter, const std::string& path, const CarriedOver& carried,
-                 const dfnf::OrientParams* orient, const dfnf::CloudWriteOptions& write_options) {
+                 const dfnf::OrientParams* orient, const dfnf::CloudWriteOptions& write_options, bool with_outliers) {
   dfnf::PointCloud rows;
   dfnf::PassResult part;
+  std::vector<uint8_t> outlier;
   CarriedOver slice;
   dfnf::write_point_cloud_in_chunks(
       path, filter.size(),
       [&](size_t first, size_t count) -> const dfnf::PointCloud& {
         dfnf::Points points;
-        filter.read_rows(first, count, points, part.normals, part.scores, part.feature);
+        filter.read_rows(first, count, points, part.normals, part.scores, part.feature, &outlier);
         slice.viewpoint = carried.viewpoint;
         slice.scalars.resize(carried.scalars.size());
         for (size_t f = 0; f < carried.scalars.size(); ++f) {
@@ -159,7 +164,7 @@ void write_tiles(const dfnf::TiledFilter& filter, const std::string& path, const
           slice.scalars[f].type = whole.type;
           slice.scalars[f].values.assign(begin, begin + static_cast<std::ptrdiff_t>(count));
         }
-        rows = to_output(points, part, nullptr, slice);
+        rows = to_output(points, part, with_outliers ? &outlier : nullptr, slice);
         if (orient) dfnf::orient_normals(rows.points, rows.normals, *orient);
         return rows;
       },
@@ -171,7 +176,7 @@ void write_tiles(const dfnf::TiledFilter& filter, const std::string& path, const
 int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const std::string& model_dir,
               const std::string& input, const std::string& output, const dfnf::CloudReadOptions& read_options,
               const dfnf::CloudWriteOptions& write_options, const dfnf::InferenceParams& params, dfnf::OrientParams orient,
-              bool save_iterations) {
+              bool save_iterations, bool flag_outliers) {
   const bool main_rank = group.is_main();
   if (orient.method != "auto") dfnf::check_orient_method(orient.method);
   dfnf::check_column_map(read_options.columns);
@@ -205,6 +210,14 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
   }
   filter.load(cloud);
   dfnf::Points().swap(cloud);  // the tiles hold it now, before the models take their memory
+  if (flag_outliers) {
+    if (main_rank) progress.update(0, "flagging outliers", -1);
+    dfnf::OutlierParams op;
+    op.threads = params.threads;
+    const size_t flagged = filter.exclude_outliers(op);
+    progress.clear();
+    if (main_rank) spdlog::info("--outliers: {} points flagged; they stay out of every neighbourhood", flagged);
+  }
   if (main_rank) progress.update(0, "loading the models", -1);
   dfnf::ModelSet models = dfnf::load_model_set(model_dir);
   progress.clear();
@@ -218,10 +231,12 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
       [&](int iteration, const dfnf::TiledPassSummary& pass) {
         if (main_rank) {
           progress.clear();
-          log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points, pass.moved,
+          log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points,
+                   static_cast<double>(pass.flat) / pass.points, pass.moved,
                    pass.noise, pass.stopped, pass.stragglers, params);
           spdlog::info("largest tile with its halo: {} points", pass.largest_tile);
-          if (save_iterations) write_tiles(filter, iteration_path(output, iteration), carried, nullptr, write_options);
+          if (save_iterations)
+            write_tiles(filter, iteration_path(output, iteration), carried, nullptr, write_options, flag_outliers);
         }
         if (save_iterations) group.barrier();  // no rank rewrites a tile's columns before rank 0 has read them
       },
@@ -245,7 +260,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
   if (!main_rank) return dfnf::kExitOk;
   progress.finish(fmt::format("done in {:.1f} s", seconds_since_start()));
   if (unoriented > 0) spdlog::warn("--orient mst: {} points were not reached and keep their sign", unoriented);
-  write_tiles(filter, output, carried, by_tree ? nullptr : &orient, write_options);
+  write_tiles(filter, output, carried, by_tree ? nullptr : &orient, write_options, flag_outliers);
   print_stage_times(filter.times(), seconds_since_start(), " (rank 0)", output, filter.size());
   return dfnf::kExitOk;
 }
@@ -321,9 +336,8 @@ int main(int argc, char** argv) {
     if (group->world_size() > 1 && tiled.tile_points == 0) tiled.tile_points = 500000;
     if (tiled.tile_points > 0) {
       if (tiled.folder.empty()) tiled.folder = output + ".tiles";
-      if (flag_outliers) throw dfnf::Error("--outliers cannot be used with --tile-points or several ranks yet");
       return run_tiled(*group, tiled, model_dir, input, output, read_options, write_options, params, orient,
-                       save_iterations);
+                       save_iterations, flag_outliers);
     }
     if (orient.method != "auto") dfnf::check_orient_method(orient.method);
     dfnf::check_column_map(read_options.columns);
@@ -384,7 +398,9 @@ int main(int argc, char** argv) {
           size_t features = 0;
           for (uint8_t f : pass.feature) features += f;
           progress.clear();  // log lines never run over the progress line
-          log_pass(iteration, passes, pass.r_avg, static_cast<double>(features) / points.size(), pass.moved, pass.noise,
+          const size_t flat = static_cast<size_t>(std::count(pass.flat.begin(), pass.flat.end(), 1));
+          log_pass(iteration, passes, pass.r_avg, static_cast<double>(features) / points.size(),
+                   static_cast<double>(flat) / points.size(), pass.moved, pass.noise,
                    pass.stopped, 0, params);
           if (save_iterations)
             dfnf::write_point_cloud(iteration_path(output, iteration), to_output(points, pass, flags, carried), write_options);

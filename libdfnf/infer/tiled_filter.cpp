@@ -16,7 +16,9 @@
 #include "core/runtime.h"
 #include "core/threads.h"
 #include "filter/position_update.h"
+#include "filter/statistical_outliers.h"
 #include "geometry/average_spacing.h"
+#include "geometry/flat_patches.h"
 #include "geometry/kd_tree.h"
 #include "geometry/normal_voting.h"
 #include "geometry/orient_normals.h"
@@ -276,6 +278,119 @@ struct TiledFilter::State {
     return kth_smallest(total / 2, total, [&](uint64_t key) { return count_over_mine(key, false); });
   }
 
+  // --- statistical outliers (exclude_outliers): the tiles then hold the inliers alone, "index"
+  // numbers them among the inliers (the rows of filter_point_cloud_excluding's filtered cloud)
+  // and "input" keeps their input index; each tile's own outliers are in its "outlier.*" columns.
+  bool excluded = false;
+
+  struct Found {
+    double d2;
+    uint64_t index;
+    uint32_t tile, row;
+  };
+  // The k nearest points of the tiles (their positions now) to each of `queries`, nearest first,
+  // ties by ascending index, as KdTree::knn_search over the whole cloud gives them: query q's
+  // are found[q·k, q·k + count[q]). One tile at a time, `first` first, each tile visited for the
+  // queries whose k-th candidate so far lies no nearer than the tile's box.
+  void nearest_over_tiles(const Points& queries, size_t k, size_t first, int threads, std::vector<Found>& found,
+                          std::vector<uint32_t>& count) const {
+    const size_t q = queries.size();
+    found.assign(q * k, Found{0, 0, 0, 0});
+    count.assign(q, 0);
+    std::vector<size_t> order{first};
+    for (size_t u = 0; u < tiles(); ++u)
+      if (u != first) order.push_back(u);
+    for (const size_t u : order) {
+      std::vector<size_t> asking;
+      for (size_t i = 0; i < q; ++i)
+        if (count[i] < k || squared_distance_to_box(queries[i], boxes[u].lower, boxes[u].upper) <= found[i * k + k - 1].d2)
+          asking.push_back(i);
+      if (asking.empty()) continue;
+      const Points points = store.read<Vec3>(u, "position");
+      const std::vector<uint64_t> index = store.read<uint64_t>(u, "index");
+      const KdTree tree(points);
+      const long m = static_cast<long>(asking.size());
+#pragma omp parallel num_threads(resolve_threads(threads))
+      {
+        std::vector<Neighbor> near;
+        std::vector<Found> merged;
+#pragma omp for schedule(dynamic, 256)
+        for (long a = 0; a < m; ++a) {
+          const size_t i = asking[static_cast<size_t>(a)];
+          tree.knn_search(queries[i], k, near);
+          merged.assign(found.begin() + static_cast<std::ptrdiff_t>(i * k),
+                        found.begin() + static_cast<std::ptrdiff_t>(i * k + count[i]));
+          for (const Neighbor& nb : near)
+            merged.push_back({nb.second, index[nb.first], static_cast<uint32_t>(u), static_cast<uint32_t>(nb.first)});
+          std::sort(merged.begin(), merged.end(), [](const Found& x, const Found& y) {
+            return x.d2 < y.d2 || (x.d2 == y.d2 && x.index < y.index);
+          });
+          count[i] = static_cast<uint32_t>(std::min(k, merged.size()));
+          std::copy(merged.begin(), merged.begin() + count[i], found.begin() + static_cast<std::ptrdiff_t>(i * k));
+        }
+      }
+    }
+  }
+
+  // Gives each of this rank's tiles' outliers the reported normal of its nearest inlier
+  // ("outlier.normal", and that inlier's place in "outlier.near_tile"/"outlier.near_row") and
+  // a position ("outlier.position"): where it started, or with `project`, moved by the
+  // position update with its k nearest inliers as its only neighbours, their sharp normals,
+  // as filter_point_cloud_excluding does. Then waits for every rank.
+  void place_outliers(bool project, const PositionUpdateParams& update) {
+    const size_t k = project ? static_cast<size_t>(update.k) : 1;
+    for (size_t t = 0; t < tiles(); ++t) {
+      if (!mine(t)) continue;
+      const Points start = store.read<Vec3>(t, "outlier.start");
+      std::vector<Found> found;
+      std::vector<uint32_t> count;
+      nearest_over_tiles(start, k, t, update.threads, found, count);
+      // The columns each query needs, one tile's at a time.
+      Normals normal(start.size(), Vec3::UnitZ()), step_normal(found.size(), Vec3::Zero());
+      Points step_point(found.size(), Vec3::Zero());
+      std::vector<uint32_t> near_tile(start.size(), 0), near_row(start.size(), 0);
+      std::map<uint32_t, std::vector<size_t>> by_tile;  // slots of `found`
+      for (size_t i = 0; i < start.size(); ++i)
+        for (size_t j = 0; j < (project ? count[i] : std::min<uint32_t>(count[i], 1)); ++j)
+          by_tile[found[i * k + j].tile].push_back(i * k + j);
+      for (const auto& [u, slots] : by_tile) {
+        const Normals reported = store.read<Vec3>(u, "reported");
+        const Normals sharp = project ? store.read<Vec3>(u, "sharp") : Normals{};
+        const Points position = project ? store.read<Vec3>(u, "position") : Points{};
+        for (const size_t slot : slots) {
+          const Found& f = found[slot];
+          if (slot % k == 0) {
+            normal[slot / k] = reported.at(f.row);
+            near_tile[slot / k] = f.tile;
+            near_row[slot / k] = f.row;
+          }
+          if (project) {
+            step_normal[slot] = sharp.at(f.row);
+            step_point[slot] = position.at(f.row);
+          }
+        }
+      }
+      Points placed = start;
+      if (project)
+        for (size_t i = 0; i < start.size(); ++i) {
+          if (count[i] == 0) continue;
+          Vec3 p = start[i];
+          for (int iteration = 0; iteration < update.iterations; ++iteration) {
+            Vec3 step = Vec3::Zero();
+            for (size_t j = 0; j < count[i]; ++j)
+              step += step_normal[i * k + j] * step_normal[i * k + j].dot(step_point[i * k + j] - p);
+            p += step / static_cast<double>(count[i]);
+          }
+          placed[i] = p;
+        }
+      store.write(t, "outlier.position", placed);
+      store.write(t, "outlier.normal", normal);
+      store.write(t, "outlier.near_tile", near_tile);
+      store.write(t, "outlier.near_row", near_row);
+    }
+    group.barrier();
+  }
+
   void read_boxes() {
     for (size_t t = 0; t < tiles(); ++t) {
       const Points corners = store.read<Vec3>(t, "box");
@@ -335,6 +450,99 @@ void TiledFilter::load(const Points& cloud) {
   s.read_boxes();
 }
 
+size_t TiledFilter::exclude_outliers(const OutlierParams& outliers) {
+  State& s = *state_;
+  if (s.excluded) throw Error("tiles: the outliers were excluded already");
+  if (outliers.k < 1 || s.points_total <= static_cast<size_t>(outliers.k))
+    throw Error("outliers: " + std::to_string(s.points_total) + " points are too few for k = " + std::to_string(outliers.k));
+  const size_t k = static_cast<size_t>(outliers.k) + 1;  // each point finds itself too
+  // The mean distance of each point to its k nearest others, as flag_statistical_outliers takes it.
+  for (size_t t = 0; t < s.tiles(); ++t) {
+    if (!s.mine(t)) continue;
+    const Points points = s.store.read<Vec3>(t, "position");
+    const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "index");
+    std::vector<State::Found> found;
+    std::vector<uint32_t> count;
+    s.nearest_over_tiles(points, k, t, outliers.threads, found, count);
+    std::vector<double> spread(points.size(), 0.0);
+    for (size_t r = 0; r < points.size(); ++r) {
+      double sum = 0;
+      int counted = 0;
+      for (size_t j = 0; j < count[r]; ++j)
+        if (found[r * k + j].index != index[r]) {
+          sum += std::sqrt(found[r * k + j].d2);
+          ++counted;
+        }
+      spread[r] = counted ? sum / counted : 0.0;
+    }
+    s.store.write(t, "spread", spread);
+  }
+  const double middle = s.median("spread", 0.0);
+  for (size_t t = 0; t < s.tiles(); ++t)
+    if (s.mine(t)) {
+      std::vector<double> deviation = s.store.read<double>(t, "spread");
+      for (double& d : deviation) d = std::abs(d - middle);
+      s.store.write(t, "deviation", deviation);
+    }
+  const double mad = s.median("deviation", 0.0);
+  const double cut = middle + outliers.threshold * std::max(mad, 1e-12 * std::max(middle, 1.0));
+  // Each tile's outliers into its outlier.* columns; then, once every rank has written them,
+  // the inliers renumbered among the inliers.
+  size_t flagged = 0;
+  for (size_t t = 0; t < s.tiles(); ++t)
+    if (s.mine(t)) {
+      const std::vector<double> spread = s.store.read<double>(t, "spread");
+      const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "index");
+      const Points points = s.store.read<Vec3>(t, "position");
+      std::vector<uint64_t> outlier_index;
+      Points outlier_start;
+      for (size_t r = 0; r < spread.size(); ++r)
+        if (spread[r] > cut) {
+          outlier_index.push_back(index[r]);
+          outlier_start.push_back(points[r]);
+        }
+      if (outlier_index.size() == index.size())
+        throw Error("outliers: every point of tile " + std::to_string(t) + " was flagged; use larger tiles");
+      s.store.write(t, "outlier.input", outlier_index);
+      s.store.write(t, "outlier.start", outlier_start);
+      flagged += outlier_index.size();
+    }
+  flagged = static_cast<size_t>(s.group.sum(static_cast<double>(flagged)));
+  s.group.barrier();
+  if (flagged > 0) {
+    std::vector<uint64_t> every;
+    for (size_t t = 0; t < s.tiles(); ++t) {
+      const std::vector<uint64_t> theirs = s.store.read<uint64_t>(t, "outlier.input");
+      every.insert(every.end(), theirs.begin(), theirs.end());
+    }
+    std::sort(every.begin(), every.end());
+    for (size_t t = 0; t < s.tiles(); ++t)
+      if (s.mine(t)) {
+        const std::vector<double> spread = s.store.read<double>(t, "spread");
+        const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "index");
+        const Points points = s.store.read<Vec3>(t, "position");
+        std::vector<uint64_t> input, rank;
+        Points kept;
+        for (size_t r = 0; r < spread.size(); ++r)
+          if (!(spread[r] > cut)) {
+            input.push_back(index[r]);
+            rank.push_back(index[r] - static_cast<uint64_t>(std::lower_bound(every.begin(), every.end(), index[r]) - every.begin()));
+            kept.push_back(points[r]);
+          }
+        s.store.write(t, "input", input);
+        s.store.write(t, "index", rank);
+        s.store.write(t, "position", kept);
+        s.store.write(t, "start", kept);
+        s.write_box(t, kept);
+      }
+    s.group.barrier();
+    s.read_boxes();
+    s.points_total -= flagged;
+    s.excluded = true;
+  }
+  return flagged;
+}
+
 void TiledFilter::run(ModelSet& models, const std::function<void(int, const TiledPassSummary&)>& on_pass,
                       const TileProgress& on_progress) {
   State& s = *state_;
@@ -345,7 +553,9 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
   torch::set_num_threads(resolve_threads(params.threads));
   s.progress = on_progress;
-  const size_t n = points_;
+  const size_t n = s.points_total;  // the inliers, where outliers were excluded
+  PositionUpdateParams placing = params.update;
+  placing.threads = params.threads;
   StageTimes& t = times_;
   const double threshold = feature_threshold(params, *s.models);
   const double map_radius_scale = s.models->classifier.config.height_map.radius_scale;
@@ -355,7 +565,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   // --- one pass's normals: the columns spacing, score, feature, net_normal, ..., sharp, reported.
   SpacingBand band;
   double r_avg = 0;
-  size_t features = 0;
+  size_t features = 0, flat = 0;
   const auto typical_rows = [&](size_t tile) {
     const std::vector<double> spacing = s.store.read<double>(tile, "spacing");
     std::vector<uint8_t> typical(spacing.size());
@@ -394,20 +604,51 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     t.spacing += since(start);
 
     const double map_reach = map_radius_scale * r_avg * (1 + kReachMargin);
+    double flat_limit = 0;
+    if (params.flat_thickness > 0) {
+      start = Clock::now();
+      s.sweep("classify", map_reach, [&](size_t tile, const LocalSet& local, double) {
+        const KdTree tree(local.points);
+        std::vector<double> thickness;
+        Normals normals;
+        patch_thickness(local.points, tree, map_radius_scale * r_avg, kFlatPatchPoints, &local.core, params.threads,
+                        thickness, normals);
+        s.store.write(tile, "thickness", local.core_values(thickness));
+        s.store.write(tile, "flat_normal", local.core_values(normals));
+        return 0.0;
+      });
+      flat_limit = params.flat_thickness * s.median("thickness", 0.0);
+      t.classify += since(start);
+    }
     s.sweep("classify", map_reach, [&](size_t tile, const LocalSet& local, double) {
       const KdTree tree(local.points);
       const PassMaps maps(local.points, tree, r_avg, *s.models, params.threads);
       PassResult pass;
+      if (params.flat_thickness > 0) {
+        std::vector<double> thickness(local.points.size(), kNaN);
+        Normals normals(local.points.size(), Vec3::Zero());
+        const std::vector<double> own = s.store.read<double>(tile, "thickness");
+        const Normals own_normals = s.store.read<Vec3>(tile, "flat_normal");
+        for (size_t r = 0; r < local.core.size(); ++r) {
+          thickness[local.core[r]] = own.at(r);
+          normals[local.core[r]] = own_normals.at(r);
+        }
+        mark_flat_points(thickness, normals, flat_limit, &local.core, pass);
+      }
       classify_points(maps, *s.models, params, threshold, &local.core, pass, t);
       const std::vector<uint8_t> feature = local.core_values(pass.feature);
       s.store.write(tile, "score", local.core_values(pass.scores));
       s.store.write(tile, "feature", feature);
-      ExactSum count;
+      if (params.flat_thickness > 0) s.store.write(tile, "flat", local.core_values(pass.flat));
+      ExactSum count, flat_count;
       count.add(static_cast<double>(std::count(feature.begin(), feature.end(), 1)));
-      s.write_sums(tile, "partial.features", {count});
+      for (const size_t i : local.core) flat_count.add(pass.flat.empty() ? 0.0 : pass.flat[i]);
+      s.write_sums(tile, "partial.features", {count, flat_count});
       return 0.0;
     });
-    features = static_cast<size_t>(s.total_sums("partial.features").at(0));
+    const std::vector<double> counts = s.total_sums("partial.features");
+    features = static_cast<size_t>(counts.at(0));
+    flat = static_cast<size_t>(counts.at(1));
 
     const bool fallback = params.vote && params.no_rival_fallback;
     s.sweep("normals", map_reach + r_avg * (1 + kReachMargin), [&](size_t tile, const LocalSet& local, double) {
@@ -416,6 +657,16 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       PassResult pass;
       pass.scores = local.column<float>(s.store, "score");
       pass.feature = local.column<uint8_t>(s.store, "feature");
+      if (params.flat_thickness > 0) {  // the core's own entries (the stage writes only theirs)
+        pass.flat.assign(local.points.size(), 0);
+        pass.flat_normals.assign(local.points.size(), Vec3::Zero());
+        const std::vector<uint8_t> flat = s.store.read<uint8_t>(tile, "flat");
+        const Normals flat_normals = s.store.read<Vec3>(tile, "flat_normal");
+        for (size_t r = 0; r < local.core.size(); ++r) {
+          pass.flat[local.core[r]] = flat.at(r);
+          pass.flat_normals[local.core[r]] = flat_normals.at(r);
+        }
+      }
       Normals plain;
       estimate_point_normals(local.points, tree, maps, *s.models, params, r_avg, &local.core, pass, plain, t);
       s.store.write(tile, "net_normal", local.core_values(pass.normals));
@@ -644,7 +895,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     s.pass = iteration;
     s.stragglers = 0;
     estimate();
-    summary = {r_avg, 0.0, 0.0, n, features, 0, 0, ""};
+    summary = {r_avg, 0.0, 0.0, points_, features, flat, 0, 0, ""};
     if (params.move_points) {
       const auto begin = Clock::now();
       if (adaptive && iteration == 1) noise = surface_noise();
@@ -657,6 +908,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     summary.stragglers = s.stragglers;
     summary.largest_tile = s.max_over_ranks(s.largest_local);
     s.largest_local = 0;
+    if (s.excluded && on_pass) s.place_outliers(false, placing);  // as this pass leaves them, for the callback
     if (on_pass) on_pass(iteration, summary);
     if (!summary.stopped.empty()) {
       s.planned = iteration + 1;
@@ -667,6 +919,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     s.pass = s.planned;
     estimate();
   }
+  if (s.excluded) s.place_outliers(params.move_points, placing);
 }
 
 namespace {
@@ -789,23 +1042,46 @@ size_t TiledFilter::orient_by_tree(int k) {
     if (next == nodes) break;  // the rest shares no seam with what is reached: each keeps its own trees
     at = next;
   }
+  if (s.excluded) {  // each outlier as its nearest inlier is turned
+    std::map<uint32_t, std::vector<std::pair<size_t, size_t>>> by_tile;  // near tile → (tile, outlier row)
+    std::vector<Normals> oriented(count);
+    for (size_t t = 0; t < count; ++t) {
+      const std::vector<uint32_t> near_tile = s.store.read<uint32_t>(t, "outlier.near_tile");
+      oriented[t].assign(near_tile.size(), Vec3::UnitZ());
+      for (size_t r = 0; r < near_tile.size(); ++r) by_tile[near_tile[r]].emplace_back(t, r);
+    }
+    std::map<size_t, std::vector<uint32_t>> near_rows;
+    for (size_t t = 0; t < count; ++t)
+      if (!oriented[t].empty()) near_rows[t] = s.store.read<uint32_t>(t, "outlier.near_row");
+    for (const auto& [u, entries] : by_tile) {
+      const Normals theirs = s.store.read<Vec3>(u, "oriented");
+      const std::vector<uint32_t> their_part = s.store.read<uint32_t>(u, "part");
+      for (const auto& [t, r] : entries) {
+        const uint32_t row = near_rows[t].at(r);
+        oriented[t][r] = s.turns[first[u] + their_part.at(row)] * theirs.at(row);
+      }
+    }
+    for (size_t t = 0; t < count; ++t) s.store.write(t, "outlier.oriented", oriented[t]);
+  }
   return static_cast<size_t>(s.total_sums("partial.orient").at(0));
 }
 
 void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals& normals, std::vector<float>& scores,
-                            std::vector<uint8_t>& feature) const {
+                            std::vector<uint8_t>& feature, std::vector<uint8_t>* outlier) const {
   const State& s = *state_;
   if (first + count > points_) throw Error("tiles: rows past the end of the cloud");
   points.assign(count, Vec3::Zero());
   normals.assign(count, Vec3::UnitZ());
   scores.assign(count, 0.0f);
   feature.assign(count, 0);
+  if (outlier) outlier->assign(count, 0);
+  const char* input_column = s.excluded ? "input" : "index";  // the inliers' input indices
   // Each tile's rows are in input order, so consecutive calls go on from where the last one
   // stopped in every tile: the whole output reads each column once.
   if (s.cursor.size() != s.tiles() || first != s.next_first) {
     s.cursor.assign(s.tiles(), 0);
     for (size_t t = 0; t < s.tiles(); ++t) {
-      const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "index");
+      const std::vector<uint64_t> index = s.store.read<uint64_t>(t, input_column);
       s.cursor[t] = static_cast<size_t>(std::lower_bound(index.begin(), index.end(), first) - index.begin());
     }
   }
@@ -815,7 +1091,7 @@ void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals&
   for (size_t t = 0; t < s.tiles(); ++t) {
     std::vector<uint64_t> index;
     for (size_t at = s.cursor[t];;) {
-      const std::vector<uint64_t> block = s.store.read_range<uint64_t>(t, "index", at, kBlock);
+      const std::vector<uint64_t> block = s.store.read_range<uint64_t>(t, input_column, at, kBlock);
       size_t used = 0;
       while (used < block.size() && block[used] < first + count) ++used;
       index.insert(index.end(), block.begin(), block.begin() + static_cast<std::ptrdiff_t>(used));
@@ -837,6 +1113,22 @@ void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals&
       feature[i] = flag.at(r);
     }
     s.cursor[t] = from + rows;
+  }
+  if (!s.excluded) return;
+  const bool turned_outliers = turned;
+  for (size_t t = 0; t < s.tiles(); ++t) {  // a tile's outliers are few: each read whole
+    const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "outlier.input");
+    const auto begin = std::lower_bound(index.begin(), index.end(), first);
+    const auto end = std::lower_bound(begin, index.end(), first + count);
+    if (begin == end) continue;
+    const Points position = s.store.read<Vec3>(t, "outlier.position");
+    const Normals normal = s.store.read<Vec3>(t, turned_outliers ? "outlier.oriented" : "outlier.normal");
+    for (auto it = begin; it != end; ++it) {
+      const size_t r = static_cast<size_t>(it - index.begin()), i = *it - first;
+      points[i] = position.at(r);
+      normals[i] = normal.at(r);
+      if (outlier) (*outlier)[i] = 1;
+    }
   }
 }
 

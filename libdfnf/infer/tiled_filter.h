@@ -36,6 +36,7 @@ namespace dfnf {
 
 class Distributed;
 class TileStore;
+struct OutlierParams;
 
 struct TiledRunParams {
   size_t tile_points = 500000;  ///< core points per tile, at most
@@ -46,6 +47,7 @@ struct TiledRunParams {
 struct TiledPassSummary {
   double r_avg = 0, noise = 0, moved = 0;
   size_t points = 0, features = 0;
+  size_t flat = 0;  ///< points whose patch was flat enough to skip the networks (InferenceParams::flat_variation)
   /// Points whose neighbours lie beyond 4 × their tile's median reach (isolated ones): computed
   /// from the points within their tile's halo, not from the whole cloud; the most of any stage.
   size_t stragglers = 0;
@@ -69,6 +71,14 @@ class TiledFilter {
   /// Rank 0 passes the input cloud (the others an empty one): splits it into tiles in the
   /// folder. Every rank then learns the tiles' boxes.
   void load(const Points& cloud);
+  /// After load(), before run(): flags statistical outliers as flag_statistical_outliers does
+  /// (filter/statistical_outliers.h; each point's exact k nearest, found tile by tile, and the
+  /// exact median and MAD over the tiles), and runs the passes as filter_point_cloud_excluding
+  /// (infer/point_cloud_filter.h) does: the inliers alone make up every neighbourhood, each
+  /// outlier takes its nearest inlier's normal and, when points move, is finally moved onto the
+  /// filtered surface by the update with its k nearest inliers. Returns the number flagged.
+  /// Throws dfnf::Error for too few points for k, or a tile whose points are all outliers.
+  size_t exclude_outliers(const OutlierParams& outliers);
   /// Runs the passes with `models` (which load() does not need: a caller may free the input
   /// before loading them); `on_pass` after each (on every rank).
   void run(ModelSet& models, const std::function<void(int iteration, const TiledPassSummary&)>& on_pass = {},
@@ -80,9 +90,11 @@ class TiledFilter {
   /// points the tiles' trees left unoriented (counted in every tile whose halo holds them).
   size_t orient_by_tree(int k);
   /// The result of input points [first, first + count): final positions, reported normals
-  /// (oriented after orient_by_tree), scores ϖ and feature flags, in input order.
+  /// (oriented after orient_by_tree; an outlier's as its nearest inlier's), scores ϖ and
+  /// feature flags (0 for outliers), and with `outlier` the outlier flags, in input order.
+  /// Within run()'s on_pass, the rows of that pass (outliers where they started).
   void read_rows(size_t first, size_t count, Points& points, Normals& normals, std::vector<float>& scores,
-                 std::vector<uint8_t>& feature) const;
+                 std::vector<uint8_t>& feature, std::vector<uint8_t>* outlier = nullptr) const;
   size_t size() const { return points_; }
   size_t tiles() const;
   const StageTimes& times() const { return times_; }

@@ -17,6 +17,7 @@
 #include "io/point_cloud_io.h"
 #include "io/read_mesh.h"
 #include "noise/gaussian_noise.h"
+#include "noise/outliers.h"
 
 extern char** environ;
 
@@ -329,4 +330,46 @@ TEST_CASE("dfnf-infer in tiles, on one process and on two ranks, writes the unti
   CHECK(a.find_scalar("label")->values == b.find_scalar("label")->values);
   CHECK(a.find_scalar("quality")->values == b.find_scalar("quality")->values);
   CHECK(b.find_scalar("red")->values == red);
+}
+
+TEST_CASE("dfnf-infer --outliers in tiles flags and places the outliers as the whole cloud does", "[infer][tiles][slow]") {
+  // 6,000 noisy points of a CAD mesh, 2 % of them thrown 5 % of the diagonal off, in tiles of at
+  // most 2,000; the normals unoriented, so that both runs report the same ones.
+  dfnf::test::TempDir dir;
+  const dfnf::TriangleMesh mesh = dfnf::read_mesh(dfnf::test::real_mesh_path("fandisk"));
+  dfnf::PointCloud noisy;
+  noisy.points = dfnf::add_gaussian_noise(dfnf::sample_mesh_by_area(mesh, {6000, 5}).points, 0.02, 6);
+  const std::vector<uint8_t> thrown = dfnf::add_outliers(noisy.points, 0.02, 0.3, 8);
+  dfnf::write_point_cloud(dir.file("in.ply"), noisy);
+  const std::string models = std::string(DFNF_SOURCE_DIR) + "/models/default";
+  const auto infer = [&](const std::string& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> args{DFNF_INFER_BINARY, "-m", models, "-i", dir.file("in.ply"), "-o", dir.file(out),
+                                  "-k", "2", "-j", "1", "--outliers", "--orient", "none"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  const Finished whole = run(infer("whole.ply", {}), dir.path.string());
+  INFO(whole.log);
+  REQUIRE(whole.code == 0);
+  const Finished tiled = run(infer("tiled.ply", {"--tile-points", "2000"}), dir.path.string());
+  INFO(tiled.log);
+  REQUIRE(tiled.code == 0);
+  CHECK(tiled.log.find("points flagged") != std::string::npos);
+  const dfnf::PointCloud a = dfnf::read_point_cloud(dir.file("whole.ply")), b = dfnf::read_point_cloud(dir.file("tiled.ply"));
+  REQUIRE(a.size() == noisy.size());
+  REQUIRE(b.size() == noisy.size());
+  const std::vector<double>& flags = b.find_scalar("outlier")->values;
+  CHECK(a.find_scalar("outlier")->values == flags);
+  size_t caught = 0;
+  for (size_t i = 0; i < flags.size(); ++i) caught += thrown[i] && flags[i] == 1;
+  INFO(caught << " of the 120 thrown points flagged");
+  CHECK(caught > 60);
+  double worst_position = 0, worst_normal = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    worst_position = std::max(worst_position, (a.points[i] - b.points[i]).norm());
+    worst_normal = std::max(worst_normal, (a.normals[i] - b.normals[i]).norm());
+  }
+  CHECK(worst_position < 1e-12);
+  CHECK(worst_normal < 1e-6);
+  CHECK(a.find_scalar("label")->values == b.find_scalar("label")->values);
 }

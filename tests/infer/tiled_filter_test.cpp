@@ -12,7 +12,9 @@
 #include "ground_truth/sample_mesh.h"
 #include "infer/model_set.h"
 #include "io/read_mesh.h"
+#include "filter/statistical_outliers.h"
 #include "noise/gaussian_noise.h"
+#include "noise/outliers.h"
 #include "train/distributed.h"
 
 using namespace dfnf;
@@ -24,13 +26,13 @@ struct Outcome {
   Points points;
   Normals normals;
   std::vector<float> scores;
-  std::vector<uint8_t> feature;
+  std::vector<uint8_t> feature, outlier;
   std::vector<TiledPassSummary> passes;
-  size_t tiles = 0;
+  size_t tiles = 0, flagged = 0;
 };
 
 Outcome run_tiled(const Points& cloud, ModelSet& models, const InferenceParams& params, const std::string& folder,
-                  size_t tile_points) {
+                  size_t tile_points, const OutlierParams* outliers = nullptr) {
   Distributed single;
   TiledRunParams run;
   run.tile_points = tile_points;
@@ -39,8 +41,9 @@ Outcome run_tiled(const Points& cloud, ModelSet& models, const InferenceParams& 
   TiledFilter tiled(single, run, params);
   tiled.load(cloud);
   out.tiles = tiled.tiles();
+  if (outliers) out.flagged = tiled.exclude_outliers(*outliers);
   tiled.run(models, [&](int, const TiledPassSummary& pass) { out.passes.push_back(pass); });
-  tiled.read_rows(0, cloud.size(), out.points, out.normals, out.scores, out.feature);
+  tiled.read_rows(0, cloud.size(), out.points, out.normals, out.scores, out.feature, &out.outlier);
   // Read again in chunks, as an output is written: the same rows.
   Points points;
   Normals normals;
@@ -112,6 +115,52 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
     if (!move) CHECK(tiled.points == noisy);
     CHECK_FALSE(std::filesystem::exists(dir.file(move ? "move" : "still")));  // the tiles are removed
   }
+}
+
+TEST_CASE("tiles leave statistical outliers out as the whole cloud does", "[infer][tiles][slow]") {
+  // 6,000 noisy points of a CAD mesh, 2 % of them thrown 5 % of the diagonal off, in tiles of
+  // at most 1,500; two passes, on the patches' PCA normal where they are flat.
+  ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
+  const TriangleMesh mesh = read_mesh(test::real_mesh_path("fandisk"));
+  const Points clean = sample_mesh_by_area(mesh, {6000, 5}).points;
+  Vec3 low = clean[0], high = clean[0];
+  for (const Vec3& p : clean) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  const double diagonal = (high - low).norm();
+  Points noisy = add_gaussian_noise(clean, 0.01 * diagonal, 6);
+  add_outliers(noisy, 0.02, 0.05 * diagonal, 7);
+  OutlierParams outliers;
+  outliers.threads = 1;
+  const std::vector<uint8_t> flags = flag_statistical_outliers(noisy, outliers);
+  const size_t flagged = static_cast<size_t>(std::count(flags.begin(), flags.end(), 1));
+  REQUIRE(flagged > 20);
+  test::TempDir dir;
+  InferenceParams params;
+  params.threads = 1;
+  params.iterations = 2;
+  params.flat_thickness = 1.0;
+  Points untiled = noisy;
+  const PassResult whole = filter_point_cloud_excluding(untiled, flags, models, params);
+  const Outcome tiled = run_tiled(noisy, models, params, dir.file("outliers"), 1500, &outliers);
+  CHECK(tiled.tiles == 4);
+  CHECK(tiled.flagged == flagged);
+  CHECK(tiled.outlier == flags);
+  size_t same_label = 0, moved_outliers = 0;
+  double worst_angle = 0, worst_move = 0;
+  for (size_t i = 0; i < noisy.size(); ++i) {
+    same_label += tiled.feature[i] == whole.feature[i];
+    worst_angle = std::max(worst_angle, normal_gap(tiled.normals[i], whole.normals[i]));
+    worst_move = std::max(worst_move, (tiled.points[i] - untiled[i]).norm());
+    moved_outliers += flags[i] && (untiled[i] - noisy[i]).norm() > 0.01 * diagonal;
+  }
+  INFO("worst normal " << worst_angle << " rad, worst position " << worst_move / whole.r_avg << " r_avg");
+  CHECK(same_label == noisy.size());
+  CHECK(worst_angle < 1e-6);
+  CHECK(worst_move < 1e-12 * whole.r_avg);
+  CHECK(moved_outliers > flagged / 2);  // the outliers were put back onto the surface
+  CHECK(tiled.passes.front().flat > 0);
 }
 
 TEST_CASE("tiled runs check their parameters", "[infer][tiles][errors]") {
