@@ -11,7 +11,6 @@ inference:
   stop_shift: 0.25          # × σ̂, a pass that moves points less (RMS) ends filtering
   total_shift: 1.0          # × σ̂, the RMS distance from the input that ends filtering; 0 = none
   perturb: true             # the paper's perturbation of feature points' map centres
-  flat_thickness: 0         # × the median patch thickness: flatter patches take their PCA normal, no networks; 0 = none
   batch_size: 1024          # maps per network call
   vote: true                # plane voting over every point
   hedge: true               # report the hedged normals (false: the sharp ones)

@@ -84,14 +84,10 @@ std::vector<dfnf::OutputPath> output_paths(const std::string& output, const dfnf
 
 // The log lines of one pass: its scales and moves, the noise it measured (first pass), why
 // filtering stopped, and the tiles' isolated points.
-void log_pass(int iteration, int passes, double r_avg, double feature_share, double flat_share, double moved,
-              double noise, const std::string& stopped, size_t stragglers, const dfnf::InferenceParams& params) {
+void log_pass(int iteration, int passes, double r_avg, double feature_share, double moved, double noise,
+              const std::string& stopped, size_t stragglers, const dfnf::InferenceParams& params) {
   spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes, r_avg,
                100.0 * feature_share, moved);
-  if (params.flat_thickness > 0)
-    spdlog::info("{:.1f} % of the points on flat patches (at most {:g} x the median thickness): their PCA normal, "
-                 "no networks",
-                 100.0 * flat_share, params.flat_thickness);
   if (iteration == 1 && params.adaptive && params.move_points)
     spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", noise,
                  noise / r_avg, params.max_shift * noise);
@@ -231,8 +227,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
       [&](int iteration, const dfnf::TiledPassSummary& pass) {
         if (main_rank) {
           progress.clear();
-          log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points,
-                   static_cast<double>(pass.flat) / pass.points, pass.moved,
+          log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points, pass.moved,
                    pass.noise, pass.stopped, pass.stragglers, params);
           spdlog::info("largest tile with its halo: {} points", pass.largest_tile);
           if (save_iterations)
@@ -398,9 +393,7 @@ int main(int argc, char** argv) {
           size_t features = 0;
           for (uint8_t f : pass.feature) features += f;
           progress.clear();  // log lines never run over the progress line
-          const size_t flat = static_cast<size_t>(std::count(pass.flat.begin(), pass.flat.end(), 1));
-          log_pass(iteration, passes, pass.r_avg, static_cast<double>(features) / points.size(),
-                   static_cast<double>(flat) / points.size(), pass.moved, pass.noise,
+          log_pass(iteration, passes, pass.r_avg, static_cast<double>(features) / points.size(), pass.moved, pass.noise,
                    pass.stopped, 0, params);
           if (save_iterations)
             dfnf::write_point_cloud(iteration_path(output, iteration), to_output(points, pass, flags, carried), write_options);

@@ -47,11 +47,6 @@ struct InferenceOptions {
                    "1 or more = no feature points")
         ->capture_default_str()
         ->check(non_negative());
-    app.add_option("--flat-thickness", params.flat_thickness,
-                   "skip the networks where a patch is at most this x the median patch thickness, taking its PCA "
-                   "normal (0 = the networks everywhere)")
-        ->capture_default_str()
-        ->check(non_negative());
     app.add_flag("--no-perturb", no_perturb, "without the perturbation of feature points' patch centres");
     app.add_flag("--no-vote", no_vote, "without plane voting (and so without hedged normals)");
     app.add_flag("--no-fallback", no_fallback,

@@ -28,7 +28,6 @@ add_library(dfnf_core STATIC
   io/triangulate_polygon.cpp
   geometry/average_spacing.cpp
   geometry/cloud_degeneracy.cpp
-  geometry/flat_patches.cpp
   geometry/kd_tree.cpp
   geometry/mesh_normals.cpp
   geometry/normal_voting.cpp

@@ -26,7 +26,6 @@ add_executable(dfnf_geometry_tests
   geometry/cloud_degeneracy_test.cpp
   geometry/pca_frame_test.cpp
   geometry/surface_noise_test.cpp
-  geometry/flat_patches_test.cpp
   geometry/two_plane_fit_test.cpp
   geometry/normal_voting_test.cpp
   geometry/orient_normals_test.cpp

@@ -29,7 +29,6 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   in.read("stop_shift", p.stop_shift);
   in.read("total_shift", p.total_shift);
   in.read("perturb", p.perturb);
-  in.read("flat_thickness", p.flat_thickness);
   unsigned long batch = p.batch_size;
   in.read("batch_size", batch);
   p.batch_size = batch;
@@ -44,7 +43,6 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   require(p.stop_shift >= 0, in, "stop_shift", "0 or positive");
   require(p.total_shift >= 0, in, "total_shift", "0 (none) or positive");
   require(p.threads >= 0, in, "threads", "0 (all cores) or positive");
-  require(p.flat_thickness >= 0, in, "flat_thickness", "0 (the networks everywhere) or positive");
 
   const ConfigNode sp = root.section("spacing");
   sp.read("k", p.spacing.k);

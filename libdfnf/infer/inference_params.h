@@ -33,11 +33,6 @@ struct InferenceParams {
   /// surface. The pass that crosses it is scaled back onto it. 0 = no such budget.
   double total_shift = 1.0;
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
-  /// Beyond the paper: where a point's patch (the maps' ball) is at most this × the cloud's
-  /// median patch thickness (geometry/flat_patches.h), neither the classifier nor the
-  /// non-feature net runs: the point is not a feature point, and its net normal is the patch's
-  /// PCA normal. 0 = the networks everywhere.
-  double flat_thickness = 0;
   size_t batch_size = 1024;         ///< maps per network call
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)
   bool hedge = true;                ///< report the hedged normals; false: the sharp ones that drive the update

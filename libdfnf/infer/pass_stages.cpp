@@ -6,7 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "core/threads.h"
@@ -139,18 +138,6 @@ Points perturb_centers(const Points& cloud, const KdTree& tree, const std::vecto
 
 // Each model sees maps made the way it was trained (the frame centre may differ; the radius is
 // the same for all three, checked by load_model_set).
-void mark_flat_points(const std::vector<double>& thickness, const Normals& normals, double limit,
-                      const std::vector<size_t>* rows, PassResult& pass) {
-  const size_t n = thickness.size();
-  pass.flat.assign(n, 0);
-  pass.flat_normals.assign(n, Vec3::Zero());
-  for (const size_t i : rows ? *rows : all_rows(n))
-    if (thickness[i] <= limit) {  // NaN (too few points) is never flat
-      pass.flat[i] = 1;
-      pass.flat_normals[i] = normals[i];
-    }
-}
-
 PassMaps::PassMaps(const Points& cloud, const KdTree& tree, double r_avg, const ModelSet& models, int threads)
     : classifier(maps_for(cloud, tree, r_avg, models.classifier, threads)),
       feature(maps_for(cloud, tree, r_avg, models.feature, threads)),
@@ -159,25 +146,11 @@ PassMaps::PassMaps(const Points& cloud, const KdTree& tree, double r_avg, const 
 void classify_points(const PassMaps& maps, ModelSet& models, const InferenceParams& params, double threshold,
                      const std::vector<size_t>* rows, PassResult& pass, StageTimes& times, const BatchCallback& on_batch) {
   const Points& cloud = maps.classifier.cloud();
-  std::vector<size_t> chosen = rows ? *rows : all_rows(cloud.size());
+  const std::vector<size_t> chosen = rows ? *rows : all_rows(cloud.size());
   pass.scores.resize(cloud.size(), 0.0f);
   pass.feature.resize(cloud.size(), 0);
   const auto start = Clock::now();
-  bool subset = rows != nullptr;
-  const bool nets_only = std::getenv("DFNF_FLAT_NETS_ONLY") != nullptr;  // EXPERIMENT
-  if (!pass.flat.empty() && !nets_only) {  // flat patches: no classifier, no feature
-    std::vector<size_t> curved;
-    for (const size_t i : chosen) {
-      if (!pass.flat[i]) curved.push_back(i);
-      else {
-        pass.scores[i] = 0.0f;
-        pass.feature[i] = 0;
-      }
-    }
-    subset = subset || curved.size() < chosen.size();
-    chosen.swap(curved);
-  }
-  run_batches(maps.classifier, subset ? gather(cloud, chosen) : cloud, models.classifier, params.batch_size, times.classifier,
+  run_batches(maps.classifier, rows ? gather(cloud, chosen) : cloud, models.classifier, params.batch_size, times.classifier,
               [&](size_t first, const torch::Tensor& out, const std::vector<Mat3>&) {
                 const torch::Tensor score = LeNetImpl::score(out);
                 const float* s = score.data_ptr<float>();
@@ -190,9 +163,6 @@ void classify_points(const PassMaps& maps, ModelSet& models, const InferencePara
               [&](size_t done) {
                 if (on_batch) on_batch(done, chosen.size());
               });
-  if (nets_only && !pass.flat.empty())
-    for (const size_t i : chosen)
-      if (pass.feature[i]) pass.flat[i] = 0;
   times.classify += since(start);
 }
 
@@ -218,21 +188,11 @@ void estimate_point_normals(const Points& cloud, const KdTree& tree, const PassM
   pass.membership.resize(n, 1.0f);
   std::vector<size_t> feature_rows, other_rows;
   const std::vector<size_t> chosen = rows ? *rows : all_rows(n);
-  // Flat patches (classify_points) take their PCA normal; the non-feature net runs elsewhere.
-  const bool any_flat = !pass.flat.empty();
-  std::vector<size_t> curved;
-  for (const size_t i : chosen) {
-    if (any_flat && pass.flat[i]) {
-      pass.normals[i] = pass.flat_normals[i];
-      continue;
-    }
-    curved.push_back(i);
-    (pass.feature[i] ? feature_rows : other_rows).push_back(i);
-  }
+  for (const size_t i : chosen) (pass.feature[i] ? feature_rows : other_rows).push_back(i);
   Normals dominant, second;
   std::vector<float> membership;
   const bool fallback = params.vote && params.no_rival_fallback;
-  const size_t normal_maps = feature_rows.size() + (fallback ? curved.size() : other_rows.size());
+  const size_t normal_maps = feature_rows.size() + (fallback ? chosen.size() : other_rows.size());
   const auto report = [&](size_t done) {
     if (on_batch) on_batch(done, normal_maps);
   };
@@ -246,15 +206,10 @@ void estimate_point_normals(const Points& cloud, const KdTree& tree, const PassM
   // The non-feature net, about p itself. For the voting fallback it runs at every point, the
   // feature points too: where voting finds no second face in the ball, its normal is the better one.
   const auto after_feature = [&](size_t done) { report(feature_rows.size() + done); };
-  const std::vector<size_t>& plain_rows = fallback ? curved : other_rows;
+  const std::vector<size_t>& plain_rows = fallback ? chosen : other_rows;
   predict_normals(maps.nonfeature, gather(cloud, plain_rows), models.nonfeature, params.batch_size, times.nonfeature,
                   dominant, nullptr, nullptr, after_feature);
-  if (fallback) {
-    plain.resize(n, Vec3::Zero());
-    if (any_flat)
-      for (const size_t i : chosen)
-        if (pass.flat[i]) plain[i] = pass.flat_normals[i];
-  }
+  if (fallback) plain.resize(n, Vec3::Zero());
   for (size_t k = 0; k < plain_rows.size(); ++k) {
     if (fallback) plain[plain_rows[k]] = dominant[k];
     if (!pass.feature[plain_rows[k]]) pass.normals[plain_rows[k]] = dominant[k];

@@ -33,27 +33,15 @@ struct PassMaps {
 /// After every batch of maps: the maps done so far and all the stage will make.
 using BatchCallback = std::function<void(size_t done, size_t total)>;
 
-/// Patches (the maps' ball) of fewer points are never flat (geometry/flat_patches.h).
-constexpr int kFlatPatchPoints = 10;
-
-/// pass.flat and pass.flat_normals, sized to `thickness` (the cloud's; patch_thickness in the
-/// maps' ball), set for the `rows` (every point when null) whose thickness is at most `limit`
-/// (InferenceParams::flat_thickness × the cloud's median, median_thickness()), from `normals`.
-void mark_flat_points(const std::vector<double>& thickness, const Normals& normals, double limit,
-                      const std::vector<size_t>* rows, PassResult& pass);
-
 /// pass.scores (ϖ) and pass.feature (ϖ > threshold) of `rows`; both are resized to the cloud.
-/// A row that pass.flat marks (mark_flat_points; none when it is empty) gets ϖ = 0 without the
-/// classifier.
 void classify_points(const PassMaps& maps, ModelSet& models, const InferenceParams& params, double threshold,
                      const std::vector<size_t>* rows, PassResult& pass, StageTimes& times,
                      const BatchCallback& on_batch = {});
 
 /// Steps 4-5 before voting, for `rows`: pass.centers, and the nets' pass.normals,
 /// pass.secondary, pass.membership, resized to the cloud; `plain` gets the non-feature net's
-/// normal of every row when params asks for the voting fallback. A flat row (pass.flat) takes
-/// its PCA normal for both, without the net. Needs pass.scores and pass.feature of every point
-/// within the patch radius of a row, and pass.flat and pass.flat_normals of the rows.
+/// normal of every row when params asks for the voting fallback. Needs pass.scores and
+/// pass.feature of every point within the patch radius of a row.
 void estimate_point_normals(const Points& cloud, const KdTree& tree, const PassMaps& maps, ModelSet& models,
                             const InferenceParams& params, double r_avg, const std::vector<size_t>* rows, PassResult& pass,
                             Normals& plain, StageTimes& times, const BatchCallback& on_batch = {});

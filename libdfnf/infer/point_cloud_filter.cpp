@@ -5,13 +5,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "core/error.h"
 #include "core/exact_sum.h"
 #include "core/threads.h"
-#include "geometry/flat_patches.h"
 #include "geometry/kd_tree.h"
 #include "geometry/surface_noise.h"
 #include "infer/model_set.h"
@@ -68,22 +66,6 @@ PassResult estimate_normals(const Points& cloud, ModelSet& models, const Inferen
   const PassMaps maps(cloud, tree, pass.r_avg, models, params.threads);
   t.spacing += since(start);
 
-  if (params.flat_thickness > 0) {
-    const auto flat_start = Clock::now();
-    std::vector<double> thickness;
-    Normals normals;
-    const double scale = std::getenv("DFNF_FLAT_SCALE") ? std::atof(std::getenv("DFNF_FLAT_SCALE")) : 1.0;  // EXPERIMENT
-    patch_thickness(cloud, tree, scale * maps.classifier.radius(), kFlatPatchPoints, nullptr, params.threads, thickness, normals);
-    double reference = median_thickness(thickness);
-    if (std::getenv("DFNF_FLAT_SIGMA")) {  // EXPERIMENT
-      SurfaceNoiseParams noise_params;
-      noise_params.threads = params.threads;
-      reference = estimate_surface_noise(cloud, noise_params, &pass.typical);
-      std::fprintf(stderr, "flat: sigma %g median thickness %g\n", reference, median_thickness(thickness));
-    }
-    mark_flat_points(thickness, normals, params.flat_thickness * reference, nullptr, pass);
-    t.classify += since(flat_start);
-  }
   classify_points(maps, models, params, feature_threshold(params, models), nullptr, pass, t, share("classify", 0.0, 0.45));
   Normals plain;
   estimate_point_normals(cloud, tree, maps, models, params, pass.r_avg, nullptr, pass, plain, t, share("normals", 0.45, 0.9));
@@ -263,14 +245,6 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
       full.scores[rows[k]] = part.scores[k];
       full.feature[rows[k]] = part.feature[k];
       full.centers[rows[k]] = part.centers[k];
-    }
-    if (!part.flat.empty()) {
-      full.flat.assign(cloud.size(), 0);
-      full.flat_normals.assign(cloud.size(), Vec3::Zero());
-      for (size_t k = 0; k < rows.size(); ++k) {
-        full.flat[rows[k]] = part.flat[k];
-        full.flat_normals[rows[k]] = part.flat_normals[k];
-      }
     }
     const KdTree tree(filtered);
     std::vector<Neighbor> nearest;

@@ -36,10 +36,6 @@ struct PassResult {
   std::vector<float> membership;
   std::vector<float> scores;   ///< N, ϖ
   std::vector<uint8_t> feature;  ///< N, ϖ > threshold
-  /// N: the patches flat enough for their PCA normal (InferenceParams::flat_variation), where
-  /// no network ran (ϖ = 0); empty when flat_variation is 0.
-  std::vector<uint8_t> flat;
-  Normals flat_normals;        ///< N: that PCA normal where flat, else 0; empty with `flat`
   Points centers;              ///< N, the map centre used (p̃ for feature points, else p)
   double r_avg = 0;
   std::vector<uint8_t> typical;  ///< N: the points whose spacing set r_avg (compute_average_spacing)

@@ -18,7 +18,6 @@
 #include "filter/position_update.h"
 #include "filter/statistical_outliers.h"
 #include "geometry/average_spacing.h"
-#include "geometry/flat_patches.h"
 #include "geometry/kd_tree.h"
 #include "geometry/normal_voting.h"
 #include "geometry/orient_normals.h"
@@ -565,7 +564,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   // --- one pass's normals: the columns spacing, score, feature, net_normal, ..., sharp, reported.
   SpacingBand band;
   double r_avg = 0;
-  size_t features = 0, flat = 0;
+  size_t features = 0;
   const auto typical_rows = [&](size_t tile) {
     const std::vector<double> spacing = s.store.read<double>(tile, "spacing");
     std::vector<uint8_t> typical(spacing.size());
@@ -604,51 +603,20 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     t.spacing += since(start);
 
     const double map_reach = map_radius_scale * r_avg * (1 + kReachMargin);
-    double flat_limit = 0;
-    if (params.flat_thickness > 0) {
-      start = Clock::now();
-      s.sweep("classify", map_reach, [&](size_t tile, const LocalSet& local, double) {
-        const KdTree tree(local.points);
-        std::vector<double> thickness;
-        Normals normals;
-        patch_thickness(local.points, tree, map_radius_scale * r_avg, kFlatPatchPoints, &local.core, params.threads,
-                        thickness, normals);
-        s.store.write(tile, "thickness", local.core_values(thickness));
-        s.store.write(tile, "flat_normal", local.core_values(normals));
-        return 0.0;
-      });
-      flat_limit = params.flat_thickness * s.median("thickness", 0.0);
-      t.classify += since(start);
-    }
     s.sweep("classify", map_reach, [&](size_t tile, const LocalSet& local, double) {
       const KdTree tree(local.points);
       const PassMaps maps(local.points, tree, r_avg, *s.models, params.threads);
       PassResult pass;
-      if (params.flat_thickness > 0) {
-        std::vector<double> thickness(local.points.size(), kNaN);
-        Normals normals(local.points.size(), Vec3::Zero());
-        const std::vector<double> own = s.store.read<double>(tile, "thickness");
-        const Normals own_normals = s.store.read<Vec3>(tile, "flat_normal");
-        for (size_t r = 0; r < local.core.size(); ++r) {
-          thickness[local.core[r]] = own.at(r);
-          normals[local.core[r]] = own_normals.at(r);
-        }
-        mark_flat_points(thickness, normals, flat_limit, &local.core, pass);
-      }
       classify_points(maps, *s.models, params, threshold, &local.core, pass, t);
       const std::vector<uint8_t> feature = local.core_values(pass.feature);
       s.store.write(tile, "score", local.core_values(pass.scores));
       s.store.write(tile, "feature", feature);
-      if (params.flat_thickness > 0) s.store.write(tile, "flat", local.core_values(pass.flat));
-      ExactSum count, flat_count;
+      ExactSum count;
       count.add(static_cast<double>(std::count(feature.begin(), feature.end(), 1)));
-      for (const size_t i : local.core) flat_count.add(pass.flat.empty() ? 0.0 : pass.flat[i]);
-      s.write_sums(tile, "partial.features", {count, flat_count});
+      s.write_sums(tile, "partial.features", {count});
       return 0.0;
     });
-    const std::vector<double> counts = s.total_sums("partial.features");
-    features = static_cast<size_t>(counts.at(0));
-    flat = static_cast<size_t>(counts.at(1));
+    features = static_cast<size_t>(s.total_sums("partial.features").at(0));
 
     const bool fallback = params.vote && params.no_rival_fallback;
     s.sweep("normals", map_reach + r_avg * (1 + kReachMargin), [&](size_t tile, const LocalSet& local, double) {
@@ -657,16 +625,6 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       PassResult pass;
       pass.scores = local.column<float>(s.store, "score");
       pass.feature = local.column<uint8_t>(s.store, "feature");
-      if (params.flat_thickness > 0) {  // the core's own entries (the stage writes only theirs)
-        pass.flat.assign(local.points.size(), 0);
-        pass.flat_normals.assign(local.points.size(), Vec3::Zero());
-        const std::vector<uint8_t> flat = s.store.read<uint8_t>(tile, "flat");
-        const Normals flat_normals = s.store.read<Vec3>(tile, "flat_normal");
-        for (size_t r = 0; r < local.core.size(); ++r) {
-          pass.flat[local.core[r]] = flat.at(r);
-          pass.flat_normals[local.core[r]] = flat_normals.at(r);
-        }
-      }
       Normals plain;
       estimate_point_normals(local.points, tree, maps, *s.models, params, r_avg, &local.core, pass, plain, t);
       s.store.write(tile, "net_normal", local.core_values(pass.normals));
@@ -895,7 +853,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     s.pass = iteration;
     s.stragglers = 0;
     estimate();
-    summary = {r_avg, 0.0, 0.0, points_, features, flat, 0, 0, ""};
+    summary = {r_avg, 0.0, 0.0, points_, features, 0, 0, ""};
     if (params.move_points) {
       const auto begin = Clock::now();
       if (adaptive && iteration == 1) noise = surface_noise();

@@ -47,7 +47,6 @@ struct TiledRunParams {
 struct TiledPassSummary {
   double r_avg = 0, noise = 0, moved = 0;
   size_t points = 0, features = 0;
-  size_t flat = 0;  ///< points whose patch was flat enough to skip the networks (InferenceParams::flat_variation)
   /// Points whose neighbours lie beyond 4 × their tile's median reach (isolated ones): computed
   /// from the points within their tile's halo, not from the whole cloud; the most of any stage.
   size_t stragglers = 0;

@@ -78,7 +78,6 @@ class HeightMapGenerator {
   double radius() const { return radius_; }
   int size() const { return params_.size; }
   const Points& cloud() const { return cloud_; }
-  const KdTree& tree() const { return tree_; }
 
  private:
   template <class CenterAt>

@@ -119,7 +119,7 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
 
 TEST_CASE("tiles leave statistical outliers out as the whole cloud does", "[infer][tiles][slow]") {
   // 6,000 noisy points of a CAD mesh, 2 % of them thrown 5 % of the diagonal off, in tiles of
-  // at most 1,500; two passes, on the patches' PCA normal where they are flat.
+  // at most 1,500; two passes.
   ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
   const TriangleMesh mesh = read_mesh(test::real_mesh_path("fandisk"));
   const Points clean = sample_mesh_by_area(mesh, {6000, 5}).points;
@@ -140,7 +140,6 @@ TEST_CASE("tiles leave statistical outliers out as the whole cloud does", "[infe
   InferenceParams params;
   params.threads = 1;
   params.iterations = 2;
-  params.flat_thickness = 1.0;
   Points untiled = noisy;
   const PassResult whole = filter_point_cloud_excluding(untiled, flags, models, params);
   const Outcome tiled = run_tiled(noisy, models, params, dir.file("outliers"), 1500, &outliers);
@@ -160,7 +159,6 @@ TEST_CASE("tiles leave statistical outliers out as the whole cloud does", "[infe
   CHECK(worst_angle < 1e-6);
   CHECK(worst_move < 1e-12 * whole.r_avg);
   CHECK(moved_outliers > flagged / 2);  // the outliers were put back onto the surface
-  CHECK(tiled.passes.front().flat > 0);
 }
 
 TEST_CASE("tiled runs check their parameters", "[infer][tiles][errors]") {
