@@ -61,6 +61,18 @@ Outcome run_tiled(const Points& cloud, ModelSet& models, const InferenceParams& 
   return out;
 }
 
+// `count` area samples of fandisk (seed `seed`), and the diagonal of their bounding box.
+Points fandisk_samples(size_t count, uint64_t seed, double& diagonal) {
+  const Points clean = sample_mesh_by_area(read_mesh(test::real_mesh_path("fandisk")), {count, seed}).points;
+  Vec3 low = clean[0], high = clean[0];
+  for (const Vec3& p : clean) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+  }
+  diagonal = (high - low).norm();
+  return clean;
+}
+
 // The distance between two unit normals up to sign (an angle in radians, for small ones).
 double normal_gap(const Vec3& a, const Vec3& b) { return std::min((a - b).norm(), (a + b).norm()); }
 
@@ -69,14 +81,9 @@ double normal_gap(const Vec3& a, const Vec3& b) { return std::min((a - b).norm()
 TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles][slow]") {
   // The shipped models on 8,000 noisy points of a CAD mesh, in tiles of at most 2,000.
   ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
-  const TriangleMesh mesh = read_mesh(test::real_mesh_path("fandisk"));
-  const Points clean = sample_mesh_by_area(mesh, {8000, 3}).points;
-  Vec3 low = clean[0], high = clean[0];
-  for (const Vec3& p : clean) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  const Points noisy = add_gaussian_noise(clean, 0.01 * (high - low).norm(), 4);
+  double diagonal = 0;
+  const Points clean = fandisk_samples(8000, 3, diagonal);
+  const Points noisy = add_gaussian_noise(clean, 0.01 * diagonal, 4);
   test::TempDir dir;
   InferenceParams params;
   params.threads = 1;
@@ -121,14 +128,8 @@ TEST_CASE("tiles leave statistical outliers out as the whole cloud does", "[infe
   // 6,000 noisy points of a CAD mesh, 2 % of them thrown 5 % of the diagonal off, in tiles of
   // at most 1,500; two passes.
   ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
-  const TriangleMesh mesh = read_mesh(test::real_mesh_path("fandisk"));
-  const Points clean = sample_mesh_by_area(mesh, {6000, 5}).points;
-  Vec3 low = clean[0], high = clean[0];
-  for (const Vec3& p : clean) {
-    low = low.cwiseMin(p);
-    high = high.cwiseMax(p);
-  }
-  const double diagonal = (high - low).norm();
+  double diagonal = 0;
+  const Points clean = fandisk_samples(6000, 5, diagonal);
   Points noisy = add_gaussian_noise(clean, 0.01 * diagonal, 6);
   add_outliers(noisy, 0.02, 0.05 * diagonal, 7);
   OutlierParams outliers;
