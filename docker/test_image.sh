@@ -2,6 +2,8 @@
 # Builds the runtime image of docker/Dockerfile and filters a small cloud with it, through a
 # mounted folder as a user would. Skips (exit 0, with a message) where no Docker daemon runs.
 #   docker/test_image.sh [TAG]        (default dfnf:test)
+# env DFNF_DOCKER_NETWORK: the build's network (--network), e.g. host where the daemon has no
+# bridge; the build stage installs its packages from Debian's archive.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tag=${1:-dfnf:test}
@@ -9,7 +11,7 @@ if ! command -v docker >/dev/null || ! docker info >/dev/null 2>&1; then
   echo "docker/test_image.sh: skipped, no Docker daemon here"
   exit 0
 fi
-docker build -f docker/Dockerfile -t "$tag" .
+docker build ${DFNF_DOCKER_NETWORK:+--network "$DFNF_DOCKER_NETWORK"} -f docker/Dockerfile -t "$tag" .
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # 3,000 points of a unit sphere with 1 % noise, as x y z lines.
