@@ -155,6 +155,7 @@ struct TiledFilter::State {
   std::vector<double> turns;       // after orient_by_tree, on rank 0: ±1 per part of a tile
   std::vector<size_t> part_first;  // tile t's parts are turns[part_first[t] ...]
   mutable std::vector<size_t> cursor;  // read_rows: per tile, the first row not yet read
+  mutable std::vector<std::vector<uint64_t>> outlier_inputs;  // read_rows: each tile's outliers' input indices
   mutable size_t next_first = 0;
 
   size_t tiles() const { return boxes.size(); }
@@ -296,14 +297,33 @@ struct TiledFilter::State {
     const size_t q = queries.size();
     found.assign(q * k, Found{0, 0, 0, 0});
     count.assign(q, 0);
-    std::vector<size_t> order{first};
+    Box asked;  // the queries' box: a tile farther from it than every k-th candidate holds none
+    for (const Vec3& p : queries) asked.add(p);
+    std::vector<size_t> order;  // `first`, then the others nearest first
     for (size_t u = 0; u < tiles(); ++u)
       if (u != first) order.push_back(u);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return squared_gap(boxes[a], asked) < squared_gap(boxes[b], asked); });
+    order.insert(order.begin(), first);
+    std::vector<uint8_t> asks(q);
     for (const size_t u : order) {
+      if (queries.empty()) break;
+      if (u != first) {
+        double farthest = 0;  // the largest k-th candidate distance (∞ while a query has fewer)
+        for (size_t i = 0; i < q && farthest < kInfinity; ++i)
+          farthest = count[i] < k ? kInfinity : std::max(farthest, found[i * k + k - 1].d2);
+        if (squared_gap(boxes[u], asked) > farthest) continue;
+      }
+      const long all = static_cast<long>(q);
+#pragma omp parallel for num_threads(resolve_threads(threads)) schedule(static)
+      for (long i = 0; i < all; ++i)
+        asks[static_cast<size_t>(i)] =
+            count[static_cast<size_t>(i)] < k ||
+            squared_distance_to_box(queries[static_cast<size_t>(i)], boxes[u].lower, boxes[u].upper) <=
+                found[static_cast<size_t>(i) * k + k - 1].d2;
       std::vector<size_t> asking;
       for (size_t i = 0; i < q; ++i)
-        if (count[i] < k || squared_distance_to_box(queries[i], boxes[u].lower, boxes[u].upper) <= found[i * k + k - 1].d2)
-          asking.push_back(i);
+        if (asks[i]) asking.push_back(i);
       if (asking.empty()) continue;
       const Points points = store.read<Vec3>(u, "position");
       const std::vector<uint64_t> index = store.read<uint64_t>(u, "index");
@@ -487,7 +507,7 @@ size_t TiledFilter::exclude_outliers(const OutlierParams& outliers) {
   const double cut = middle + outliers.threshold * std::max(mad, 1e-12 * std::max(middle, 1.0));
   // Each tile's outliers into its outlier.* columns; then, once every rank has written them,
   // the inliers renumbered among the inliers.
-  size_t flagged = 0;
+  size_t flagged = 0, emptied = s.tiles();
   for (size_t t = 0; t < s.tiles(); ++t)
     if (s.mine(t)) {
       const std::vector<double> spread = s.store.read<double>(t, "spread");
@@ -500,13 +520,17 @@ size_t TiledFilter::exclude_outliers(const OutlierParams& outliers) {
           outlier_index.push_back(index[r]);
           outlier_start.push_back(points[r]);
         }
-      if (outlier_index.size() == index.size())
-        throw Error("outliers: every point of tile " + std::to_string(t) + " was flagged; use larger tiles");
+      if (outlier_index.size() == index.size()) emptied = std::min(emptied, t);
       s.store.write(t, "outlier.input", outlier_index);
       s.store.write(t, "outlier.start", outlier_start);
       flagged += outlier_index.size();
     }
   flagged = static_cast<size_t>(s.group.sum(static_cast<double>(flagged)));
+  // Every rank learns of a tile left empty (the first, over the ranks) and stops with the same message.
+  for (int r = 0; r < s.group.world_size(); ++r)
+    emptied = std::min(emptied, static_cast<size_t>(s.group.sum(r == s.group.rank() ? static_cast<double>(emptied) : 0.0)));
+  if (emptied < s.tiles())
+    throw Error("outliers: every point of tile " + std::to_string(emptied) + " was flagged; use larger tiles");
   s.group.barrier();
   if (flagged > 0) {
     std::vector<uint64_t> every;
@@ -877,7 +901,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     s.pass = s.planned;
     estimate();
   }
-  if (s.excluded) s.place_outliers(params.move_points, placing);
+  if (s.excluded && (params.move_points || !on_pass)) s.place_outliers(params.move_points, placing);
 }
 
 namespace {
@@ -1073,16 +1097,20 @@ void TiledFilter::read_rows(size_t first, size_t count, Points& points, Normals&
     s.cursor[t] = from + rows;
   }
   if (!s.excluded) return;
-  const bool turned_outliers = turned;
-  for (size_t t = 0; t < s.tiles(); ++t) {  // a tile's outliers are few: each read whole
-    const std::vector<uint64_t> index = s.store.read<uint64_t>(t, "outlier.input");
+  if (s.outlier_inputs.size() != s.tiles()) {  // fixed once the outliers are excluded: read once
+    s.outlier_inputs.resize(s.tiles());
+    for (size_t t = 0; t < s.tiles(); ++t) s.outlier_inputs[t] = s.store.read<uint64_t>(t, "outlier.input");
+  }
+  for (size_t t = 0; t < s.tiles(); ++t) {
+    const std::vector<uint64_t>& index = s.outlier_inputs[t];
     const auto begin = std::lower_bound(index.begin(), index.end(), first);
     const auto end = std::lower_bound(begin, index.end(), first + count);
     if (begin == end) continue;
-    const Points position = s.store.read<Vec3>(t, "outlier.position");
-    const Normals normal = s.store.read<Vec3>(t, turned_outliers ? "outlier.oriented" : "outlier.normal");
-    for (auto it = begin; it != end; ++it) {
-      const size_t r = static_cast<size_t>(it - index.begin()), i = *it - first;
+    const size_t from = static_cast<size_t>(begin - index.begin()), rows = static_cast<size_t>(end - begin);
+    const Points position = s.store.read_range<Vec3>(t, "outlier.position", from, rows);
+    const Normals normal = s.store.read_range<Vec3>(t, turned ? "outlier.oriented" : "outlier.normal", from, rows);
+    for (size_t r = 0; r < rows; ++r) {
+      const size_t i = index[from + r] - first;
       points[i] = position.at(r);
       normals[i] = normal.at(r);
       if (outlier) (*outlier)[i] = 1;

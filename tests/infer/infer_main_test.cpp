@@ -246,18 +246,21 @@ TEST_CASE("dfnf-infer reads PTS, CSV and PCD as other tools write them, and orie
 }
 
 TEST_CASE("dfnf-infer in tiles, on one process and on two ranks, writes the untiled cloud", "[infer][tiles][slow]") {
-  // 6,000 noisy points of a CAD mesh with a colour, in tiles of at most 2,000 (three or more).
+  // 6,000 noisy points of a CAD mesh with a colour, 1 % of them thrown off, in tiles of at most
+  // 2,000 (three or more); every run flags outliers (--outliers).
   dfnf::test::TempDir dir;
   const dfnf::TriangleMesh mesh = dfnf::read_mesh(dfnf::test::real_mesh_path("fandisk"));
   dfnf::PointCloud noisy;
   noisy.points = dfnf::add_gaussian_noise(dfnf::sample_mesh_by_area(mesh, {6000, 5}).points, 0.02, 6);
+  dfnf::add_outliers(noisy.points, 0.01, 0.3, 9);
   std::vector<double> red;
   for (size_t i = 0; i < noisy.size(); ++i) red.push_back(static_cast<double>(i % 256));
   noisy.set_scalar("red", red, dfnf::ScalarType::UInt8);
   dfnf::write_point_cloud(dir.file("in.ply"), noisy);
   const std::string models = std::string(DFNF_SOURCE_DIR) + "/models/default";
   const auto infer = [&](const std::string& out, const std::vector<std::string>& extra) {
-    std::vector<std::string> args{DFNF_INFER_BINARY, "-m", models, "-i", dir.file("in.ply"), "-o", dir.file(out), "-k", "2", "-j", "1"};
+    std::vector<std::string> args{DFNF_INFER_BINARY, "-m", models, "-i", dir.file("in.ply"), "-o", dir.file(out), "-k", "2",
+                                  "-j", "1", "--outliers"};
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   };
@@ -297,6 +300,7 @@ TEST_CASE("dfnf-infer in tiles, on one process and on two ranks, writes the unti
     CHECK(position < 1e-12);
     CHECK(normal < 1e-6);
     CHECK(w.find_scalar("label")->values == r.find_scalar("label")->values);
+    CHECK(w.find_scalar("outlier")->values == r.find_scalar("outlier")->values);
   }
   CHECK_FALSE(std::filesystem::exists(dir.file("ranks_iter3.ply")));
   // Against the whole cloud: the same positions, labels and scores, the same normals up to the
@@ -330,6 +334,9 @@ TEST_CASE("dfnf-infer in tiles, on one process and on two ranks, writes the unti
   CHECK(a.find_scalar("label")->values == b.find_scalar("label")->values);
   CHECK(a.find_scalar("quality")->values == b.find_scalar("quality")->values);
   CHECK(b.find_scalar("red")->values == red);
+  const std::vector<double>& flags = b.find_scalar("outlier")->values;
+  CHECK(a.find_scalar("outlier")->values == flags);
+  CHECK(std::count(flags.begin(), flags.end(), 1.0) > 20);  // most of the 60 thrown off
 }
 
 TEST_CASE("dfnf-infer --outliers in tiles flags and places the outliers as the whole cloud does", "[infer][tiles][slow]") {
