@@ -191,4 +191,14 @@ void update_positions_given_noise(Points& points, const Normals& normals, const 
   }
 }
 
+Vec3 project_onto_planes(Vec3 p, const Points& neighbors, const Normals& normals, int iterations) {
+  if (neighbors.empty()) return p;
+  for (int iteration = 0; iteration < iterations; ++iteration) {
+    Vec3 step = Vec3::Zero();
+    for (size_t j = 0; j < neighbors.size(); ++j) step += normals[j] * normals[j].dot(neighbors[j] - p);
+    p += step / static_cast<double>(neighbors.size());
+  }
+  return p;
+}
+
 }  // namespace dfnf

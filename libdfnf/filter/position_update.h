@@ -70,4 +70,9 @@ constexpr double kMedianOffsetPerSigma = 0.954;
 void update_positions_given_noise(Points& points, const Normals& normals, const std::vector<uint32_t>& neighbors,
                                   const NormalNoise& noise, const PositionUpdateParams& params = {});
 
+/// A point that is no one's neighbour (an outlier) moved onto the planes of its `neighbors`
+/// (their positions and unit normals, nearest first): `iterations` times
+/// p ← p + mean_j n_j n_jᵀ (q_j − p), summed in the given order. p itself for no neighbours.
+Vec3 project_onto_planes(Vec3 p, const Points& neighbors, const Normals& normals, int iterations);
+
 }  // namespace dfnf

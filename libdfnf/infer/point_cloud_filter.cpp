@@ -191,17 +191,19 @@ void project_onto_inliers(Points& cloud, const std::vector<uint8_t>& exclude, co
 #pragma omp parallel num_threads(resolve_threads(update.threads))
   {
     std::vector<Neighbor> found;
+    Points near;
+    Normals near_normals;
 #pragma omp for schedule(dynamic, 64)
     for (long i = 0; i < n; ++i) {
       if (!exclude[i]) continue;
       tree.knn_search(cloud[i], static_cast<size_t>(update.k), found);
-      Vec3 p = cloud[i];
-      for (int iteration = 0; iteration < update.iterations; ++iteration) {
-        Vec3 step = Vec3::Zero();
-        for (const Neighbor& nb : found) step += normals[nb.first] * normals[nb.first].dot(inliers[nb.first] - p);
-        p += step / static_cast<double>(found.size());
+      near.clear();
+      near_normals.clear();
+      for (const Neighbor& nb : found) {
+        near.push_back(inliers[nb.first]);
+        near_normals.push_back(normals[nb.first]);
       }
-      cloud[i] = p;
+      cloud[i] = project_onto_planes(cloud[i], near, near_normals, update.iterations);
     }
   }
 }

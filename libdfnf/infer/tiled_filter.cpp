@@ -365,12 +365,12 @@ struct TiledFilter::State {
       std::vector<uint32_t> count;
       nearest_over_tiles(start, k, t, update.threads, found, count);
       // The columns each query needs, one tile's at a time.
-      Normals normal(start.size(), Vec3::UnitZ()), step_normal(found.size(), Vec3::Zero());
-      Points step_point(found.size(), Vec3::Zero());
+      Normals normal(start.size(), Vec3::UnitZ()), near_normal(found.size(), Vec3::Zero());
+      Points near_point(found.size(), Vec3::Zero());
       std::vector<uint32_t> near_tile(start.size(), 0), near_row(start.size(), 0);
       std::map<uint32_t, std::vector<size_t>> by_tile;  // slots of `found`
       for (size_t i = 0; i < start.size(); ++i)
-        for (size_t j = 0; j < (project ? count[i] : std::min<uint32_t>(count[i], 1)); ++j)
+        for (size_t j = 0; j < count[i]; ++j)  // k = 1 unless projecting
           by_tile[found[i * k + j].tile].push_back(i * k + j);
       for (const auto& [u, slots] : by_tile) {
         const Normals reported = store.read<Vec3>(u, "reported");
@@ -384,23 +384,18 @@ struct TiledFilter::State {
             near_row[slot / k] = f.row;
           }
           if (project) {
-            step_normal[slot] = sharp.at(f.row);
-            step_point[slot] = position.at(f.row);
+            near_normal[slot] = sharp.at(f.row);
+            near_point[slot] = position.at(f.row);
           }
         }
       }
       Points placed = start;
       if (project)
         for (size_t i = 0; i < start.size(); ++i) {
-          if (count[i] == 0) continue;
-          Vec3 p = start[i];
-          for (int iteration = 0; iteration < update.iterations; ++iteration) {
-            Vec3 step = Vec3::Zero();
-            for (size_t j = 0; j < count[i]; ++j)
-              step += step_normal[i * k + j] * step_normal[i * k + j].dot(step_point[i * k + j] - p);
-            p += step / static_cast<double>(count[i]);
-          }
-          placed[i] = p;
+          const auto first = static_cast<std::ptrdiff_t>(i * k), last = first + static_cast<std::ptrdiff_t>(count[i]);
+          placed[i] = project_onto_planes(start[i], Points(near_point.begin() + first, near_point.begin() + last),
+                                          Normals(near_normal.begin() + first, near_normal.begin() + last),
+                                          update.iterations);
         }
       store.write(t, "outlier.position", placed);
       store.write(t, "outlier.normal", normal);
