@@ -29,7 +29,8 @@ ground_truth:
   feature_band: 2.0         # r_f, x r_avg
   sigma_f: 2.0              # x r_avg
   balance_threshold: 0.06   # |w1-w2|/(w1+w2) below this is a balance point
-procedural:                 # CAD-like shapes drawn by libdfnf/ground_truth/procedural_cad.h
-  count: 0                  # none here; scripts/train_default.sh adds them with --procedural
+procedural:                 # shapes drawn by libdfnf/ground_truth/procedural_cad.h and procedural_smooth.h
+  count: 0                  # CAD-like; none here: scripts/train_default.sh adds them with --procedural
+  smooth_count: 0           # smooth with thin parts; scripts/train_default.sh adds them with --procedural-smooth
   seed: 1
   levels_per_shape: 2       # noise levels per shape, drawn from noise_levels (0 = all)

@@ -55,10 +55,12 @@ target_link_libraries(dfnf_core
 add_library(dfnf_data STATIC
   ground_truth/point_labels.cpp
   ground_truth/procedural_cad.cpp
+  ground_truth/procedural_smooth.cpp
   ground_truth/relief_shapes.cpp
   ground_truth/resolved_creases.cpp
   ground_truth/sample_mesh.cpp
   ground_truth/sharp_set.cpp
+  ground_truth/solid_mesh.cpp
   ground_truth/virtual_scan.cpp
   data/build_dataset.cpp
   data/dataset_config.cpp

@@ -40,6 +40,7 @@ add_executable(dfnf_geometry_tests
   ground_truth/resolved_creases_test.cpp
   ground_truth/point_labels_test.cpp
   ground_truth/procedural_cad_test.cpp
+  ground_truth/procedural_smooth_test.cpp
   ground_truth/relief_shapes_test.cpp
   ground_truth/virtual_scan_test.cpp
   noise/gaussian_noise_test.cpp

@@ -2,6 +2,7 @@
 //
 //   dfnf-dataset --config configs/dataset.yaml [--split FILE] [--output DIR] [--meshes DIR]
 //                [--num-points N] [--levels 0.005,0.01] [--threads N] [--procedural N]
+//                [--procedural-smooth N]
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -38,6 +39,10 @@ int main(int argc, char** argv) {
   long procedural = -1;
   app.add_option("--procedural", procedural, "procedural CAD-like shapes to add (overrides procedural.count)")
       ->check(CLI::Range(0L, 1000000L));
+  long procedural_smooth = -1;
+  app.add_option("--procedural-smooth", procedural_smooth,
+                 "procedural smooth shapes with thin parts to add (overrides procedural.smooth_count)")
+      ->check(CLI::Range(0L, 1000000L));
   int scan_viewpoints = -1;
   app.add_option("--scan-viewpoints", scan_viewpoints,
                  "a virtual scan from this many viewpoints, 0 = plain area samples (overrides sampling.scan_viewpoints)")
@@ -57,6 +62,7 @@ int main(int argc, char** argv) {
     if (threads >= 0) config.ground_truth.threads = threads;
     if (no_rotate) config.ground_truth.rotate = false;
     if (procedural >= 0) config.procedural.count = static_cast<size_t>(procedural);
+    if (procedural_smooth >= 0) config.procedural.smooth_count = static_cast<size_t>(procedural_smooth);
     if (scan_viewpoints >= 0) config.ground_truth.scan.viewpoints = scan_viewpoints;
     config.ground_truth.threads = dfnf::cap_threads(config.ground_truth.threads);
     std::vector<dfnf::InputPath> inputs{{config_path, "--config"},

@@ -12,6 +12,7 @@
 #include "data/labeled_cloud_io.h"
 #include "io/point_cloud_io.h"
 #include "ground_truth/procedural_cad.h"
+#include "ground_truth/procedural_smooth.h"
 #include "io/read_mesh.h"
 
 namespace dfnf {
@@ -29,19 +30,21 @@ std::string dataset_config_to_yaml(const DatasetConfig& c) {
       "  ascii: {}\n  rotate: {}\n  threads: {}\nsampling:\n  num_points: {}\n  scan_viewpoints: {}\n  scan_distance: {}\n"
       "  scan_max_incidence_deg: {}\nground_truth:\n"
       "  sharp_angle_deg: {}\n  crease_scale: {}\n  crease_min_length: {}\n  spacing_k: {}\n  pair_rule: {}\n  across_radius: {}\n  patch_radius: {}\n  feature_band: {}\n  sigma_f: {}\n"
-      "  balance_threshold: {}\nprocedural:\n  count: {}\n  seed: {}\n  levels_per_shape: {}\n",
+      "  balance_threshold: {}\nprocedural:\n  count: {}\n  smooth_count: {}\n  seed: {}\n  levels_per_shape: {}\n",
       c.meshes_dir, c.split, c.output, levels, c.seed, c.ascii, g.rotate, g.threads, g.sampling.num_points,
       g.scan.viewpoints, g.scan.distance, g.scan.max_incidence_deg,
       g.sharp.angle_deg, g.crease_scale, g.crease_min_length, g.spacing.k, pair_rule_name(g.labels.pair_rule),
       g.labels.across_radius, g.labels.patch_radius, g.labels.feature_band, g.labels.sigma_f,
-      g.labels.balance_threshold, c.procedural.count, c.procedural.seed, c.procedural.levels_per_shape);
+      g.labels.balance_threshold, c.procedural.count, c.procedural.smooth_count, c.procedural.seed, c.procedural.levels_per_shape);
 }
 
 namespace {
 
-// One mesh of the dataset: a file of the split, or procedural shape `procedural_index`.
+// One mesh of the dataset: a file of the split, or procedural shape `procedural_index` of a kind.
 struct DatasetMesh {
+  enum class Kind { file, cad, smooth };
   std::string name, file;
+  Kind kind = Kind::file;
   long procedural_index = -1;
 };
 
@@ -93,7 +96,10 @@ std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const Data
       throw Error(m.file + ": mesh '" + m.name + "' of split " + config.split +
                   " not found; run datasets/get_meshes.sh, or set dataset.meshes_dir");
   for (size_t k = 0; k < config.procedural.count; ++k)
-    meshes.push_back({procedural_name(config.procedural.seed, k), "", static_cast<long>(k)});
+    meshes.push_back({procedural_name(config.procedural.seed, k), "", DatasetMesh::Kind::cad, static_cast<long>(k)});
+  for (size_t k = 0; k < config.procedural.smooth_count; ++k)
+    meshes.push_back(
+        {procedural_smooth_name(config.procedural.seed, k), "", DatasetMesh::Kind::smooth, static_cast<long>(k)});
   const CloudWriteOptions ply{!config.ascii};
   std::vector<ManifestEntry> entries;
   size_t total = 0;
@@ -110,8 +116,11 @@ std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const Data
       const fs::path folder = fs::path(config.output) / name;
       TriangleMesh source;
       created.make(folder);
-      if (m.procedural_index >= 0) {
-        source = make_procedural_cad_mesh(derive_seed(config.procedural.seed, "procedural-cad", m.procedural_index));
+      if (m.kind != DatasetMesh::Kind::file) {
+        source = m.kind == DatasetMesh::Kind::cad
+                     ? make_procedural_cad_mesh(derive_seed(config.procedural.seed, "procedural-cad", m.procedural_index))
+                     : make_procedural_smooth_mesh(
+                           derive_seed(config.procedural.seed, "procedural-smooth", m.procedural_index));
         write_mesh((folder / "mesh.off").string(), source);
       } else {
         source = read_mesh(m.file);

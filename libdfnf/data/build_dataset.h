@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The dataset builder: for each mesh of a split (and each procedural shape, data/dataset_config.h)
+/// The dataset builder: for each mesh of a split (and each procedural shape, CAD-like or smooth,
+/// data/dataset_config.h)
 /// and each of its noise levels, writes
 ///   OUTPUT/MESH/mesh.off               the mesh, for procedural shapes only
 ///   OUTPUT/MESH/clean.ply              clean samples + GT (face) normals + `face` index

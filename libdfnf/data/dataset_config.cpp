@@ -44,12 +44,13 @@ DatasetConfig load_dataset_config(const std::string& path) {
   g.read("balance_threshold", config.ground_truth.labels.balance_threshold);
   const ConfigNode proc = root.section("procedural");
   proc.read("count", config.procedural.count);
+  proc.read("smooth_count", config.procedural.smooth_count);
   proc.read("seed", config.procedural.seed);
   proc.read("levels_per_shape", config.procedural.levels_per_shape);
   root.finish();
 
-  if (config.split.empty() && config.procedural.count == 0)
-    throw Error(d.where("split") + " is empty and procedural.count is 0: the dataset would hold no mesh");
+  if (config.split.empty() && config.procedural.count == 0 && config.procedural.smooth_count == 0)
+    throw Error(d.where("split") + " is empty and procedural.count and smooth_count are 0: the dataset would hold no mesh");
   if (config.procedural.levels_per_shape > config.noise_levels.size())
     throw Error(proc.where("levels_per_shape") + " exceeds the number of noise_levels");
   if (config.noise_levels.empty()) throw Error(d.where("noise_levels") + " must list at least one level");
@@ -75,11 +76,16 @@ DatasetConfig load_dataset_config(const std::string& path) {
   return config;
 }
 
-std::string procedural_name(uint64_t seed, size_t k) {
+namespace {
+std::string numbered_name(const char* kind, uint64_t seed, size_t k) {
   char digits[32];
   std::snprintf(digits, sizeof digits, "%04zu", k);
-  return "cad" + std::to_string(seed) + "-" + digits;
+  return kind + std::to_string(seed) + "-" + digits;
 }
+}  // namespace
+
+std::string procedural_name(uint64_t seed, size_t k) { return numbered_name("cad", seed, k); }
+std::string procedural_smooth_name(uint64_t seed, size_t k) { return numbered_name("smooth", seed, k); }
 
 std::string default_meshes_dir() {
   if (const char* cache = std::getenv("DFNF_CACHE"); cache && *cache) return std::string(cache) + "/data/meshes";

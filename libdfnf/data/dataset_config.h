@@ -9,18 +9,23 @@
 
 namespace dfnf {
 
-/// Procedural CAD-like shapes (ground_truth/procedural_cad.h) added after the split's meshes.
-/// Shape k is named procedural_name(seed, k), is drawn from a seed derived from (seed, k), and
-/// goes through the same ground-truth code as a mesh read from a file; its mesh is written as
+/// Procedural shapes added after the split's meshes: CAD-like solids
+/// (ground_truth/procedural_cad.h), then smooth solids with thin parts
+/// (ground_truth/procedural_smooth.h). Shape k of each kind is named procedural_name(seed, k) or
+/// procedural_smooth_name(seed, k), is drawn from a seed derived from (seed, kind, k), and goes
+/// through the same ground-truth code as a mesh read from a file; its mesh is written as
 /// OUTPUT/NAME/mesh.off.
 struct ProceduralShapesParams {
-  size_t count = 0;             ///< 0: none
+  size_t count = 0;             ///< CAD-like shapes; 0: none
+  size_t smooth_count = 0;      ///< smooth shapes; 0: none
   uint64_t seed = 1;
   size_t levels_per_shape = 0;  ///< noise levels per shape, drawn from noise_levels; 0: all of them
 };
 
 /// "cad<seed>-<k, 4 digits>", e.g. "cad1-0007".
 std::string procedural_name(uint64_t seed, size_t k);
+/// "smooth<seed>-<k, 4 digits>", e.g. "smooth1-0007".
+std::string procedural_smooth_name(uint64_t seed, size_t k);
 
 struct DatasetConfig {
   std::string meshes_dir;  ///< "" = default_meshes_dir()

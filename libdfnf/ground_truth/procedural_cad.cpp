@@ -1,12 +1,10 @@
 // Random CAD-like solids. CGAL stays in this translation unit: the booleans run on an exact
-// kernel, the checks of the rounded result on an exact-predicates one.
+// kernel (the checks of the rounded result are ground_truth/solid_mesh.h).
 #include "ground_truth/procedural_cad.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -14,22 +12,17 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <numeric>
-#include <random>
-#include <tuple>
-#include <unordered_map>
 #include <utility>
 
 #include "core/error.h"
+#include "ground_truth/solid_mesh.h"
 
 namespace dfnf {
 namespace {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
-using Inexact = CGAL::Exact_predicates_inexact_constructions_kernel;
 using ExactMesh = CGAL::Surface_mesh<Exact::Point_3>;
-using InexactMesh = CGAL::Surface_mesh<Inexact::Point_3>;
 using Vec2 = Eigen::Vector2d;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -46,28 +39,6 @@ constexpr double kHoleProbability = 0.35;
 constexpr double kMinPolygonAngleDeg = 25.0;
 // The hole cutter is longer than any base (diagonal ≤ √3) so that it goes through.
 constexpr double kHoleLength = 2.5;
-
-// Uniform numbers from mt19937_64's raw output, which the standard fixes; the std
-// distributions differ between standard libraries.
-class Random {
- public:
-  explicit Random(uint64_t seed) : engine_(seed) {}
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-  int integer(int lo, int hi) { return lo + static_cast<int>(engine_() % static_cast<uint64_t>(hi - lo + 1)); }
-  bool chance(double p) { return uniform() < p; }
-
- private:
-  std::mt19937_64 engine_;
-};
-
-// splitmix64: nearby (seed, attempt) pairs give unrelated streams.
-uint64_t mix_seed(uint64_t seed, int attempt) {
-  uint64_t z = seed + 0x9E3779B97F4A7C15ull * static_cast<uint64_t>(attempt + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
 
 void check_params(const ProceduralCadParams& p) {
   auto require = [](bool ok, const char* what) {
@@ -173,7 +144,7 @@ bool is_convex_ccw(const std::vector<Vec2>& poly) {
 }
 
 // A random convex triangle or quad of about `radius`, centred on its vertex mean.
-std::vector<Vec2> draw_polygon(Random& rng, int corners, double radius) {
+std::vector<Vec2> draw_polygon(PortableRandom& rng, int corners, double radius) {
   for (;;) {
     std::vector<double> gaps(corners);
     for (double& g : gaps) g = rng.uniform(0.5, 1.5);
@@ -201,7 +172,7 @@ struct Primitive {
 enum class Kind { kBox, kCylinder, kCone, kPrism, kWedge, kCount };
 
 // A primitive of about `size` (the base has size 1).
-Primitive draw_primitive(Random& rng, const ProceduralCadParams& params, double size) {
+Primitive draw_primitive(PortableRandom& rng, const ProceduralCadParams& params, double size) {
   const auto kind = static_cast<Kind>(rng.integer(0, static_cast<int>(Kind::kCount) - 1));
   const double half_height = size * rng.uniform(0.2, 0.5);
   switch (kind) {
@@ -242,7 +213,7 @@ Primitive draw_primitive(Random& rng, const ProceduralCadParams& params, double 
   }
 }
 
-Mat3 draw_rotation(Random& rng, bool aligned) {
+Mat3 draw_rotation(PortableRandom& rng, bool aligned) {
   if (aligned) {
     // A cyclic permutation of the axes then quarter turns about z, exactly: the primitive's
     // faces stay parallel to the base's.
@@ -263,32 +234,6 @@ Mat3 draw_rotation(Random& rng, bool aligned) {
 }
 
 // ---- Conversions and measures.
-
-// Vertices sorted lexicographically, each face rotated to start at its smallest index, faces
-// sorted. Corefinement's output order varies from run to run (it follows addresses), and the
-// next placement draws from the faces in order: this makes both the draw and the bytes depend
-// on the solid only.
-TriangleMesh sort_canonically(const TriangleMesh& m) {
-  std::vector<int> order(m.vertices.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    const Vec3 &p = m.vertices[a], &q = m.vertices[b];
-    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
-  });
-  std::vector<int> rank(order.size());
-  TriangleMesh out;
-  for (size_t i = 0; i < order.size(); ++i) {
-    rank[order[i]] = static_cast<int>(i);
-    out.vertices.push_back(m.vertices[order[i]]);
-  }
-  for (auto f : m.faces) {
-    for (int& v : f) v = rank[v];
-    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
-    out.faces.push_back(f);
-  }
-  std::sort(out.faces.begin(), out.faces.end());
-  return out;
-}
 
 ExactMesh to_exact(const TriangleMesh& m, const Mat3& rotation, const Vec3& centre) {
   ExactMesh out;
@@ -320,19 +265,8 @@ TriangleMesh to_double(const ExactMesh& m) {
   return sort_canonically(out);
 }
 
-double signed_volume(const TriangleMesh& m) {
-  double six_v = 0;
-  for (const auto& f : m.faces) six_v += m.vertices[f[0]].dot(m.vertices[f[1]].cross(m.vertices[f[2]]));
-  return six_v / 6;
-}
-
-Vec3 draw_direction(Random& rng) {
-  const double z = rng.uniform(-1, 1), a = rng.uniform(0, 2 * kPi), r = std::sqrt(1 - z * z);
-  return {r * std::cos(a), r * std::sin(a), z};
-}
-
 // An area-weighted random point of the surface.
-Vec3 draw_surface_point(Random& rng, const TriangleMesh& m) {
+Vec3 draw_surface_point(PortableRandom& rng, const TriangleMesh& m) {
   std::vector<double> cumulative;
   double total = 0;
   for (const auto& f : m.faces) {
@@ -348,73 +282,11 @@ Vec3 draw_surface_point(Random& rng, const TriangleMesh& m) {
   return m.vertices[f[0]] + s * (m.vertices[f[1]] - m.vertices[f[0]]) + t * (m.vertices[f[2]] - m.vertices[f[0]]);
 }
 
-// Centred on the bounding-box centre, diagonal 1, then sorted canonically.
-TriangleMesh normalize(TriangleMesh m) {
-  Vec3 lo = m.vertices[0], hi = m.vertices[0];
-  for (const Vec3& v : m.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
-  const Vec3 centre = (lo + hi) / 2;
-  const double scale = 1 / (hi - lo).norm();
-  for (Vec3& v : m.vertices) v = (v - centre) * scale;
-  return sort_canonically(m);
-}
-
-// What breaks the contract of make_procedural_cad in the rounded mesh, or "" when nothing.
-std::string find_defect(const TriangleMesh& m, double min_face_height) {
-  const size_t n = m.vertices.size();
-  for (size_t i = 1; i < n; ++i)
-    if (m.vertices[i] == m.vertices[i - 1]) return "two vertices rounded to one point";
-  for (const auto& f : m.faces) {
-    const Vec3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
-    const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
-    if ((b - a).cross(c - a).norm() < min_face_height * longest) return "a near-degenerate triangle";
-  }
-  // Every directed edge once, its twin once: closed, edge-manifold, consistently oriented.
-  std::unordered_map<uint64_t, int> third;  // (u -> v) -> the face's third vertex
-  auto key = [n](int u, int v) { return static_cast<uint64_t>(u) * n + static_cast<uint64_t>(v); };
-  for (const auto& f : m.faces)
-    for (int c = 0; c < 3; ++c)
-      if (!third.emplace(key(f[c], f[(c + 1) % 3]), f[(c + 2) % 3]).second) return "an edge used twice one way";
-  for (const auto& [k, w] : third)
-    if (!third.count(key(static_cast<int>(k % n), static_cast<int>(k / n)))) return "a border edge";
-  // Vertex-manifold: the faces around each vertex form one fan.
-  std::vector<int> degree(n, 0), start(n, -1);
-  for (const auto& f : m.faces)
-    for (int c = 0; c < 3; ++c) ++degree[f[c]], start[f[c]] = f[(c + 1) % 3];
-  for (size_t v = 0; v < n; ++v) {
-    if (degree[v] == 0) return "an unused vertex";
-    int steps = 0;
-    const int iv = static_cast<int>(v);
-    for (int a = start[v];;) {
-      a = third.at(key(iv, a));
-      ++steps;
-      if (a == start[v] || steps > degree[v]) break;
-    }
-    if (steps != degree[v]) return "a pinched vertex";
-  }
-  // One connected piece.
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](int v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  };
-  for (const auto& f : m.faces) parent[root(f[1])] = root(f[0]), parent[root(f[2])] = root(f[0]);
-  for (size_t v = 0; v < n; ++v)
-    if (root(static_cast<int>(v)) != root(0)) return "more than one connected piece";
-  if (signed_volume(m) <= 0) return "a non-positive volume";
-  InexactMesh check;
-  for (const Vec3& v : m.vertices) check.add_vertex(Inexact::Point_3(v.x(), v.y(), v.z()));
-  for (const auto& f : m.faces)
-    check.add_face(InexactMesh::Vertex_index(f[0]), InexactMesh::Vertex_index(f[1]), InexactMesh::Vertex_index(f[2]));
-  if (PMP::does_self_intersect(check)) return "a self-intersection";
-  return "";
-}
-
 // One draw: the base, then primitives added or subtracted. Returns false with `why` set when
 // the draw must be redrawn.
 bool draw_shape(uint64_t seed, const ProceduralCadParams& params, TriangleMesh* mesh, std::string* description,
                 std::string* why) {
-  Random rng(seed);
+  PortableRandom rng(seed);
   const int count = rng.integer(params.min_primitives, params.max_primitives);
   Primitive base = draw_primitive(rng, params, 1.0);
   ExactMesh solid = to_exact(base.mesh, Mat3::Identity(), Vec3::Zero());
@@ -439,7 +311,7 @@ bool draw_shape(uint64_t seed, const ProceduralCadParams& params, TriangleMesh* 
     // Off the surface by a little: an aligned primitive centred exactly on a face would put
     // its own vertices within rounding of that face's plane (cos(π/2) is not 0 in double),
     // and corefinement would make vertices 1e-17 apart.
-    const Vec3 centre = draw_surface_point(rng, approx) + size * rng.uniform(0.02, 0.15) * draw_direction(rng);
+    const Vec3 centre = draw_surface_point(rng, approx) + size * rng.uniform(0.02, 0.15) * rng.direction();
     ExactMesh a = solid, b = to_exact(tool.mesh, rotation, centre), result;
     const bool ok = subtract ? PMP::corefine_and_compute_difference(a, b, result)
                              : PMP::corefine_and_compute_union(a, b, result);
@@ -460,8 +332,8 @@ bool draw_shape(uint64_t seed, const ProceduralCadParams& params, TriangleMesh* 
     *why = fmt::format("only {} of {} primitives could be placed", placed, params.min_primitives);
     return false;
   }
-  *mesh = normalize(std::move(approx));
-  *why = find_defect(*mesh, params.min_face_height);
+  *mesh = normalize_canonically(std::move(approx));
+  *why = find_solid_defect(*mesh, params.min_face_height);
   return why->empty();
 }
 
