@@ -7,7 +7,6 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -341,17 +340,14 @@ bool draw_shape(uint64_t seed, const ProceduralCadParams& params, TriangleMesh* 
 
 ProceduralCad make_procedural_cad(uint64_t seed, const ProceduralCadParams& params) {
   check_params(params);
-  std::string why;
-  for (int attempt = 0; attempt < params.max_attempts; ++attempt) {
-    ProceduralCad out;
-    out.attempt = attempt;
-    if (draw_shape(attempt == 0 ? seed : mix_seed(seed, attempt), params, &out.mesh, &out.description, &why))
-      return out;
-    spdlog::debug("make_procedural_cad: seed {} draw {} redrawn: {}", seed, attempt, why);
-  }
-  throw Error(fmt::format(
-      "make_procedural_cad: seed {} failed all {} draws (last: {}); raise ProceduralCadParams::max_attempts", seed,
-      params.max_attempts, why));
+  ProceduralCad out;
+  redraw_until_valid("make_procedural_cad", "ProceduralCadParams", seed, params.max_attempts,
+                     [&](uint64_t draw_seed, int attempt, std::string* why) {
+                       out = ProceduralCad{};
+                       out.attempt = attempt;
+                       return draw_shape(draw_seed, params, &out.mesh, &out.description, why);
+                     });
+  return out;
 }
 
 TriangleMesh make_procedural_cad_mesh(uint64_t seed, const ProceduralCadParams& params) {

@@ -12,7 +12,6 @@
 #include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
 #include <CGAL/make_mesh_3.h>
 #include <fmt/format.h>
-#include <spdlog/spdlog.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -285,16 +284,14 @@ double max_dihedral_turn_deg(const TriangleMesh& mesh) {
 
 ProceduralSmooth make_procedural_smooth(uint64_t seed, const ProceduralSmoothParams& params) {
   check_params(params);
-  std::string why;
-  for (int attempt = 0; attempt < params.max_attempts; ++attempt) {
-    ProceduralSmooth out;
-    out.attempt = attempt;
-    if (draw_shape(attempt == 0 ? seed : mix_seed(seed, attempt), params, &out, &why)) return out;
-    spdlog::debug("make_procedural_smooth: seed {} draw {} redrawn: {}", seed, attempt, why);
-  }
-  throw Error(fmt::format(
-      "make_procedural_smooth: seed {} failed all {} draws (last: {}); raise ProceduralSmoothParams::max_attempts", seed,
-      params.max_attempts, why));
+  ProceduralSmooth out;
+  redraw_until_valid("make_procedural_smooth", "ProceduralSmoothParams", seed, params.max_attempts,
+                     [&](uint64_t draw_seed, int attempt, std::string* why) {
+                       out = ProceduralSmooth{};
+                       out.attempt = attempt;
+                       return draw_shape(draw_seed, params, &out, why);
+                     });
+  return out;
 }
 
 TriangleMesh make_procedural_smooth_mesh(uint64_t seed, const ProceduralSmoothParams& params) {

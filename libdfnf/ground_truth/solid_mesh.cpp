@@ -4,6 +4,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +13,8 @@
 #include <tuple>
 #include <unordered_map>
 #include <vector>
+
+#include "core/error.h"
 
 namespace dfnf {
 
@@ -116,6 +120,17 @@ std::string find_solid_defect(const TriangleMesh& m, double min_face_height) {
     check.add_face(InexactMesh::Vertex_index(f[0]), InexactMesh::Vertex_index(f[1]), InexactMesh::Vertex_index(f[2]));
   if (PMP::does_self_intersect(check)) return "a self-intersection";
   return "";
+}
+
+void redraw_until_valid(const char* generator, const char* params_name, uint64_t seed, int max_attempts,
+                        const std::function<bool(uint64_t draw_seed, int attempt, std::string* why)>& draw) {
+  std::string why;
+  for (int attempt = 0; attempt < max_attempts; ++attempt) {
+    if (draw(attempt == 0 ? seed : mix_seed(seed, attempt), attempt, &why)) return;
+    spdlog::debug("{}: seed {} draw {} redrawn: {}", generator, seed, attempt, why);
+  }
+  throw Error(fmt::format("{}: seed {} failed all {} draws (last: {}); raise {}::max_attempts", generator, seed,
+                          max_attempts, why, params_name));
 }
 
 }  // namespace dfnf

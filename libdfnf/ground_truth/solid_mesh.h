@@ -4,6 +4,7 @@
 /// fixes, seed mixing for redraws, the canonical form of a generated mesh and the check of a
 /// closed solid.
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <string>
 
@@ -44,5 +45,12 @@ double signed_volume(const TriangleMesh& mesh);
 /// `min_face_height` ("" when nothing does). Expects canonical vertex order
 /// (sort_canonically), so that coincident vertices are neighbours.
 std::string find_solid_defect(const TriangleMesh& mesh, double min_face_height);
+
+/// Calls draw(draw_seed, attempt, &why) for attempt 0, 1, ... until it returns true; the first
+/// draw gets `seed`, later ones mix_seed(seed, attempt), and a failed draw sets `why`.
+/// \throws dfnf::Error naming `generator`, the seed and the last `why` when all `max_attempts`
+///         draws fail, and telling to raise `params_name`::max_attempts.
+void redraw_until_valid(const char* generator, const char* params_name, uint64_t seed, int max_attempts,
+                        const std::function<bool(uint64_t draw_seed, int attempt, std::string* why)>& draw);
 
 }  // namespace dfnf

@@ -10,6 +10,7 @@
 #include "data/labeled_cloud_io.h"
 #include "fixtures.h"
 #include "io/point_cloud_io.h"
+#include "io/input_file.h"
 #include "io/read_mesh.h"
 
 using namespace dfnf;
@@ -142,6 +143,28 @@ TEST_CASE("procedural shapes join the dataset as ordinary meshes, at their drawn
   const std::vector<ManifestEntry> third = build_dataset(other);
   CHECK(third[0].mesh == "cad5-0000");
   CHECK(third[0].feature != entries[0].feature);
+}
+
+TEST_CASE("smooth procedural shapes follow the CAD-like ones, without feature points", "[data]") {
+  test::TempDir dir;
+  DatasetConfig config = small_config(dir);
+  config.split = "";
+  config.noise_levels = {0.01, 0.02};
+  config.procedural.count = 1;
+  config.procedural.smooth_count = 2;
+  config.procedural.levels_per_shape = 1;
+  const std::vector<ManifestEntry> entries = build_dataset(config);
+  REQUIRE(entries.size() == 3);
+  CHECK(entries[0].mesh == "cad1-0000");
+  CHECK(entries[0].feature > 0);
+  for (size_t k = 0; k < 2; ++k) {
+    CHECK(entries[1 + k].mesh == procedural_smooth_name(1, k));
+    CHECK(entries[1 + k].feature == 0);
+    CHECK(entries[1 + k].sharp == 0);
+    CHECK(read_mesh(dir.file("out/" + entries[1 + k].mesh + "/mesh.off")).faces.size() > 5000);
+  }
+  CHECK(procedural_smooth_name(3, 12) == "smooth3-0012");
+  CHECK(read_text_file(dir.file("out/dataset.yaml"), "dataset config").find("smooth_count: 2") != std::string::npos);
 }
 
 TEST_CASE("a run that fails halfway removes the folders it made, and only those", "[data][errors]") {
