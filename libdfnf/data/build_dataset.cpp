@@ -85,6 +85,9 @@ class CreatedFolders {
 }  // namespace
 
 std::vector<ManifestEntry> build_dataset(const DatasetConfig& config, const DatasetProgress& progress) {
+  if (config.split.empty() && config.procedural.count == 0 && config.procedural.smooth_count == 0)
+    throw Error("the dataset would hold no mesh: the split is empty (dataset.split) and there are no procedural shapes "
+                "(procedural.count, procedural.smooth_count; --procedural, --procedural-smooth)");
   const std::string meshes_dir = config.meshes_dir.empty() ? default_meshes_dir() : config.meshes_dir;
   std::vector<DatasetMesh> meshes;
   if (!config.split.empty())

@@ -21,7 +21,8 @@ namespace dfnf {
 /// Called after each noisy cloud is written: (entry, done, total).
 using DatasetProgress = std::function<void(const ManifestEntry&, size_t, size_t)>;
 
-/// Throws dfnf::Error naming the mesh file for a missing or malformed mesh. A failed run
+/// Throws dfnf::Error naming the mesh file for a missing or malformed mesh, or when there is no
+/// mesh at all (an empty split and no procedural shapes). A failed run
 /// removes the folders it created (the output folder and mesh folders that did not exist
 /// before), so no half dataset is left; in a folder that existed before, files already written
 /// stay valid (each is written atomically) and the manifest is written last.

@@ -49,8 +49,6 @@ DatasetConfig load_dataset_config(const std::string& path) {
   proc.read("levels_per_shape", config.procedural.levels_per_shape);
   root.finish();
 
-  if (config.split.empty() && config.procedural.count == 0 && config.procedural.smooth_count == 0)
-    throw Error(d.where("split") + " is empty and procedural.count and smooth_count are 0: the dataset would hold no mesh");
   if (config.procedural.levels_per_shape > config.noise_levels.size())
     throw Error(proc.where("levels_per_shape") + " exceeds the number of noise_levels");
   if (config.noise_levels.empty()) throw Error(d.where("noise_levels") + " must list at least one level");

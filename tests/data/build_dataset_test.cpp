@@ -164,6 +164,11 @@ TEST_CASE("smooth procedural shapes follow the CAD-like ones, without feature po
     CHECK(read_mesh(dir.file("out/" + entries[1 + k].mesh + "/mesh.off")).faces.size() > 5000);
   }
   CHECK(procedural_smooth_name(3, 12) == "smooth3-0012");
+  // With no split, the shapes alone make a dataset; with none of them either, a clear error.
+  config.procedural.count = config.procedural.smooth_count = 0;
+  config.output = dir.file("none");
+  CHECK_THROWS_WITH(build_dataset(config), Contains("no mesh") && Contains("--procedural"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("none")));
   CHECK(read_text_file(dir.file("out/dataset.yaml"), "dataset config").find("smooth_count: 2") != std::string::npos);
 }
 
