@@ -10,7 +10,10 @@
 # binaries of $DFNF_BUILD_DIR, default build/).
 # env DFNF_NOISE: the noise level as a fraction of the diagonal (default 0.01).
 # env DFNF_FILTERED_ONLY=1: skip the --normals-only runs (their MSAE column then reads nan).
-# Writes build/tuning/SET/ (the clouds) and build/tuning/SET/runs-LEVEL/ (the results).
+# env DFNF_SCAN_VIEWPOINTS=N: virtual scans from N viewpoints (noise along the lines of sight,
+#     occlusion, grazing samples dropped) instead of area samples; 0 (the default) = area samples.
+# Writes build/tuning/SET/ (the clouds; build/tuning/SET-scanN/ for virtual scans) and
+# .../runs-LEVEL/ (the results).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 set_name=${1:?usage: scripts/score_training_meshes.sh cad|poly|smooth [dfnf-infer options...]}
@@ -31,14 +34,17 @@ level=${DFNF_NOISE:-0.01}
 # baselines (scripts/tune_baselines.sh) were tuned on.
 levels="0.01,0.005,0.015,0.02"
 case ",$levels," in *",$level,"*) ;; *) echo "DFNF_NOISE=$level: use one of $levels" >&2; exit 2 ;; esac
+viewpoints=${DFNF_SCAN_VIEWPOINTS:-0}
 data=build/tuning/$set_name
+[ "$viewpoints" = 0 ] || data=$data-scan$viewpoints
 runs=$data/runs-$level
 mkdir -p "$data"
 if ! grep -q "^[^#].*	0.02	" "$data/manifest.tsv" 2>/dev/null; then
   tr ' ' '\n' <<<"$meshes" > "$data.split.txt"
   sed -e "s#^  split: .*#  split: $data.split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
     configs/dataset.yaml > "$data.dataset.yaml"
-  "$bin/train/dfnf-dataset" --config "$data.dataset.yaml" --levels "$levels" >/dev/null
+  "$bin/train/dfnf-dataset" --config "$data.dataset.yaml" --levels "$levels" \
+    --scan-viewpoints "$viewpoints" >/dev/null
 fi
 mkdir -p "$runs"
 for mesh in $meshes; do

@@ -567,8 +567,9 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   s.models = &models;
   const InferenceParams& params = s.params;
   if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
-  if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
-    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
+  if (params.adaptive &&
+      !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0 && params.residual_noise >= 0))
+    throw Error("inference: max_shift, stop_shift, total_shift and residual_noise must be 0 or positive");
   torch::set_num_threads(resolve_threads(params.threads));
   s.progress = on_progress;
   const size_t n = s.points_total;  // the inliers, where outliers were excluded
@@ -590,8 +591,8 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     for (size_t r = 0; r < spacing.size(); ++r) typical[r] = band.holds(spacing[r]);
     return typical;
   };
-  const auto estimate = [&] {
-    auto start = Clock::now();
+  // The spacing column and the typical band of the points as they are now, and r_avg.
+  const auto measure_spacing = [&] {
     const int k = params.spacing.k;
     if (params.spacing.k < 1) throw Error("average spacing: k must be at least 1");
     if (!(params.spacing.band >= 1)) throw Error("average spacing: band must be at least 1");
@@ -619,6 +620,10 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     r_avg = spacing[1] > 0 ? spacing[0] / spacing[1] : 0;
     if (!(r_avg > 0)) throw Error("all points of the cloud coincide; r_avg is 0");
     s.r_avg = r_avg;
+  };
+  const auto estimate = [&] {
+    auto start = Clock::now();
+    measure_spacing();
     t.spacing += since(start);
 
     const double map_reach = map_radius_scale * r_avg * (1 + kReachMargin);
@@ -880,6 +885,12 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       update(noise, adaptive, summary.moved, travelled);
       summary.noise = noise;
       if (adaptive) summary.stopped = adaptive_stop_reason(params, iteration, passes, summary.moved, travelled, noise);
+      if (adaptive && params.residual_noise > 0 && summary.stopped.empty()) {
+        const double pass_r_avg = r_avg;
+        measure_spacing();  // of the moved points; the next pass measures them again
+        summary.stopped = residual_stop_reason(params, iteration, surface_noise(), r_avg);
+        r_avg = s.r_avg = pass_r_avg;
+      }
       t.update += since(begin);
     }
     summary.stragglers = s.stragglers;

@@ -172,6 +172,23 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     CHECK(std::sqrt(sum / noisy.size()) == Approx(adaptive.total_shift * held.noise).epsilon(1e-6));
     CHECK(seen == std::vector<int>{1});  // 1 % noise moves the points past 0.3 σ̂ in one pass
     CHECK_THAT(held.stopped, Contains("from the input, past 0.3"));
+    // The noise left after a pass: σ̂ of the moved points at most residual_noise × their spacing
+    // ends filtering, saying so; 0 lets every pass run.
+    adaptive.total_shift = 0;
+    adaptive.residual_noise = 1e9;
+    Points settled = noisy;
+    seen.clear();
+    const PassResult quiet = filter_point_cloud(settled, models, adaptive,
+                                                [&](int k, const Points&, const PassResult&) { seen.push_back(k); });
+    CHECK(seen == std::vector<int>{1});
+    CHECK_THAT(quiet.stopped, Contains("pass 1 left noise"));
+    adaptive.residual_noise = 0;
+    Points every = noisy;
+    seen.clear();
+    const PassResult all = filter_point_cloud(every, models, adaptive,
+                                              [&](int k, const Points&, const PassResult&) { seen.push_back(k); });
+    CHECK(seen == std::vector<int>{1, 2, 3});
+    CHECK_THAT(all.stopped, Contains("the most passes"));
     adaptive.total_shift = -1;
     REQUIRE_THROWS_WITH(filter_point_cloud(budgeted, models, adaptive), Contains("total_shift"));
   }

@@ -89,9 +89,12 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
   params.threads = 1;
   params.iterations = 3;
 
-  for (const bool move : {false, true}) {
-    INFO((move ? "filtering" : "normals only"));
+  // The third run stops on the noise left after pass 1: the tiles measure it as one cloud does.
+  for (const int run : {0, 1, 2}) {
+    const bool move = run > 0;
+    INFO((move ? "filtering" : "normals only") << (run == 2 ? ", stopped by the noise left" : ""));
     params.move_points = move;
+    params.residual_noise = run == 2 ? 1e9 : InferenceParams{}.residual_noise;
     Points untiled = noisy;
     int untiled_passes = 0;
     std::string stopped;
@@ -100,10 +103,12 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
       if (++untiled_passes == 1) first_r_avg = pass.r_avg;
       stopped = pass.stopped;
     });
-    const Outcome tiled = run_tiled(noisy, models, params, dir.file(move ? "move" : "still"), 2000);
+    const std::string folder = "run" + std::to_string(run);
+    const Outcome tiled = run_tiled(noisy, models, params, dir.file(folder), 2000);
     CHECK(tiled.tiles == 4);
     CHECK(static_cast<int>(tiled.passes.size()) == untiled_passes);
     CHECK(tiled.passes.back().stopped == stopped);
+    if (run == 2) CHECK_THAT(stopped, Contains("pass 1 left noise"));
     CHECK(tiled.passes.front().r_avg == Approx(first_r_avg).epsilon(1e-12));
     size_t same_label = 0;
     double worst_angle = 0, worst_move = 0, worst_score = 0;
@@ -120,7 +125,7 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
     CHECK(worst_move < 1e-12 * whole.r_avg);
     CHECK(worst_score < 1e-5);
     if (!move) CHECK(tiled.points == noisy);
-    CHECK_FALSE(std::filesystem::exists(dir.file(move ? "move" : "still")));  // the tiles are removed
+    CHECK_FALSE(std::filesystem::exists(dir.file(folder)));  // the tiles are removed
   }
 }
 
