@@ -35,10 +35,10 @@ struct InferenceParams {
   double total_shift = 1.0;
   /// × r_avg of the filtered cloud (adaptive): after a pass that did not end filtering otherwise,
   /// σ̂ is measured again on the moved points, and a value at or under this ends filtering.
-  /// Another pass would remove less noise than the update's own drift adds (the seed-7 training
-  /// clouds: after one pass σ̂ is 0.014–0.05 r_avg at 0.5 % noise, where a second pass raises
-  /// the RMSE, and 0.066 r_avg or more at 1 %, where it lowers it). 0 = never.
-  double residual_noise = 0.06;
+  /// 0 (the default) = never. 0.06 suits curved shapes at low noise, where a second pass's drift
+  /// costs more than the noise it removes, but stops flat-faced CAD shapes at 1 % noise one
+  /// pass early (docs/tuning/stage_ablation.md, "The noise left after a pass").
+  double residual_noise = 0;
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
   size_t batch_size = 1024;         ///< maps per network call
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)
