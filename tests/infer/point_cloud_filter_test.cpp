@@ -163,10 +163,13 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     adaptive.stop_shift = 0;
     adaptive.max_shift = 100;
     adaptive.total_shift = 0.3;
+    // Filters `cloud` with `adaptive`, recording the passes in `seen`.
+    const auto filter_counting = [&](Points& cloud) {
+      seen.clear();
+      return filter_point_cloud(cloud, models, adaptive, [&](int k, const Points&, const PassResult&) { seen.push_back(k); });
+    };
     Points budgeted = noisy;
-    seen.clear();
-    const PassResult held = filter_point_cloud(budgeted, models, adaptive,
-                                               [&](int k, const Points&, const PassResult&) { seen.push_back(k); });
+    const PassResult held = filter_counting(budgeted);
     double sum = 0;
     for (size_t i = 0; i < noisy.size(); ++i) sum += (budgeted[i] - noisy[i]).squaredNorm();
     CHECK(std::sqrt(sum / noisy.size()) == Approx(adaptive.total_shift * held.noise).epsilon(1e-6));
@@ -177,16 +180,12 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     adaptive.total_shift = 0;
     adaptive.residual_noise = 1e9;
     Points settled = noisy;
-    seen.clear();
-    const PassResult quiet = filter_point_cloud(settled, models, adaptive,
-                                                [&](int k, const Points&, const PassResult&) { seen.push_back(k); });
+    const PassResult quiet = filter_counting(settled);
     CHECK(seen == std::vector<int>{1});
     CHECK_THAT(quiet.stopped, Contains("pass 1 left noise"));
     adaptive.residual_noise = 0;
     Points every = noisy;
-    seen.clear();
-    const PassResult all = filter_point_cloud(every, models, adaptive,
-                                              [&](int k, const Points&, const PassResult&) { seen.push_back(k); });
+    const PassResult all = filter_counting(every);
     CHECK(seen == std::vector<int>{1, 2, 3});
     CHECK_THAT(all.stopped, Contains("the most passes"));
     adaptive.total_shift = -1;
