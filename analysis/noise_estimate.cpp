@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "data/manifest.h"
+#include "geometry/average_spacing.h"
 #include "geometry/surface_noise.h"
 #include "io/point_cloud_io.h"
 
@@ -22,11 +23,36 @@ int main(int argc, char** argv) {
   std::string manifest_path;
   std::vector<std::string> meshes;
   std::vector<double> levels;
-  app.add_option("--manifest", manifest_path)->required();
+  std::vector<std::string> clouds;
+  std::vector<int> ks;
+  app.add_option("--manifest", manifest_path);
+  app.add_option("--clouds", clouds, "plain clouds instead: σ̂ ÷ r_avg of each, for every --k")->delimiter(',');
+  app.add_option("--k", ks, "with --clouds: the fits' neighbour counts (default 20)")->delimiter(',');
   app.add_option("--meshes", meshes, "only these meshes (default: all)")->delimiter(',');
   app.add_option("--levels", levels, "only these noise levels (default: all)")->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   try {
+    if (!clouds.empty()) {
+      if (ks.empty()) ks = {20};
+      std::printf("| cloud | points | r_avg |");
+      for (int k : ks) std::printf(" σ̂ ÷ r_avg, k = %d |", k);
+      std::printf("\n|---|---|---|%s\n", [&] { std::string s; for (size_t i = 0; i < ks.size(); ++i) s += "---|"; return s; }().c_str());
+      for (const std::string& path : clouds) {
+        const Points points = read_point_cloud(path).points;
+        const double r_avg = compute_average_spacing(points);
+        std::printf("| %s | %zu | %.4g |", path.c_str(), points.size(), r_avg);
+        for (int k : ks) {
+          SurfaceNoiseParams params;
+          params.k = k;
+          params.fine_k = 0;
+          std::printf(" %.3f |", estimate_surface_noise(points, params) / r_avg);
+        }
+        std::printf("\n");
+        std::fflush(stdout);
+      }
+      return 0;
+    }
+    if (manifest_path.empty()) throw Error("noise_estimate: --manifest or --clouds is needed");
     const std::filesystem::path folder = std::filesystem::path(manifest_path).parent_path();
     std::printf("| mesh | level | σ | r_avg | σ̂, k nearest | ratio | σ̂, refined | ratio |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
@@ -38,6 +64,7 @@ int main(int argc, char** argv) {
       const Points points = read_point_cloud((folder / row.noisy).string()).points;
       SurfaceNoiseParams nearest;
       nearest.refinements = 0;
+      nearest.fine_k = 0;
       const double plain = estimate_surface_noise(points, nearest), refined = estimate_surface_noise(points);
       std::printf("| %s | %g | %.4g | %.4g | %.4g | %.3f | %.4g | %.3f |\n", row.mesh.c_str(), row.level, row.sigma,
                   row.r_avg, plain, plain / row.sigma, refined, refined / row.sigma);

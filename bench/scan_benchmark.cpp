@@ -124,9 +124,17 @@ int main(int argc, char** argv) {
         }
         auto run_dfnf = [&](const std::string& method, const InferenceParams& params) {
           Points filtered = input;
+          double input_spacing = 0;
+          int passes = 0;
           const auto start = std::chrono::steady_clock::now();
-          filter_point_cloud(filtered, models, params);
+          const PassResult last = filter_point_cloud(filtered, models, params, [&](int iteration, const Points&, const PassResult& pass) {
+            if (iteration == 1) input_spacing = pass.r_avg;
+            passes = iteration;
+          });
           row(method, filtered, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+          if (params.adaptive && params.move_points)
+            spdlog::info("{} at {}, {}: noise {:.3f} × r_avg, {} pass(es); {}", name, level, method,
+                         input_spacing > 0 ? last.noise / input_spacing : 0.0, passes, last.stopped);
         };
         for (const auto& [method, params] : runs) run_dfnf(method, params);
         if (fixed_passes > 0) {

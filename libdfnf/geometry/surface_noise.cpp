@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/threads.h"
+#include "geometry/average_spacing.h"
 #include "geometry/kd_tree.h"
 
 namespace dfnf {
@@ -87,16 +88,11 @@ double median_sigma(std::vector<double>& samples, int k) {
 
 }  // namespace
 
-double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params,
-                              const std::vector<uint8_t>* typical) {
-  if (params.k < kQuadricTerms + 1)
-    throw Error("surface noise: k = " + std::to_string(params.k) + " neighbours cannot fit a quadric; 7 or more");
-  if (params.refinements < 0 || !(params.height_span > 0) || params.max_samples == 0)
-    throw Error("surface noise: refinements must be 0 or more, height_span above 0 and max_samples at least 1");
-  if (points.size() <= static_cast<size_t>(params.k))
-    throw Error("surface noise: the cloud has " + std::to_string(points.size()) + " points; k = " +
-                std::to_string(params.k) + " neighbours need more");
-  const KdTree tree(points);
+namespace {
+
+// σ̂ at the scale of params.k alone.
+double noise_at_one_scale(const Points& points, const KdTree& tree, const SurfaceNoiseParams& params,
+                          const std::vector<uint8_t>* typical) {
   const size_t stride = surface_noise_stride(points.size(), params);
   std::vector<size_t> sampled;
   for (size_t i = 0; i < points.size(); i += stride)
@@ -108,6 +104,35 @@ double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& pa
     sigma = median_sigma(samples, params.k);
   }
   return sigma;
+}
+
+}  // namespace
+
+double combine_noise_scales(double coarse, double fine, double r_avg, const SurfaceNoiseParams& params) {
+  if (params.fine_k == 0 || !(r_avg > 0)) return coarse;
+  const double expected = std::max(0.5, params.fine_ratio - params.fine_slope * coarse / r_avg);
+  return std::min(coarse, fine / expected);
+}
+
+double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params,
+                              const std::vector<uint8_t>* typical) {
+  if (params.k < kQuadricTerms + 1)
+    throw Error("surface noise: k = " + std::to_string(params.k) + " neighbours cannot fit a quadric; 7 or more");
+  if (params.fine_k != 0 && (params.fine_k < kQuadricTerms + 1 || !(params.fine_ratio > 0) || !(params.fine_slope >= 0)))
+    throw Error("surface noise: fine_k = " + std::to_string(params.fine_k) +
+                " must be 0 or 7 or more, fine_ratio above 0 and fine_slope 0 or more");
+  if (params.refinements < 0 || !(params.height_span > 0) || params.max_samples == 0)
+    throw Error("surface noise: refinements must be 0 or more, height_span above 0 and max_samples at least 1");
+  if (points.size() <= static_cast<size_t>(params.k))
+    throw Error("surface noise: the cloud has " + std::to_string(points.size()) + " points; k = " +
+                std::to_string(params.k) + " neighbours need more");
+  const KdTree tree(points);
+  const double coarse = noise_at_one_scale(points, tree, params, typical);
+  if (params.fine_k == 0) return coarse;
+  SurfaceNoiseParams fine = params;
+  fine.k = params.fine_k;
+  return combine_noise_scales(coarse, noise_at_one_scale(points, tree, fine, typical),
+                              compute_average_spacing(points, tree), params);
 }
 
 size_t surface_noise_stride(size_t points, const SurfaceNoiseParams& params) {

@@ -38,14 +38,30 @@ struct SurfaceNoiseParams {
   double height_span = 3;  ///< the cylinder's half-height, × the previous σ̂
   size_t max_samples = 20000;  ///< points sampled (every ⌈N / this⌉-th); all of a smaller cloud
   int threads = 0;         ///< 0 = all cores; the result does not depend on it
+  /// The fine scale: σ̂ is measured again with fine_k neighbours per fit. Noise reads nearly
+  /// the same at both scales, detail of the shape finer than the k-neighbourhood far less at
+  /// the fine one. 0 = the k scale alone; else at least 7.
+  int fine_k = 8;
+  /// Where the noise is the shape's own: σ̂_fine / σ̂_k, with x = σ̂_k / r_avg, is expected to be
+  /// at least fine_ratio − fine_slope·x (a line under nine in ten of the noisy training clouds
+  /// at 0.5–2 % noise, docs/tuning/noise_estimate.md). The noise is σ̂_k scaled down by how
+  /// far the ratio falls under that line: min(σ̂_k, σ̂_fine / (fine_ratio − fine_slope·x)),
+  /// the divisor held at 0.5 or more.
+  double fine_ratio = 0.913;
+  double fine_slope = 0.124;
 };
+
+/// The noise of the two scales: `coarse` (σ̂ with k neighbours), lowered by `fine` (σ̂ with
+/// fine_k) as above, `r_avg` being the cloud's spacing; `coarse` if fine_k or r_avg is 0.
+double combine_noise_scales(double coarse, double fine, double r_avg, const SurfaceNoiseParams& params);
 
 /// σ̂ of `points` (N×3) as above, in the points' units. A point whose neighbourhood is
 /// degenerate for the fit (collinear, or repeated points) gives no sample; 0 if none does.
 /// `typical`, when given (N flags, from compute_average_spacing), limits the samples to the
 /// flagged points, so that a far cluster much denser or sparser than the cloud does not move
 /// the median.
-/// Throws dfnf::Error if N ≤ k, k < 7, refinements < 0, height_span ≤ 0 or max_samples = 0.
+/// Throws dfnf::Error if N ≤ k, k < 7, fine_k is neither 0 nor at least 7, fine_ratio ≤ 0,
+/// refinements < 0, height_span ≤ 0 or max_samples = 0.
 double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params = {},
                               const std::vector<uint8_t>* typical = nullptr);
 

@@ -692,9 +692,10 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   };
 
   // --- σ̂ of the input about its surface (adaptive filtering's scale).
-  const auto surface_noise = [&] {
+  const auto noise_at_one_scale = [&](int k) {
     SurfaceNoiseParams noise_params;
     noise_params.threads = params.threads;
+    noise_params.k = k;
     if (n <= static_cast<size_t>(noise_params.k))
       throw Error("surface noise: the cloud has " + std::to_string(n) + " points; k = " + std::to_string(noise_params.k) +
                   " neighbours need more");
@@ -719,6 +720,11 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       sigma = std::isnan(middle) ? 0.0 : surface_noise_from_median(middle, noise_params.k);
     }
     return sigma;
+  };
+  const auto surface_noise = [&] {
+    const SurfaceNoiseParams scales;
+    const double coarse = noise_at_one_scale(scales.k);
+    return scales.fine_k > 0 ? combine_noise_scales(coarse, noise_at_one_scale(scales.fine_k), r_avg, scales) : coarse;
   };
 
   // --- the position update, its caps, and the RMS moves.

@@ -8,6 +8,7 @@
 #include "filter/position_update.h"
 #include "fixtures.h"
 #include "ground_truth/sample_mesh.h"
+#include "io/read_mesh.h"
 
 using namespace dfnf;
 using Catch::Matchers::Contains;
@@ -79,4 +80,28 @@ TEST_CASE("the surface noise rejects too few neighbours or points, and skips deg
   Points line(50);
   for (size_t i = 0; i < line.size(); ++i) line[i] = Vec3(0.1 * i, 0, 0);
   CHECK(estimate_surface_noise(line) == 0);
+}
+
+TEST_CASE("the fine scale keeps a shape's own detail out of the noise, and noise in it", "[geometry]") {
+  // cheese's small holes and ridges are not quadrics across 21 samples; across 9 they nearly are.
+  const Points clean = sample_mesh_by_area(read_mesh(test::real_mesh_path("cheese")), {20000, 5}).points;
+  SurfaceNoiseParams coarse_only;
+  coarse_only.fine_k = 0;
+  const double coarse = estimate_surface_noise(clean, coarse_only);
+  const double noise = estimate_surface_noise(clean);
+  REQUIRE(coarse > 0);
+  CHECK(noise < 0.4 * coarse);
+  // Gaussian noise reads about the same at both scales, so the coarse estimate stands.
+  const Points noisy = sphere_samples(5000, 0.004);
+  const double plain = estimate_surface_noise(noisy, coarse_only);
+  CHECK(estimate_surface_noise(noisy) >= 0.9 * plain);
+  const SurfaceNoiseParams scales;
+  const double expected = scales.fine_ratio - scales.fine_slope * 0.5;  // σ̂_k = 0.5 r_avg
+  CHECK(combine_noise_scales(0.01, 0.0101 * expected, 0.02, scales) == Approx(0.01));
+  CHECK(combine_noise_scales(0.01, 0.005 * expected, 0.02, scales) == Approx(0.005));
+  CHECK(combine_noise_scales(0.01, 0.005 * expected, 0, scales) == 0.01);
+  CHECK(combine_noise_scales(0.01, 0.0045, 0.02, coarse_only) == 0.01);
+  SurfaceNoiseParams bad;
+  bad.fine_k = 5;
+  REQUIRE_THROWS_WITH(estimate_surface_noise(noisy, bad), Contains("fine_k = 5"));
 }
