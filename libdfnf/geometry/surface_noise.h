@@ -22,6 +22,12 @@
 ///   - the seed-7 training clouds at 0.5–2 % noise (docs/tuning/noise_estimate.md): 0.87–1.11 σ
 ///     on every mesh but cheese, whose clean samples alone read as much as its noise (anchor at
 ///     2 %: 1.07 σ, against 0.49 σ with no refinement).
+/// Detail of the shape finer than the fit's reach (small holes, ridges, window recesses) is
+/// not a quadric across m points either, and reads as noise. Across fine_k + 1 = 9 points it
+/// nearly is, while noise reads about the same there. So σ̂ is measured at both scales, and
+/// where the fine one falls short of what noisy clouds give, σ̂ is lowered in proportion
+/// (SurfaceNoiseParams::fine_ratio): cheese's clean samples read 0.30 r_avg at 21 points and
+/// 0.06 at 9, the clean building scan 0.25 and 0.16, a noisy icosahedron 0.35 and 0.32.
 /// The normals are not needed, so a net's error does not enter either.
 #include <cstdint>
 #include <vector>
