@@ -3,7 +3,7 @@
 # (7x7/2 conv + max-pool) at width 16 on 48x48 maps trains 53x faster than the paper's
 # CIFAR-stem width-64 form here and reached a lower validation angle in the same 4 minutes.
 # Beyond the paper (configs/paper.yaml keeps its formulation): the feature net's unordered pair
-# target, a ResNet classifier, procedural CAD-like training shapes, a fixed epoch size and a
+# target, a ResNet classifier, procedural CAD-like and smooth training shapes, a fixed epoch size and a
 # halving lr schedule.
 # Train with:  scripts/train_default.sh   (the dataset, then build/train/dfnf-train --config configs/cpu.yaml)
 models: [classifier, feature, nonfeature]
@@ -14,11 +14,14 @@ model:
 height_map:
   radius_scale: 5.0
 data:
-  manifest: build/datasets/train/manifest.tsv   # scripts/train_default.sh: the train split + 300 procedural shapes
+  manifest: build/datasets/train/manifest.tsv   # scripts/train_default.sh: the train split + 400 procedural shapes
   patches_per_epoch: 36000             # drawn from uniformly chosen training meshes
-  # Held out from training, never test meshes: two real meshes and ten procedural shapes.
+  # Held out from training, never test meshes: two real meshes, ten procedural CAD-like shapes
+  # and five smooth ones (no feature points: they only validate the classifier and the
+  # non-feature net, and keep the classifier's threshold from marking thin smooth parts).
   validation_meshes: [dragknob, cow, cad1-0000, cad1-0001, cad1-0002, cad1-0003, cad1-0004,
-                      cad1-0005, cad1-0006, cad1-0007, cad1-0008, cad1-0009]
+                      cad1-0005, cad1-0006, cad1-0007, cad1-0008, cad1-0009,
+                      smooth1-0000, smooth1-0001, smooth1-0002, smooth1-0003, smooth1-0004]
   validation_patches_per_mesh: 500
 augment:
   swap_axes: true
