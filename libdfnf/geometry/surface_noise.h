@@ -66,7 +66,7 @@ double combine_noise_scales(double coarse, double fine, double r_avg, const Surf
 /// `typical`, when given (N flags, from compute_average_spacing), limits the samples to the
 /// flagged points, so that a far cluster much denser or sparser than the cloud does not move
 /// the median.
-/// Throws dfnf::Error if N ≤ k, k < 7, fine_k is neither 0 nor at least 7, fine_ratio ≤ 0,
+/// Throws dfnf::Error if N ≤ k, k < 7, fine_k is neither 0 nor at least 7, fine_ratio ≤ 0, fine_slope < 0,
 /// refinements < 0, height_span ≤ 0 or max_samples = 0.
 double estimate_surface_noise(const Points& points, const SurfaceNoiseParams& params = {},
                               const std::vector<uint8_t>* typical = nullptr);
