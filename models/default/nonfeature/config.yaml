@@ -12,7 +12,7 @@ data:
   manifest: "build/datasets/train/manifest.tsv"
   patches_per_mesh: 2000
   patches_per_epoch: 36000
-  validation_meshes: ["dragknob", "cow", "cad1-0000", "cad1-0001", "cad1-0002", "cad1-0003", "cad1-0004", "cad1-0005", "cad1-0006", "cad1-0007", "cad1-0008", "cad1-0009"]
+  validation_meshes: ["dragknob", "cow", "cad1-0000", "cad1-0001", "cad1-0002", "cad1-0003", "cad1-0004", "cad1-0005", "cad1-0006", "cad1-0007", "cad1-0008", "cad1-0009", "smooth1-0000", "smooth1-0001", "smooth1-0002", "smooth1-0003", "smooth1-0004"]
   validation_fraction: 0.1
   validation_patches_per_mesh: 500
   exclude_prefix: ""
@@ -21,6 +21,7 @@ augment:
   flip_axes: true
 loss:
   feature_target: ordered
+  classifier: l2
   membership_weight: 0.25
   sign_invariant: true
 optimizer:
