@@ -3,7 +3,7 @@
 //
 //   dfnf-info [--threads N]
 //   dfnf-info --write-manifest models/default --config configs/cpu.yaml --split datasets/splits/train.txt
-//             --levels 0.005,0.01,0.015,0.02 --commit $(git rev-parse --short HEAD)
+//             --levels 0.005,0.01,0.015,0.02 --procedural 300 --procedural-smooth 100 --commit $(git rev-parse --short HEAD)
 //   dfnf-info --check models/default
 //   dfnf-info --cloud scan.ply        the cloud's size, spacing and noise, as dfnf-infer sees them
 #include <CLI/CLI.hpp>
@@ -44,6 +44,11 @@ int main(int argc, char** argv) {
   app.add_option("--levels", levels, "the training noise levels (for --write-manifest)")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0));
+  int procedural_cad = 0, procedural_smooth = 0;
+  app.add_option("--procedural", procedural_cad, "procedural CAD-like shapes trained on beside the split (for --write-manifest)")
+      ->check(dfnf::non_negative());
+  app.add_option("--procedural-smooth", procedural_smooth, "procedural smooth shapes trained on (for --write-manifest)")
+      ->check(dfnf::non_negative());
   app.add_option("--commit", commit, "the commit that trained the models (for --write-manifest)");
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
   dfnf::exit_on_interrupt();
@@ -59,6 +64,8 @@ int main(int argc, char** argv) {
       m.commit = commit;
       m.training_meshes = dfnf::read_split(split);
       m.noise_levels = levels;
+      m.procedural_cad = procedural_cad;
+      m.procedural_smooth = procedural_smooth;
       m.validation_meshes = dfnf::load_train_configs(config).front().data.validation_meshes;
       dfnf::write_model_manifest(write_dir, m);
       std::printf("wrote %s/manifest.json (%zu files)\n", write_dir.c_str(), m.files.size());

@@ -37,5 +37,5 @@ for kind in classifier feature nonfeature; do
   rm -f "$out/$kind/checkpoint.pt"
 done
 ./build/infer/dfnf-info --write-manifest "$out" --config configs/cpu.yaml --split datasets/splits/train.txt \
-  --levels "$levels" --commit "$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
+  --levels "$levels" --procedural "$shapes" --procedural-smooth "$smooth" --commit "$(git rev-parse --short HEAD 2>/dev/null || echo unknown)"
 ./build/infer/dfnf-info --check "$out"

@@ -110,6 +110,7 @@ void write_model_manifest(const std::string& folder, const ModelManifest& m) {
                                        {"commit", m.commit},
                                        {"config", m.config},
                                        {"training_meshes", m.training_meshes},
+                                       {"procedural_shapes", {{"cad", m.procedural_cad}, {"smooth", m.procedural_smooth}}},
                                        {"validation_meshes", m.validation_meshes},
                                        {"noise_levels", m.noise_levels},
                                        {"models", models},
@@ -138,6 +139,12 @@ ModelManifest read_model_manifest(const std::string& path) {
     m.commit = require(root, "commit").get<std::string>();
     m.config = require(root, "config").get<std::string>();
     m.training_meshes = require(root, "training_meshes").get<std::vector<std::string>>();
+    if (root.contains("procedural_shapes")) {
+      const nlohmann::json& shapes = root.at("procedural_shapes");
+      m.procedural_cad = require(shapes, "cad").get<int>();
+      m.procedural_smooth = require(shapes, "smooth").get<int>();
+      if (m.procedural_cad < 0 || m.procedural_smooth < 0) throw Error(path + ": 'procedural_shapes' counts must be >= 0");
+    }
     m.validation_meshes = require(root, "validation_meshes").get<std::vector<std::string>>();
     m.noise_levels = require(root, "noise_levels").get<std::vector<double>>();
     const nlohmann::json& models = require(root, "models");

@@ -5,7 +5,8 @@
 /// error before inference starts.
 ///
 ///   {"format": "dfnf-models", "version": 1, "commit": "...", "config": "configs/cpu.yaml",
-///    "training_meshes": [...], "noise_levels": [...], "validation_meshes": [...],
+///    "training_meshes": [...], "procedural_shapes": {"cad": 300, "smooth": 100},
+///    "validation_meshes": [...], "noise_levels": [...],
 ///    "models": [{"kind": "classifier", "epochs": 100, "best_epoch": 97, "val_loss": ...,
 ///                "precision": ..., "recall": ..., "rms_angle_deg": ..., "pair_rms_angle_deg": ...,
 ///                "membership_accuracy": ..., "threshold": ...}, ...],
@@ -30,6 +31,9 @@ struct ModelRecord {
 struct ModelManifest {
   std::string commit, config;
   std::vector<std::string> training_meshes, validation_meshes;
+  /// Shapes of dfnf-dataset --procedural and --procedural-smooth trained on beside
+  /// training_meshes (optional in the file; 0 when absent).
+  int procedural_cad = 0, procedural_smooth = 0;
   std::vector<double> noise_levels;
   std::vector<ModelRecord> models;
   std::map<std::string, std::string> files;  ///< path relative to the folder → sha256

@@ -44,9 +44,13 @@ TEST_CASE("a model manifest round-trips and verifies every checksum", "[infer]")
   m.config = "configs/cpu.yaml";
   m.training_meshes = {"fandisk", "cube"};
   m.noise_levels = {0.005, 0.01};
+  m.procedural_cad = 300;
+  m.procedural_smooth = 100;
   write_model_manifest(dir.path.string(), m);
   const ModelManifest back = read_model_manifest(dir.file("manifest.json"));
   CHECK(back.files == m.files);
+  CHECK(back.procedural_cad == 300);
+  CHECK(back.procedural_smooth == 100);
   CHECK(back.training_meshes == m.training_meshes);
   CHECK(back.noise_levels == m.noise_levels);
   CHECK(verify_model_folder(dir.path.string()));
@@ -65,4 +69,20 @@ TEST_CASE("a malformed model manifest names the file and the key", "[infer][erro
   REQUIRE_THROWS_WITH(read_model_manifest(dir.file("manifest.json")), Contains("missing key 'commit'"));
   test::write_text(dir.file("manifest.json"), "{\"format\": \"other\", \"version\": 1}");
   REQUIRE_THROWS_WITH(read_model_manifest(dir.file("manifest.json")), Contains("dfnf-models"));
+}
+
+TEST_CASE("a manifest's procedural shapes are optional but must be counts", "[infer][errors]") {
+  test::TempDir dir;
+  const std::string head =
+      "{\"format\": \"dfnf-models\", \"version\": 1, \"commit\": \"c\", \"config\": \"x.yaml\",\n"
+      " \"training_meshes\": [\"cube\"], ";
+  const std::string tail = "\"validation_meshes\": [], \"noise_levels\": [0.01], \"models\": [], \"files\": {}}";
+  test::write_text(dir.file("manifest.json"), head + tail);
+  const ModelManifest old = read_model_manifest(dir.file("manifest.json"));
+  CHECK(old.procedural_cad == 0);
+  CHECK(old.procedural_smooth == 0);
+  test::write_text(dir.file("manifest.json"), head + "\"procedural_shapes\": {\"cad\": 12}, " + tail);
+  REQUIRE_THROWS_WITH(read_model_manifest(dir.file("manifest.json")), Contains("missing key 'smooth'"));
+  test::write_text(dir.file("manifest.json"), head + "\"procedural_shapes\": {\"cad\": -1, \"smooth\": 0}, " + tail);
+  REQUIRE_THROWS_WITH(read_model_manifest(dir.file("manifest.json")), Contains("procedural_shapes"));
 }
