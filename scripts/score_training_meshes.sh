@@ -5,9 +5,11 @@
 # dfnf-infer with --normals-only and with kappa = 6, scores both with dfnf-eval, and prints the
 # surface-GT MSAE single shot / after filtering and the RMSE (x1e-3), per mesh and the mean.
 #   scripts/score_training_meshes.sh SET [dfnf-infer options...]
-# SET: cad (anchor cheese oblong mpi), poly (icosahedron tetrahedron blade dragknob) or
-# smooth (bunny00 armadillo bear cow dino homer knot1). Needs a build (scripts/build.sh; the
-# binaries of $DFNF_BUILD_DIR, default build/).
+# SET: cad (anchor cheese oblong mpi), poly (icosahedron tetrahedron blade dragknob),
+# smooth (bunny00 armadillo bear cow dino homer knot1), or shapes no network has seen:
+# heldout-cad (procedural CAD-like shapes cad7-0000..0007) and heldout-smooth (procedural
+# smooth shapes smooth7-0000..0004), drawn with seed 7 where training draws seed 1. Needs a
+# build (scripts/build.sh; the binaries of $DFNF_BUILD_DIR, default build/).
 # env DFNF_NOISE: the noise level as a fraction of the diagonal (default 0.01).
 # env DFNF_FILTERED_ONLY=1: skip the --normals-only runs (their MSAE column then reads nan).
 # env DFNF_SCAN_VIEWPOINTS=N: virtual scans from N viewpoints (noise along the lines of sight,
@@ -16,13 +18,21 @@
 # .../runs-LEVEL/ (the results).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-set_name=${1:?usage: scripts/score_training_meshes.sh cad|poly|smooth [dfnf-infer options...]}
+set_name=${1:?usage: scripts/score_training_meshes.sh cad|poly|smooth|heldout-cad|heldout-smooth [dfnf-infer options...]}
 shift
 case "$set_name" in
   cad) meshes="anchor cheese oblong mpi" ;;
   poly) meshes="icosahedron tetrahedron blade dragknob" ;;
   smooth) meshes="bunny00 armadillo bear cow dino homer knot1" ;;
-  *) echo "unknown set '$set_name': use cad, poly or smooth" >&2; exit 2 ;;
+  heldout-cad) meshes=$(printf "cad7-%04d " 0 1 2 3 4 5 6 7) ;;
+  heldout-smooth) meshes=$(printf "smooth7-%04d " 0 1 2 3 4) ;;
+  *) echo "unknown set '$set_name': use cad, poly, smooth, heldout-cad or heldout-smooth" >&2; exit 2 ;;
+esac
+# The held-out sets are procedural shapes alone: no split, every noise level per shape.
+cad_count=0 smooth_count=0 split_of_set=yes
+case "$set_name" in
+  heldout-cad) cad_count=8 split_of_set=no ;;
+  heldout-smooth) smooth_count=5 split_of_set=no ;;
 esac
 bin=${DFNF_BUILD_DIR:-build}
 for tool in dfnf-dataset dfnf-infer dfnf-eval; do
@@ -40,9 +50,12 @@ data=build/tuning/$set_name
 runs=$data/runs-$level
 mkdir -p "$data"
 if ! grep -q "^[^#].*	0.02	" "$data/manifest.tsv" 2>/dev/null; then
-  tr ' ' '\n' <<<"$meshes" > "$data.split.txt"
-  sed -e "s#^  split: .*#  split: $data.split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
-    configs/dataset.yaml > "$data.dataset.yaml"
+  split=$data.split.txt
+  if [ "$split_of_set" = yes ]; then tr ' ' '\n' <<<"$meshes" > "$split"; else split='""'; fi
+  # seed 7 for the noise, the rotations and the procedural shapes alike
+  sed -e "s#^  split: .*#  split: $split#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
+    -e "s#^  count: .*#  count: $cad_count#" -e "s#^  smooth_count: .*#  smooth_count: $smooth_count#" \
+    -e 's#^  levels_per_shape: .*#  levels_per_shape: 0#' configs/dataset.yaml > "$data.dataset.yaml"
   "$bin/train/dfnf-dataset" --config "$data.dataset.yaml" --levels "$levels" \
     --scan-viewpoints "$viewpoints" >/dev/null
 fi

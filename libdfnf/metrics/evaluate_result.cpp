@@ -22,6 +22,16 @@ namespace dfnf {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A procedural shape's mesh lives in the dataset beside its clouds; a split's mesh in the cache.
+std::string mesh_file(const std::string& mesh, const std::string& dataset_dir, const std::string& meshes_dir) {
+  const fs::path beside = fs::path(dataset_dir) / mesh / "mesh.off";
+  return fs::exists(beside) ? beside.string() : (fs::path(meshes_dir) / (mesh + ".off")).string();
+}
+
+}  // namespace
+
 ResultScorer::ResultScorer(const ManifestEntry& entry, const std::string& dataset_dir, const std::string& meshes_dir,
                            int threads)
     : entry_(entry), threads_(threads) {
@@ -29,7 +39,7 @@ ResultScorer::ResultScorer(const ManifestEntry& entry, const std::string& datase
   if (!clean_.has_normals()) throw Error(entry.clean + ": clean samples without normals");
   clean_tree_ = std::make_unique<KdTree>(clean_.points);
   read_labeled_cloud((fs::path(dataset_dir) / entry.noisy).string(), noisy_, labels_);
-  mesh_ = read_mesh((fs::path(meshes_dir) / (entry.mesh + ".off")).string());
+  mesh_ = read_mesh(mesh_file(entry.mesh, dataset_dir, meshes_dir));
   weld_coincident_vertices(mesh_);
   mesh_.vertices = rotate(mesh_.vertices, entry.rotation);  // into the dataset's (rotated) frame
 }

@@ -36,7 +36,8 @@ struct EvaluationReport {
 /// The ground truth of one manifest entry, loaded once and scored against many times.
 class ResultScorer {
  public:
-  /// `dataset_dir` holds the manifest's files; `meshes_dir` the NAME.off meshes. Throws
+  /// `dataset_dir` holds the manifest's files; the mesh is `dataset_dir`/NAME/mesh.off where
+  /// dfnf-dataset wrote it (a procedural shape), else `meshes_dir`/NAME.off. Throws
   /// dfnf::Error naming the file when one is missing or malformed.
   ResultScorer(const ManifestEntry& entry, const std::string& dataset_dir, const std::string& meshes_dir, int threads = 0);
   ~ResultScorer();

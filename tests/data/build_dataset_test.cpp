@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "data/labeled_cloud_io.h"
+#include "metrics/evaluate_result.h"
 #include "fixtures.h"
 #include "io/point_cloud_io.h"
 #include "io/input_file.h"
@@ -128,6 +129,12 @@ TEST_CASE("procedural shapes join the dataset as ordinary meshes, at their drawn
     CHECK(mesh.faces.size() > 20);
     CHECK(entries[2 * k].feature > 0);  // CAD-like: it has creases
   }
+  // dfnf-eval scores against that mesh; no mesh cache is needed. The noisy samples lie about
+  // their σ from it.
+  const PointCloud noisy = read_point_cloud(dir.file("out/" + entries[0].noisy));
+  const EvaluationReport report = evaluate_result(noisy, entries[0], dir.file("out"), dir.file("no-cache"));
+  CHECK(report.rmse_e3 > 0.5e3 * entries[0].sigma);
+  CHECK(report.rmse_e3 < 1.5e3 * entries[0].sigma);
   // The same seed draws the same shapes and levels; another seed other shapes.
   DatasetConfig again = config;
   again.output = dir.file("again");
