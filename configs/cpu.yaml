@@ -54,7 +54,9 @@ classifier:
 # surface-GT MSAE 0.366 and the centroid frame 0.135 (docs/training.md, "The non-feature net's frame"),
 # and a net can only refine the frame it is given. The feature net keeps the paper's frame: on
 # its validation patches the centroid frame's normal is 38.0 deg off the dominant normal, the
-# point-centred one 31.3 deg. 50 epochs: the point-frame net had its best validation loss at 41.
+# point-centred one 31.3 deg. 100 epochs: at 50 its validation loss was still falling, and on
+# procedural shapes no network had seen, 100 epochs lower RMSE on the CAD-like and the smooth
+# ones alike (docs/tuning/smooth_negatives.md, "Shapes no network has seen").
 nonfeature:
   height_map: {frame_center: centroid}
-  run: {epochs: 50}
+  run: {epochs: 100}

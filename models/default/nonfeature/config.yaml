@@ -33,7 +33,7 @@ optimizer:
   lr_decay_every: 30
 run:
   output: "build/runs/cpu/nonfeature"
-  epochs: 50
+  epochs: 100
   batch_size: 64
   seed: 1
   threads: 0
