@@ -1,6 +1,7 @@
 // A trained net's validation figures broken down by mesh and noise level: what the single
 // figure in metrics.csv averages over. For a classifier, two closing rows choose the threshold
-// as the trainer does, on all the meshes' patches and on the CAD-like ones (all but --smooth).
+// as the trainer does, on all the meshes' patches and on the CAD-like ones (all but --smooth and
+// the procedural smooth shapes).
 // For each (mesh, level) of the manifest it makes the same
 // kind of validation patches the trainer makes (--patches of them, drawn from that
 // mesh's feature points at that level) and prints one Markdown row.
@@ -9,6 +10,8 @@
 //                              [--meshes dragknob,cow,cad1-0000] [--patches 500] [--manifest M]
 // Meshes default to the model's own validation meshes, the manifest (--manifest) to its own.
 #include <CLI/CLI.hpp>
+
+#include <cctype>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -112,7 +115,7 @@ int main(int argc, char** argv) {
   app.add_option("--model", model_path, "a classifier's or feature net's best.pt or checkpoint.pt")->required();
   app.add_option("--meshes", meshes, "meshes of the manifest (default: the model's validation meshes)")->delimiter(',');
   app.add_option("--manifest", manifest, "a dataset manifest (default: the model's own)");
-  app.add_option("--smooth", smooth_meshes, "meshes left out of the CAD-like aggregates")->delimiter(',')->capture_default_str();
+  app.add_option("--smooth", smooth_meshes, "meshes left out of the CAD-like aggregates, beside the procedural smooth shapes")->delimiter(',')->capture_default_str();
   app.add_option("--patches", patches, "patches per mesh and level")->capture_default_str();
   app.add_option("-j,--threads", threads)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -132,7 +135,12 @@ int main(int argc, char** argv) {
     std::printf("| mesh | level | pair RMS (deg) | sharp normal (deg) | PCA normal (deg) | membership | ceiling | oracle-fit pair RMS (deg) | patches |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     }
-    // Aggregates: every row; the CAD-like meshes (all but --smooth) at every level and at 1 %.
+    // Aggregates: every row; the CAD-like meshes at every level and at 1 %: all but --smooth
+    // and the procedural smooth shapes (smooth<seed>-<k>, which have no feature points).
+    auto is_smooth = [&](const std::string& mesh) {
+      const bool procedural = mesh.rfind("smooth", 0) == 0 && mesh.size() > 6 && std::isdigit(static_cast<unsigned char>(mesh[6]));
+      return procedural || std::find(smooth_meshes.begin(), smooth_meshes.end(), mesh) != smooth_meshes.end();
+    };
     struct Sum {
       double pair2 = 0, sharp2 = 0, pca2 = 0, members = 0, count = 0, ceiling = 0, fit2 = 0;
     };
@@ -153,7 +161,7 @@ int main(int argc, char** argv) {
       std::printf("| %s | %s | %.2f | %.2f | %.2f | %.3f | %.3f | %.2f | %zu |\n", row.mesh.c_str(), level_text(row.level).c_str(),
                   v.pair_rms_angle_deg, v.surface_rms_angle_deg, v.pca_rms_angle_deg, v.membership_accuracy,
                   ceiling.membership, ceiling.pair_rms_deg, v.count);
-      const bool smooth = std::find(smooth_meshes.begin(), smooth_meshes.end(), row.mesh) != smooth_meshes.end();
+      const bool smooth = is_smooth(row.mesh);
       std::vector<std::string> groups{"all"};
       if (!smooth) groups.push_back("CAD-like");
       if (!smooth && std::abs(row.level - 0.01) < 1e-12) groups.push_back("CAD-like at 1 %");
@@ -174,7 +182,7 @@ int main(int argc, char** argv) {
       // chosen on their patches (the highest recall at precision >= 0.85), `patches` per mesh.
       std::vector<std::string> cad_like;
       for (const std::string& m : meshes)
-        if (std::find(smooth_meshes.begin(), smooth_meshes.end(), m) == smooth_meshes.end()) cad_like.push_back(m);
+        if (!is_smooth(m)) cad_like.push_back(m);
       for (const auto& [group, members] : {std::pair{"all", meshes}, std::pair{"CAD-like", cad_like}}) {
         if (members.empty()) continue;
         std::vector<ManifestEntry> rows;

@@ -20,7 +20,7 @@ echo
 echo
 echo "The last two rows are a draw of their own, 500 patches per mesh (as the trainer validates),"
 echo "with the threshold chosen on them as the trainer chooses it: the highest recall at a"
-echo "precision of at least 0.85; *CAD-like* leaves cow out."
+echo "precision of at least 0.85; *CAD-like* leaves out cow and the smooth shapes."
 echo
 echo "## Feature net"
 echo
