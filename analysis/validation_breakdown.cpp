@@ -1,7 +1,7 @@
 // A trained net's validation figures broken down by mesh and noise level: what the single
 // figure in metrics.csv averages over. For a classifier, two closing rows choose the threshold
 // as the trainer does, on all the meshes' patches and on the CAD-like ones (all but --smooth and
-// the procedural smooth shapes).
+// the meshes without feature points).
 // For each (mesh, level) of the manifest it makes the same
 // kind of validation patches the trainer makes (--patches of them, drawn from that
 // mesh's feature points at that level) and prints one Markdown row.
@@ -10,8 +10,6 @@
 //                              [--meshes dragknob,cow,cad1-0000] [--patches 500] [--manifest M]
 // Meshes default to the model's own validation meshes, the manifest (--manifest) to its own.
 #include <CLI/CLI.hpp>
-
-#include <cctype>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -19,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "core/error.h"
@@ -115,7 +114,7 @@ int main(int argc, char** argv) {
   app.add_option("--model", model_path, "a classifier's or feature net's best.pt or checkpoint.pt")->required();
   app.add_option("--meshes", meshes, "meshes of the manifest (default: the model's validation meshes)")->delimiter(',');
   app.add_option("--manifest", manifest, "a dataset manifest (default: the model's own)");
-  app.add_option("--smooth", smooth_meshes, "meshes left out of the CAD-like aggregates, beside the procedural smooth shapes")->delimiter(',')->capture_default_str();
+  app.add_option("--smooth", smooth_meshes, "meshes left out of the CAD-like aggregates, beside those without feature points")->delimiter(',')->capture_default_str();
   app.add_option("--patches", patches, "patches per mesh and level")->capture_default_str();
   app.add_option("-j,--threads", threads)->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -136,17 +135,19 @@ int main(int argc, char** argv) {
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
     }
     // Aggregates: every row; the CAD-like meshes at every level and at 1 %: all but --smooth
-    // and the procedural smooth shapes (smooth<seed>-<k>, which have no feature points).
-    auto is_smooth = [&](const std::string& mesh) {
-      const bool procedural = mesh.rfind("smooth", 0) == 0 && mesh.size() > 6 && std::isdigit(static_cast<unsigned char>(mesh[6]));
-      return procedural || std::find(smooth_meshes.begin(), smooth_meshes.end(), mesh) != smooth_meshes.end();
-    };
+    // and the meshes without a feature point at any level (the procedural smooth shapes).
     struct Sum {
       double pair2 = 0, sharp2 = 0, pca2 = 0, members = 0, count = 0, ceiling = 0, fit2 = 0;
     };
     std::map<std::string, Sum> sums;
     const std::filesystem::path folder = std::filesystem::path(manifest).parent_path();
     const std::vector<ManifestEntry> all = read_manifest(manifest);
+    std::set<std::string> with_features;
+    for (const ManifestEntry& row : all)
+      if (row.feature > 0) with_features.insert(row.mesh);
+    auto is_smooth = [&](const std::string& mesh) {
+      return !with_features.count(mesh) || std::find(smooth_meshes.begin(), smooth_meshes.end(), mesh) != smooth_meshes.end();
+    };
     for (const ManifestEntry& row : all) {
       if (std::find(meshes.begin(), meshes.end(), row.mesh) == meshes.end()) continue;
       write_manifest_with_other(all, {row}, subset);

@@ -20,19 +20,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 set_name=${1:?usage: scripts/score_training_meshes.sh cad|poly|smooth|heldout-cad|heldout-smooth [dfnf-infer options...]}
 shift
+# The held-out sets are procedural shapes alone: no split, every noise level per shape.
+cad_count=0 smooth_count=0
 case "$set_name" in
   cad) meshes="anchor cheese oblong mpi" ;;
   poly) meshes="icosahedron tetrahedron blade dragknob" ;;
   smooth) meshes="bunny00 armadillo bear cow dino homer knot1" ;;
-  heldout-cad) meshes=$(printf "cad7-%04d " 0 1 2 3 4 5 6 7) ;;
-  heldout-smooth) meshes=$(printf "smooth7-%04d " 0 1 2 3 4) ;;
+  heldout-cad) cad_count=8 meshes=$(printf "cad7-%04d " 0 1 2 3 4 5 6 7) ;;
+  heldout-smooth) smooth_count=5 meshes=$(printf "smooth7-%04d " 0 1 2 3 4) ;;
   *) echo "unknown set '$set_name': use cad, poly, smooth, heldout-cad or heldout-smooth" >&2; exit 2 ;;
-esac
-# The held-out sets are procedural shapes alone: no split, every noise level per shape.
-cad_count=0 smooth_count=0 split_of_set=yes
-case "$set_name" in
-  heldout-cad) cad_count=8 split_of_set=no ;;
-  heldout-smooth) smooth_count=5 split_of_set=no ;;
 esac
 bin=${DFNF_BUILD_DIR:-build}
 for tool in dfnf-dataset dfnf-infer dfnf-eval; do
@@ -51,7 +47,7 @@ runs=$data/runs-$level
 mkdir -p "$data"
 if ! grep -q "^[^#].*	0.02	" "$data/manifest.tsv" 2>/dev/null; then
   split=$data.split.txt
-  if [ "$split_of_set" = yes ]; then tr ' ' '\n' <<<"$meshes" > "$split"; else split='""'; fi
+  if [ $((cad_count + smooth_count)) = 0 ]; then tr ' ' '\n' <<<"$meshes" > "$split"; else split='""'; fi
   # seed 7 for the noise, the rotations and the procedural shapes alike
   sed -e "s#^  split: .*#  split: $split#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
     -e "s#^  count: .*#  count: $cad_count#" -e "s#^  smooth_count: .*#  smooth_count: $smooth_count#" \
