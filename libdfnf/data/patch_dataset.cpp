@@ -12,6 +12,7 @@
 #include "data/manifest.h"
 #include "data/patch_augment.h"
 #include "geometry/kd_tree.h"
+#include "io/point_cloud_io.h"
 #include "patch/patch_frame_labels.h"
 #include "patch/resize_maps.h"
 
@@ -67,6 +68,24 @@ size_t PatchDataset::patches_per_epoch() const {
 
 PatchDataset::~PatchDataset() = default;
 
+std::unique_ptr<PatchDataset::Cloud> PatchDataset::residual_noise_copy(const Cloud& cloud, const std::string& clean_path,
+                                                                       double r_avg) const {
+  const PointCloud clean = read_point_cloud(clean_path);
+  if (clean.points.size() != cloud.noisy.size())
+    throw Error(clean_path + ": " + std::to_string(clean.points.size()) + " clean samples for a noisy cloud of " +
+                std::to_string(cloud.noisy.size()) + " points (residual_noise_scale needs them row by row)");
+  auto copy = std::make_unique<Cloud>();
+  copy->mesh = cloud.mesh;
+  copy->labels = cloud.labels;
+  copy->train_points = cloud.train_points;
+  copy->noisy.resize(cloud.noisy.size());
+  const double s = params_.residual_noise_scale;
+  for (size_t i = 0; i < cloud.noisy.size(); ++i) copy->noisy[i] = clean.points[i] + s * (cloud.noisy[i] - clean.points[i]);
+  copy->tree = std::make_unique<KdTree>(copy->noisy);
+  copy->maps = std::make_unique<HeightMapGenerator>(copy->noisy, *copy->tree, r_avg, params_.height_map);
+  return copy;
+}
+
 PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
   if (params.input_size != 48 && params.input_size != 32) throw Error("patch dataset: input_size must be 48 or 32");
   const std::vector<ManifestEntry> entries = read_manifest(params.manifest);
@@ -101,7 +120,14 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
     }
     if (!cloud->train_points.empty()) training_clouds_of_mesh_[it->second].push_back(index);
     if (!cloud->validation_points.empty()) validation_clouds_of_mesh[it->second].push_back(index);
+    const bool residual_copy = params.residual_noise_scale > 0 && !cloud->train_points.empty();
+    std::unique_ptr<Cloud> copy;
+    if (residual_copy) copy = residual_noise_copy(*cloud, (root / e.clean).string(), e.r_avg);
     clouds_.push_back(std::move(cloud));
+    if (copy) {
+      training_clouds_of_mesh_[it->second].push_back(static_cast<uint32_t>(clouds_.size()));
+      clouds_.push_back(std::move(copy));
+    }
   }
   training_mesh_count_ = std::count_if(training_clouds_of_mesh_.begin(), training_clouds_of_mesh_.end(),
                                        [](const auto& v) { return !v.empty(); });

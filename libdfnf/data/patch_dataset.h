@@ -37,6 +37,11 @@ struct PatchDatasetParams {
   bool pair_targets = false;       ///< feature net: (n1, n2, m) targets and balance points kept
   std::vector<std::string> validation_meshes;
   std::string exclude_prefix;      ///< meshes whose name starts with this are not trained on ("": none)
+  /// > 0: every training cloud also trains as a copy with its noise scaled by this,
+  /// clean + s·(noisy − clean) row by row (the mesh's clean.ply), same labels. It stands for the
+  /// nearly clean patches that the filter feeds the nets after its first passes. The copy is
+  /// one more cloud of its mesh, so a mesh's patches split evenly between them. 0: none.
+  double residual_noise_scale = 0;
   double validation_fraction = 0.1;  ///< used when validation_meshes is empty
   size_t validation_patches_per_mesh = 500;
   bool swap_axes = true, flip_axes = true;
@@ -85,6 +90,7 @@ class PatchDataset {
 
  private:
   struct Cloud;
+  std::unique_ptr<Cloud> residual_noise_copy(const Cloud& cloud, const std::string& clean_path, double r_avg) const;
   PatchDatasetParams params_;
   std::vector<std::unique_ptr<Cloud>> clouds_;
   std::vector<std::vector<uint32_t>> training_clouds_of_mesh_;  ///< per training mesh: its cloud indices

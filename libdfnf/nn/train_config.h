@@ -33,6 +33,9 @@ struct TrainDataParams {
   /// Meshes whose name starts with this are not trained on, though validation may use them
   /// ("cad" leaves out the procedural shapes; "": none).
   std::string exclude_prefix;
+  /// > 0: each training cloud also trains as a copy with its noise scaled by this, for the
+  /// nearly clean patches that the filter's later passes give the nets (data/patch_dataset.h). 0: none.
+  double residual_noise_scale = 0;
 };
 
 /// How the feature net's targets are posed.

@@ -50,6 +50,7 @@ PatchDatasetParams dataset_params(const TrainConfig& c) {
   p.pair_targets = c.kind == ModelKind::FeatureNormals && c.loss.feature_target == FeatureTarget::Pair;
   p.validation_meshes = c.data.validation_meshes;
   p.exclude_prefix = c.data.exclude_prefix;
+  p.residual_noise_scale = c.data.residual_noise_scale;
   p.validation_fraction = c.data.validation_fraction;
   p.validation_patches_per_mesh = c.data.validation_patches_per_mesh;
   p.swap_axes = c.augment.swap_axes;

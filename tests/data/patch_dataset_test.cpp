@@ -5,6 +5,10 @@
 
 #include "core/error.h"
 #include "data/labeled_cloud_io.h"
+#include "data/manifest.h"
+#include "geometry/kd_tree.h"
+#include "io/point_cloud_io.h"
+#include "patch/patch_frame_labels.h"
 #include "fixtures.h"
 
 using namespace dfnf;
@@ -110,6 +114,58 @@ TEST_CASE("pair targets keep balance points and carry the point's face, epochs c
   CHECK(first > 0);
 }
 
+TEST_CASE("residual-noise copies train on the same points with a fifth of the noise", "[data]") {
+  test::TempDir dir;
+  const std::string manifest = test::build_tiny_dataset(dir.file("ds"));
+  PatchDatasetParams p = params_for(manifest, PatchTask::NonFeatureNormals);
+  p.validation_meshes = {"dragknob"};
+  const PatchDataset plain(p);
+  p.residual_noise_scale = 0.2;
+  const PatchDataset data(p);
+  // Clouds in manifest order: tetrahedron, its copy, dragknob (validation only: no copy).
+  REQUIRE(plain.clouds() == 2);
+  REQUIRE(data.clouds() == 3);
+  size_t from_copy = 0;
+  for (const PatchRef& r : data.epoch_patches(2)) {
+    REQUIRE(r.cloud < 2);
+    from_copy += r.cloud == 1;
+  }
+  CHECK(from_copy > 30);  // 100 patches, split evenly between the cloud and its copy
+  CHECK(from_copy < 70);
+  for (const PatchRef& r : data.validation_patches()) CHECK(r.cloud == 2);
+  // The copy's maps are those of clean + 0.2 (noisy − clean), row by row, and its targets are
+  // the same points' surface normals.
+  const TinyClouds clouds(dir);
+  const ManifestEntry entry = read_manifest(manifest)[0];
+  REQUIRE(entry.mesh == "tetrahedron");
+  const PointCloud clean = read_point_cloud(dir.file("ds/" + entry.clean));
+  Points blended(clean.points.size());
+  double moved = 0, noise = 0;
+  for (size_t i = 0; i < blended.size(); ++i) {
+    blended[i] = clean.points[i] + 0.2 * (clouds.noisy[0][i] - clean.points[i]);
+    moved += (blended[i] - clean.points[i]).norm();
+    noise += (clouds.noisy[0][i] - clean.points[i]).norm();
+  }
+  REQUIRE(moved == Approx(0.2 * noise));
+  const KdTree tree(blended);
+  const HeightMapGenerator reference(blended, tree, entry.r_avg, p.height_map);
+  std::vector<PatchRef> refs;
+  for (uint32_t i = 0; i < blended.size() && refs.size() < 16; i += 11)
+    if (!clouds.labels[0].feature[i]) refs.push_back({1, i});
+  REQUIRE(refs.size() == 16);
+  PatchBatch batch;
+  data.make_batch(refs.data(), refs.size(), nullptr, batch);
+  HeightMapGenerator::Workspace ws;
+  std::vector<float> map(48 * 48);
+  for (size_t b = 0; b < refs.size(); ++b) {
+    Mat3 frame;
+    reference.compute_one(blended[refs[b].point], map.data(), frame, ws);
+    CHECK(std::equal(map.begin(), map.end(), batch.maps.begin() + b * map.size()));
+    const Vec3 target = normal_to_patch_label(frame, clouds.labels[0].normal[refs[b].point]);
+    for (int d = 0; d < 3; ++d) CHECK(batch.targets[b * 3 + d] == Approx(target[d]).margin(1e-6));
+  }
+}
+
 TEST_CASE("patch datasets check their inputs", "[data][errors]") {
   test::TempDir dir;
   const std::string manifest = test::build_tiny_dataset(dir.file("ds"), 1000);
@@ -120,4 +176,11 @@ TEST_CASE("patch datasets check their inputs", "[data][errors]") {
   REQUIRE_THROWS_WITH(PatchDataset(p), Contains("no training point"));
   p = params_for(dir.file("missing/manifest.tsv"), PatchTask::Classify);
   REQUIRE_THROWS_WITH(PatchDataset(p), Contains("missing/manifest.tsv"));
+  // A residual-noise copy needs the clean samples row by row.
+  p = params_for(manifest, PatchTask::NonFeatureNormals);
+  p.residual_noise_scale = 0.2;
+  PointCloud short_clean;
+  short_clean.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  write_point_cloud(dir.file("ds/tetrahedron/clean.ply"), short_clean);
+  REQUIRE_THROWS_WITH(PatchDataset(p), Contains("tetrahedron/clean.ply") && Contains("row by row"));
 }

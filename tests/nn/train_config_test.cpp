@@ -25,6 +25,7 @@ TEST_CASE("a config names its models, with shared sections and per-model overrid
   CHECK(configs[1].outputs() == 6);
   CHECK(configs[0].height_map.frame_center == FrameCenter::Point);  // the paper's, by default
   CHECK(configs[1].height_map.frame_center == FrameCenter::Centroid);
+  CHECK(configs[1].data.residual_noise_scale == 0);  // no residual-noise copies by default
   // The resolved YAML reads back to the same config.
   const auto back = parse_train_configs(train_config_to_yaml(configs[1]), "resolved");
   REQUIRE(back.size() == 1);
@@ -65,6 +66,11 @@ TEST_CASE("bad training configs give errors naming the key", "[train][config][er
   REQUIRE_THROWS_WITH(parse_train_configs("optimizer: {lr: -1}\n", "t.yaml"), Contains("'optimizer.lr'"));
   REQUIRE_THROWS_WITH(parse_train_configs("height_map: {frame_center: middle}\n", "t.yaml"),
                       Contains("height_map.frame_center") && Contains("middle"));
+  REQUIRE_THROWS_WITH(parse_train_configs("models: [nonfeature]\nnonfeature:\n  data: {residual_noise_scale: 1.5}\n", "t.yaml"),
+                      Contains("nonfeature.data.residual_noise_scale") && Contains("line 3") && Contains("[0, 1)"));
+  const auto residual = parse_train_configs("models: [nonfeature]\nnonfeature: {data: {residual_noise_scale: 0.2}}\n", "t.yaml");
+  CHECK(residual[0].data.residual_noise_scale == 0.2);
+  CHECK(parse_train_configs(train_config_to_yaml(residual[0]), "resolved")[0].data.residual_noise_scale == 0.2);
 }
 
 TEST_CASE("the shipped configs load", "[train][config]") {
