@@ -57,12 +57,6 @@ classifier:
 # point-centred one 31.3 deg. 100 epochs: at 50 its validation loss was still falling, and on
 # procedural shapes no network had seen, 100 epochs lower RMSE on the CAD-like and the smooth
 # ones alike (docs/tuning/smooth_negatives.md, "Shapes no network has seen").
-# It also trains on a copy of every training cloud with a fifth of its noise
-# (residual_noise_scale): after the first pass the filter gives the nets points far cleaner
-# than the 0.5-2 % of any training cloud (at 1 % noise the filtered points lie about 0.25 % of
-# the diagonal off the surface), and without the copies the CAD-like shapes no network has seen
-# came out worse after filtering than after one pass (docs/tuning/residual_noise.md).
 nonfeature:
   height_map: {frame_center: centroid}
-  data: {residual_noise_scale: 0.2}
   run: {epochs: 100}

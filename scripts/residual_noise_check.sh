@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# How the networks do on the nearly clean points that the filter's later passes give them,
+# on the procedural CAD-like shapes no network has seen (build/tuning/heldout-cad, made by
+# scripts/score_training_meshes.sh heldout-cad). For each model folder, the surface-GT MSAE of
+#   refit: normals re-estimated (--normals-only) at the points that REFERENCE's filter left, and
+#   T:     normals of the 1 % clouds moved toward their clean samples, clean + T (noisy - clean).
+#   scripts/residual_noise_check.sh REFERENCE_MODEL_DIR MODEL_DIR... [-- T...]   (T default 0.2 0.5)
+# Writes build/tuning/residual_noise/. Binaries: $DFNF_BUILD_DIR (default build/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+reference=${1:?usage: scripts/residual_noise_check.sh REFERENCE_MODEL_DIR MODEL_DIR... [-- T...]}
+shift
+models=() scales=()
+while [ $# -gt 0 ] && [ "$1" != -- ]; do models+=("$1"); shift; done
+[ $# -gt 0 ] && shift
+scales=("$@")
+[ ${#scales[@]} -gt 0 ] || scales=(0.2 0.5)
+bin=${DFNF_BUILD_DIR:-build}
+data=build/tuning/heldout-cad
+[ -f $data/manifest.tsv ] || { echo "$data missing: run scripts/score_training_meshes.sh heldout-cad first" >&2; exit 1; }
+meshes=$(printf "cad7-%04d " 0 1 2 3 4 5 6 7)
+out=build/tuning/residual_noise
+mkdir -p $out
+msae() {  # msae INPUT MODEL TAG: normals-only on INPUT, scored; prints the MSAE
+  "$bin/infer/dfnf-infer" --input "$1" --output "$out/$3.ply" --normals-only -m "$2" >/dev/null 2>&1
+  "$bin/infer/dfnf-eval" --dataset $data --mesh "$4" --level 0.01 --result "$out/$3.ply" --json "$out/$3.json" >/dev/null
+  python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['normals_surface_gt']['msae'])" "$out/$3.json"
+}
+# The clouds: REFERENCE's filtered points, and the blends.
+for mesh in $meshes; do
+  "$bin/infer/dfnf-infer" --input $data/$mesh/noise_0.01.ply --output $out/${mesh}_filtered.ply -m "$reference" >/dev/null 2>&1
+  for t in "${scales[@]}"; do
+    python3 - $data/$mesh/clean.ply $data/$mesh/noise_0.01.ply $out/${mesh}_t$t.ply "$t" <<'PY'
+import struct, sys
+clean_path, noisy_path, out_path, t = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+def split(path):  # header, body, record size (both files: x y z as the first three doubles)
+    data = open(path, 'rb').read()
+    end = data.index(b'end_header\n') + len(b'end_header\n')
+    head = data[:end].decode()
+    n = int(head.split('element vertex ')[1].split()[0])
+    return data[:end], data[end:], (len(data) - end) // n, n
+_, cb, cr, n = split(clean_path)
+nh, nb, nr, m = split(noisy_path)
+assert n == m, f"{clean_path}: {n} clean samples for {m} noisy points"
+out = bytearray(nb)
+for i in range(n):
+    c = struct.unpack_from('<3d', cb, i * cr)
+    p = struct.unpack_from('<3d', nb, i * nr)
+    struct.pack_into('<3d', out, i * nr, *(c[k] + t * (p[k] - c[k]) for k in range(3)))
+open(out_path, 'wb').write(nh + bytes(out))
+PY
+  done
+done
+printf '%-28s %8s' model refit; for t in "${scales[@]}"; do printf ' %8s' "T=$t"; done; echo
+for model in "${models[@]}"; do
+  tag=$(basename "$model")
+  sums=()
+  refit=0
+  for mesh in $meshes; do refit=$(echo "$refit + $(msae $out/${mesh}_filtered.ply "$model" ${tag}_${mesh}_refit $mesh)" | bc -l); done
+  printf '%-28s %8.4f' "$model" "$(echo "$refit / 8" | bc -l)"
+  for t in "${scales[@]}"; do
+    s=0
+    for mesh in $meshes; do s=$(echo "$s + $(msae $out/${mesh}_t$t.ply "$model" ${tag}_${mesh}_t$t $mesh)" | bc -l); done
+    printf ' %8.4f' "$(echo "$s / 8" | bc -l)"
+  done
+  echo
+done
