@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 reference=${1:?usage: scripts/residual_noise_check.sh REFERENCE_MODEL_DIR MODEL_DIR... [-- T...]}
 shift
-models=() scales=()
+models=()
 while [ $# -gt 0 ] && [ "$1" != -- ]; do models+=("$1"); shift; done
 [ $# -gt 0 ] && shift
 scales=("$@")
@@ -25,6 +25,11 @@ msae() {  # msae INPUT MODEL TAG: normals-only on INPUT, scored; prints the MSAE
   "$bin/infer/dfnf-infer" --input "$1" --output "$out/$3.ply" --normals-only -m "$2" >/dev/null 2>&1
   "$bin/infer/dfnf-eval" --dataset $data --mesh "$4" --level 0.01 --result "$out/$3.ply" --json "$out/$3.json" >/dev/null
   python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['normals_surface_gt']['msae'])" "$out/$3.json"
+}
+mean_msae() {  # mean_msae SUFFIX: $model's mean MSAE over the clouds $out/MESH_SUFFIX.ply
+  local sum=0
+  for mesh in $meshes; do sum=$(echo "$sum + $(msae $out/${mesh}_$1.ply "$model" ${tag}_${mesh}_$1 $mesh)" | bc -l); done
+  printf ' %8.4f' "$(echo "$sum / 8" | bc -l)"
 }
 # The clouds: REFERENCE's filtered points, and the blends.
 for mesh in $meshes; do
@@ -54,14 +59,8 @@ done
 printf '%-28s %8s' model refit; for t in "${scales[@]}"; do printf ' %8s' "T=$t"; done; echo
 for model in "${models[@]}"; do
   tag=$(basename "$model")
-  sums=()
-  refit=0
-  for mesh in $meshes; do refit=$(echo "$refit + $(msae $out/${mesh}_filtered.ply "$model" ${tag}_${mesh}_refit $mesh)" | bc -l); done
-  printf '%-28s %8.4f' "$model" "$(echo "$refit / 8" | bc -l)"
-  for t in "${scales[@]}"; do
-    s=0
-    for mesh in $meshes; do s=$(echo "$s + $(msae $out/${mesh}_t$t.ply "$model" ${tag}_${mesh}_t$t $mesh)" | bc -l); done
-    printf ' %8.4f' "$(echo "$s / 8" | bc -l)"
-  done
+  printf '%-28s' "$model"
+  mean_msae filtered
+  for t in "${scales[@]}"; do mean_msae "t$t"; done
   echo
 done

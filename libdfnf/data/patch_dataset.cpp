@@ -68,11 +68,10 @@ size_t PatchDataset::patches_per_epoch() const {
 
 PatchDataset::~PatchDataset() = default;
 
-std::unique_ptr<PatchDataset::Cloud> PatchDataset::residual_noise_copy(const Cloud& cloud, const std::string& clean_path,
-                                                                       double r_avg) const {
-  const PointCloud clean = read_point_cloud(clean_path);
-  if (clean.points.size() != cloud.noisy.size())
-    throw Error(clean_path + ": " + std::to_string(clean.points.size()) + " clean samples for a noisy cloud of " +
+std::unique_ptr<PatchDataset::Cloud> PatchDataset::residual_noise_copy(const Cloud& cloud, const Points& clean,
+                                                                       const std::string& clean_path, double r_avg) const {
+  if (clean.size() != cloud.noisy.size())
+    throw Error(clean_path + ": " + std::to_string(clean.size()) + " clean samples for a noisy cloud of " +
                 std::to_string(cloud.noisy.size()) + " points (residual_noise_scale needs them row by row)");
   auto copy = std::make_unique<Cloud>();
   copy->mesh = cloud.mesh;
@@ -80,7 +79,7 @@ std::unique_ptr<PatchDataset::Cloud> PatchDataset::residual_noise_copy(const Clo
   copy->train_points = cloud.train_points;
   copy->noisy.resize(cloud.noisy.size());
   const double s = params_.residual_noise_scale;
-  for (size_t i = 0; i < cloud.noisy.size(); ++i) copy->noisy[i] = clean.points[i] + s * (cloud.noisy[i] - clean.points[i]);
+  for (size_t i = 0; i < cloud.noisy.size(); ++i) copy->noisy[i] = clean[i] + s * (cloud.noisy[i] - clean[i]);
   copy->tree = std::make_unique<KdTree>(copy->noisy);
   copy->maps = std::make_unique<HeightMapGenerator>(copy->noisy, *copy->tree, r_avg, params_.height_map);
   return copy;
@@ -96,6 +95,10 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
       throw Error(params.manifest + ": validation mesh '" + name + "' is not in this dataset");
   const bool hold_out_meshes = !params.validation_meshes.empty();
   std::map<std::string, uint32_t> mesh_index;
+  // The clean samples of the last mesh read: a mesh's noise levels share its clean.ply, and
+  // the manifest lists them together.
+  std::string clean_path;
+  Points clean;
   std::vector<std::vector<uint32_t>> validation_clouds_of_mesh;
   for (const ManifestEntry& e : entries) {
     auto cloud = std::make_unique<Cloud>();
@@ -120,9 +123,15 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
     }
     if (!cloud->train_points.empty()) training_clouds_of_mesh_[it->second].push_back(index);
     if (!cloud->validation_points.empty()) validation_clouds_of_mesh[it->second].push_back(index);
-    const bool residual_copy = params.residual_noise_scale > 0 && !cloud->train_points.empty();
     std::unique_ptr<Cloud> copy;
-    if (residual_copy) copy = residual_noise_copy(*cloud, (root / e.clean).string(), e.r_avg);
+    if (params.residual_noise_scale > 0 && !cloud->train_points.empty()) {
+      const std::string path = (root / e.clean).string();
+      if (path != clean_path) {
+        clean = read_point_cloud(path).points;
+        clean_path = path;
+      }
+      copy = residual_noise_copy(*cloud, clean, path, e.r_avg);
+    }
     clouds_.push_back(std::move(cloud));
     if (copy) {
       training_clouds_of_mesh_[it->second].push_back(static_cast<uint32_t>(clouds_.size()));

@@ -90,7 +90,8 @@ class PatchDataset {
 
  private:
   struct Cloud;
-  std::unique_ptr<Cloud> residual_noise_copy(const Cloud& cloud, const std::string& clean_path, double r_avg) const;
+  std::unique_ptr<Cloud> residual_noise_copy(const Cloud& cloud, const Points& clean, const std::string& clean_path,
+                                             double r_avg) const;
   PatchDatasetParams params_;
   std::vector<std::unique_ptr<Cloud>> clouds_;
   std::vector<std::vector<uint32_t>> training_clouds_of_mesh_;  ///< per training mesh: its cloud indices
