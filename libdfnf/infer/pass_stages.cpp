@@ -45,9 +45,13 @@ void run_batches(const HeightMapGenerator& generator, const Points& centers, Loa
       resize_maps(maps.data(), count, m, input, resized.data());
       data = resized.data();
     }
-    const torch::Tensor x = torch::from_blob(data, {static_cast<int64_t>(count), 1, input, input});
+    torch::Tensor x = torch::from_blob(data, {static_cast<int64_t>(count), 1, input, input});
+    // LibTorch's CPU kernels round a batch of one map differently from any larger batch (the
+    // ResNets by up to 3e-6); a lone map runs twice over, so that a map's output never depends
+    // on how the maps were batched (a tiled run batches each tile's rows).
+    if (count == 1) x = x.repeat({2, 1, 1, 1});
     const auto forward_start = Clock::now();
-    const torch::Tensor out = loaded.model->forward(x).contiguous();
+    const torch::Tensor out = loaded.model->forward(x).narrow(0, 0, static_cast<int64_t>(count)).contiguous();
     work.seconds += since(forward_start);
     work.maps += count;
     consume(first, out, frames);

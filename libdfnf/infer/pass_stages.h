@@ -9,6 +9,8 @@
 ///   - estimate_point_normals: r + r_avg (the centre moves by ϖ·r_avg ≤ r_avg), and the scores
 ///     within the patch radius r;
 ///   - vote_point_normals: max(R_v, R_f)·r_avg.
+/// A row's answers do not depend on the other rows, nor on params.batch_size: a lone map is run
+/// in a batch of two, since LibTorch rounds a batch of one otherwise.
 #include <functional>
 #include <string>
 #include <vector>

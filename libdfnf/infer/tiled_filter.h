@@ -18,10 +18,11 @@
 /// The quantities of the whole cloud (r_avg and its band, the medians behind σ̂ of the voting,
 /// of the update and of the surface, the RMS moves) are reduced over the tiles between sweeps:
 /// medians exactly (core/global_quantile.h), sums exactly (core/exact_sum.h), and every
-/// neighbourhood is read in index order (geometry/kd_tree.h). So every point but the stragglers
-/// gets filter_point_cloud's bits, except that the networks see other batches, whose float
-/// sums may round differently (a score within rounding of the threshold could then flip its
-/// label); and nothing depends on the number of ranks. Rank r runs the tiles t with
+/// neighbourhood is read in index order (geometry/kd_tree.h), and a map's network output does
+/// not depend on the other maps of its batch (infer/pass_stages.h). So every point but the
+/// stragglers gets filter_point_cloud's bits, and nothing depends on the number of ranks. The
+/// bits matter: the passes amplify a difference in the last bit of a position into a label
+/// flip a pass later. Rank r runs the tiles t with
 /// t mod world_size = r; rank 0 splits the input and reads the result.
 #include <functional>
 #include <memory>

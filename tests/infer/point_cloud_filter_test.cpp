@@ -15,6 +15,8 @@
 #include "ground_truth/sample_mesh.h"
 #include "infer/model_set.h"
 #include "io/point_cloud_io.h"
+#include "io/read_mesh.h"
+#include "core/triangle_mesh.h"
 #include "noise/gaussian_noise.h"
 #include "train/tiny_training.h"
 #include "train/trainer.h"
@@ -322,4 +324,25 @@ TEST_CASE("a small dense cluster far from the cloud leaves the cloud's normals a
   double farthest = 0;
   for (size_t i = 0; i < cube.size(); ++i) farthest = std::max(farthest, (filtered_alone[i] - filtered_beside[i]).norm());
   CHECK(farthest < 1e-9 * alone.r_avg);
+}
+
+TEST_CASE("a point's normals do not depend on how the maps were batched", "[infer][slow]") {
+  // The shipped networks on 600 noisy points of a CAD mesh, in batches of 1024, 7 and 1: a
+  // tiled run batches each tile's rows, so its last batch may hold a single map.
+  ModelSet models = load_model_set(std::string(DFNF_SOURCE_DIR) + "/models/default");
+  const Points clean = sample_mesh_by_area(read_mesh(test::real_mesh_path("fandisk")), {600, 2}).points;
+  const Points noisy = add_gaussian_noise(clean, 0.01 * bounding_box_diagonal(clean), 3);
+  InferenceParams params;
+  params.threads = 1;
+  params.batch_size = 1024;
+  const PassResult together = estimate_normals(noisy, models, params);
+  REQUIRE(std::count(together.feature.begin(), together.feature.end(), 1) > 20);  // both normal nets run
+  for (const size_t batch : {size_t(7), size_t(1)}) {
+    INFO("batches of " << batch);
+    params.batch_size = batch;
+    const PassResult apart = estimate_normals(noisy, models, params);
+    CHECK(apart.scores == together.scores);
+    CHECK(apart.normals == together.normals);
+    CHECK(apart.sharp == together.sharp);
+  }
 }

@@ -121,9 +121,10 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
     INFO("worst normal " << worst_angle << " rad, worst position " << worst_move / whole.r_avg << " r_avg, worst score "
                         << worst_score);
     CHECK(same_label == noisy.size());
-    CHECK(worst_angle < 1e-6);  // float rounding inside the networks, whose batches differ
-    CHECK(worst_move < 1e-12 * whole.r_avg);
-    CHECK(worst_score < 1e-5);
+    // The same bits: the passes would amplify a difference in the last bit (infer/tiled_filter.h).
+    CHECK(worst_angle == 0);
+    CHECK(worst_move == 0);
+    CHECK(worst_score == 0);
     if (!move) CHECK(tiled.points == noisy);
     CHECK_FALSE(std::filesystem::exists(dir.file(folder)));  // the tiles are removed
   }
@@ -162,8 +163,8 @@ TEST_CASE("tiles leave statistical outliers out as the whole cloud does", "[infe
   }
   INFO("worst normal " << worst_angle << " rad, worst position " << worst_move / whole.r_avg << " r_avg");
   CHECK(same_label == noisy.size());
-  CHECK(worst_angle < 1e-6);
-  CHECK(worst_move < 1e-12 * whole.r_avg);
+  CHECK(worst_angle == 0);
+  CHECK(worst_move == 0);
   CHECK(moved_outliers > flagged / 2);  // the outliers were put back onto the surface
 }
 
