@@ -56,7 +56,12 @@ classifier:
 # its validation patches the centroid frame's normal is 38.0 deg off the dominant normal, the
 # point-centred one 31.3 deg. 100 epochs: at 50 its validation loss was still falling, and on
 # procedural shapes no network had seen, 100 epochs lower RMSE on the CAD-like and the smooth
-# ones alike (docs/tuning/smooth_negatives.md, "Shapes no network has seen").
+# ones alike (docs/tuning/smooth_negatives.md, "Shapes no network has seen"). Each training
+# cloud also trains as clean + 0.2 × its noise: after a pass the filter hands the net points
+# far cleaner than any training cloud, and these copies teach it that range; on the held-out
+# CAD-like shapes, filtering then takes MSAE from 0.0955 (one pass) to 0.0821, where without
+# them it went from 0.0939 to 0.0933 (docs/tuning/residual_noise.md).
 nonfeature:
   height_map: {frame_center: centroid}
+  data: {residual_noise_scale: 0.2}
   run: {epochs: 100}

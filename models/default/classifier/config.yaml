@@ -16,6 +16,7 @@ data:
   validation_fraction: 0.1
   validation_patches_per_mesh: 500
   exclude_prefix: ""
+  residual_noise_scale: 0
 augment:
   swap_axes: true
   flip_axes: true
