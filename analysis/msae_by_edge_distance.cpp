@@ -18,6 +18,8 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <cstdio>
 #include <filesystem>
 
@@ -113,7 +115,8 @@ int main(int argc, char** argv) {
     const ResultScorer scorer(entry, dataset, meshes);
     const TriangleMesh& mesh = scorer.mesh();
     const Points sharp_set = sample_sharp_set(mesh, detect_sharp_features(mesh), entry.r_avg / 8);
-    const KdTree sharp(sharp_set);  // keeps a reference to sharp_set
+    // A mesh without sharp edges puts every point in the last bin.
+    const std::unique_ptr<KdTree> sharp = sharp_set.empty() ? nullptr : std::make_unique<KdTree>(sharp_set);
     const std::vector<double> edges = {0, 0.5, 1, 2, 3, 5, 1e300};
     for (const std::string& path : inputs) {
       PointCloud cloud = read_point_cloud(path);
@@ -135,11 +138,11 @@ int main(int argc, char** argv) {
       std::vector<double> wrong_sum(edges.size() - 1, 0.0), wrong_count(edges.size() - 1, 0.0);
       double total = 0;
       for (size_t i = 0; i < angles.size(); ++i) {
-        double d2 = 0;
-        sharp.nearest(cloud.points[i], &d2);
+        double d2 = std::numeric_limits<double>::infinity();
+        if (sharp) sharp->nearest(cloud.points[i], &d2);
         const double d = std::sqrt(d2) / entry.r_avg;
         size_t bin = 0;
-        while (d >= edges[bin + 1]) ++bin;
+        while (bin + 2 < edges.size() && d >= edges[bin + 1]) ++bin;
         sum[bin] += angles[i] * angles[i];
         count[bin] += 1;
         if (angles[i] >= kWrongAngle) {

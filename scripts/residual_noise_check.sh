@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # How the networks do on the nearly clean points that the filter's later passes give them,
-# on the procedural CAD-like shapes no network has seen (build/tuning/heldout-cad, made by
-# scripts/score_training_meshes.sh heldout-cad). For each model folder, the surface-GT MSAE of
+# on the procedural shapes no network has seen (build/tuning/heldout-cad, or with
+# DFNF_SET=heldout-smooth the smooth ones; made by scripts/score_training_meshes.sh SET).
+# For each model folder, the mean surface-GT MSAE of
 #   refit: normals re-estimated (--normals-only) at the points that REFERENCE's filter left, and
 #   T:     normals of the 1 % clouds moved toward their clean samples, clean + T (noisy - clean).
 #   scripts/residual_noise_check.sh REFERENCE_MODEL_DIR MODEL_DIR... [-- T...]   (T default 0.2 0.5)
-# Writes build/tuning/residual_noise/. Binaries: $DFNF_BUILD_DIR (default build/).
+# Writes build/tuning/residual_noise/SET/. Binaries: $DFNF_BUILD_DIR (default build/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 reference=${1:?usage: scripts/residual_noise_check.sh REFERENCE_MODEL_DIR MODEL_DIR... [-- T...]}
@@ -16,10 +17,16 @@ while [ $# -gt 0 ] && [ "$1" != -- ]; do models+=("$1"); shift; done
 scales=("$@")
 [ ${#scales[@]} -gt 0 ] || scales=(0.2 0.5)
 bin=${DFNF_BUILD_DIR:-build}
-data=build/tuning/heldout-cad
-[ -f $data/manifest.tsv ] || { echo "$data missing: run scripts/score_training_meshes.sh heldout-cad first" >&2; exit 1; }
-meshes=$(printf "cad7-%04d " 0 1 2 3 4 5 6 7)
-out=build/tuning/residual_noise
+set_name=${DFNF_SET:-heldout-cad}
+case "$set_name" in
+  heldout-cad) meshes=$(printf "cad7-%04d " 0 1 2 3 4 5 6 7) ;;
+  heldout-smooth) meshes=$(printf "smooth7-%04d " 0 1 2 3 4) ;;
+  *) echo "DFNF_SET=$set_name: use heldout-cad or heldout-smooth" >&2; exit 2 ;;
+esac
+count=$(wc -w <<<"$meshes")
+data=build/tuning/$set_name
+[ -f $data/manifest.tsv ] || { echo "$data missing: run scripts/score_training_meshes.sh $set_name first" >&2; exit 1; }
+out=build/tuning/residual_noise/$set_name
 mkdir -p $out
 msae() {  # msae INPUT MODEL TAG: normals-only on INPUT, scored; prints the MSAE
   "$bin/infer/dfnf-infer" --input "$1" --output "$out/$3.ply" --normals-only -m "$2" >/dev/null 2>&1
@@ -29,7 +36,7 @@ msae() {  # msae INPUT MODEL TAG: normals-only on INPUT, scored; prints the MSAE
 mean_msae() {  # mean_msae SUFFIX: $model's mean MSAE over the clouds $out/MESH_SUFFIX.ply
   local sum=0
   for mesh in $meshes; do sum=$(echo "$sum + $(msae $out/${mesh}_$1.ply "$model" ${tag}_${mesh}_$1 $mesh)" | bc -l); done
-  printf ' %8.4f' "$(echo "$sum / 8" | bc -l)"
+  printf ' %8.4f' "$(echo "$sum / $count" | bc -l)"
 }
 # The clouds: REFERENCE's filtered points, and the blends.
 for mesh in $meshes; do
