@@ -28,7 +28,7 @@ data=build/tuning/$set_name
 [ -f $data/manifest.tsv ] || { echo "$data missing: run scripts/score_training_meshes.sh $set_name first" >&2; exit 1; }
 out=build/tuning/residual_noise/$set_name
 mkdir -p $out
-msae() {  # msae INPUT MODEL TAG: normals-only on INPUT, scored; prints the MSAE
+msae() {  # msae INPUT MODEL TAG MESH: normals-only on INPUT, scored against MESH; prints the MSAE
   "$bin/infer/dfnf-infer" --input "$1" --output "$out/$3.ply" --normals-only -m "$2" >/dev/null 2>&1
   "$bin/infer/dfnf-eval" --dataset $data --mesh "$4" --level 0.01 --result "$out/$3.ply" --json "$out/$3.json" >/dev/null
   python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['normals_surface_gt']['msae'])" "$out/$3.json"
