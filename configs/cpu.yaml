@@ -58,10 +58,11 @@ classifier:
 # procedural shapes no network had seen, 100 epochs lower RMSE on the CAD-like and the smooth
 # ones alike (docs/tuning/smooth_negatives.md, "Shapes no network has seen"). Each training
 # cloud also trains as clean + 0.2 × its noise: after a pass the filter hands the net points
-# far cleaner than any training cloud, and these copies teach it that range; on the held-out
-# CAD-like shapes, filtering then takes MSAE from 0.0955 (one pass) to 0.0821, where without
-# them it went from 0.0939 to 0.0933 (docs/tuning/residual_noise.md).
+# far cleaner than any training cloud, and these copies teach it that range. They take a
+# quarter of each mesh's patches: on the held-out shapes that beats half on the CAD-like and
+# the smooth ones alike (MSAE after filtering 0.0784 and 0.0376, against 0.0821 and 0.0395;
+# docs/tuning/residual_noise.md).
 nonfeature:
   height_map: {frame_center: centroid}
-  data: {residual_noise_scale: 0.2}
+  data: {residual_noise_scale: 0.2, residual_noise_share: 0.25}
   run: {epochs: 100}

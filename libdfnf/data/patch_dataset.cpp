@@ -54,6 +54,17 @@ void draw_patches(const std::vector<uint32_t>& clouds, size_t count, PointsOf po
   }
 }
 
+// A training patch of one mesh: from its residual-noise copies with probability `copy_share`
+// (when it has any), else from its noisy clouds.
+template <class PointsOf>
+void draw_training_patches(const std::vector<uint32_t>& clouds, const std::vector<uint32_t>& copies, double copy_share,
+                           size_t count, PointsOf points_of, std::mt19937_64& rng, std::vector<PatchRef>& out) {
+  for (size_t s = 0; s < count; ++s) {
+    const bool from_copy = !copies.empty() && static_cast<double>(rng() >> 11) * 0x1.0p-53 < copy_share;
+    draw_patches(from_copy ? copies : clouds, 1, points_of, rng, out);
+  }
+}
+
 }  // namespace
 
 int PatchDataset::targets_per_sample() const {
@@ -119,6 +130,7 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
     auto [it, inserted] = mesh_index.emplace(e.mesh, static_cast<uint32_t>(mesh_index.size()));
     if (inserted) {
       training_clouds_of_mesh_.emplace_back();
+      residual_copies_of_mesh_.emplace_back();
       validation_clouds_of_mesh.emplace_back();
     }
     if (!cloud->train_points.empty()) training_clouds_of_mesh_[it->second].push_back(index);
@@ -134,7 +146,7 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
     }
     clouds_.push_back(std::move(cloud));
     if (copy) {
-      training_clouds_of_mesh_[it->second].push_back(static_cast<uint32_t>(clouds_.size()));
+      residual_copies_of_mesh_[it->second].push_back(static_cast<uint32_t>(clouds_.size()));
       clouds_.push_back(std::move(copy));
     }
   }
@@ -161,11 +173,16 @@ std::vector<PatchRef> PatchDataset::epoch_patches(int epoch) const {
     std::vector<size_t> meshes;
     for (size_t m = 0; m < training_clouds_of_mesh_.size(); ++m)
       if (!training_clouds_of_mesh_[m].empty()) meshes.push_back(m);
-    for (size_t s = 0; s < params_.patches_per_epoch; ++s)
-      draw_patches(training_clouds_of_mesh_[meshes[rng() % meshes.size()]], 1, points_of, rng, refs);
+    for (size_t s = 0; s < params_.patches_per_epoch; ++s) {
+      const size_t m = meshes[rng() % meshes.size()];
+      draw_training_patches(training_clouds_of_mesh_[m], residual_copies_of_mesh_[m], params_.residual_noise_share, 1,
+                            points_of, rng, refs);
+    }
   } else {
-    for (const auto& clouds : training_clouds_of_mesh_)
-      if (!clouds.empty()) draw_patches(clouds, params_.patches_per_mesh, points_of, rng, refs);
+    for (size_t m = 0; m < training_clouds_of_mesh_.size(); ++m)
+      if (!training_clouds_of_mesh_[m].empty())
+        draw_training_patches(training_clouds_of_mesh_[m], residual_copies_of_mesh_[m], params_.residual_noise_share,
+                              params_.patches_per_mesh, points_of, rng, refs);
   }
   std::shuffle(refs.begin(), refs.end(), rng);
   return refs;

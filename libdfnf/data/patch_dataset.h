@@ -39,9 +39,11 @@ struct PatchDatasetParams {
   std::string exclude_prefix;      ///< meshes whose name starts with this are not trained on ("": none)
   /// > 0: every training cloud also trains as a copy with its noise scaled by this,
   /// clean + s·(noisy − clean) row by row (the mesh's clean.ply), same labels. It stands for the
-  /// nearly clean patches that the filter feeds the nets after its first passes. The copy is
-  /// one more cloud of its mesh, so a mesh's patches split evenly between them. 0: none.
+  /// nearly clean patches that the filter feeds the nets after its first passes. 0: none.
   double residual_noise_scale = 0;
+  /// With copies: the share of each mesh's training patches drawn from them, in (0, 1]; the
+  /// rest come from its noisy clouds.
+  double residual_noise_share = 0.5;
   double validation_fraction = 0.1;  ///< used when validation_meshes is empty
   size_t validation_patches_per_mesh = 500;
   bool swap_axes = true, flip_axes = true;
@@ -94,7 +96,8 @@ class PatchDataset {
                                              double r_avg) const;
   PatchDatasetParams params_;
   std::vector<std::unique_ptr<Cloud>> clouds_;
-  std::vector<std::vector<uint32_t>> training_clouds_of_mesh_;  ///< per training mesh: its cloud indices
+  std::vector<std::vector<uint32_t>> training_clouds_of_mesh_;  ///< per training mesh: its noisy clouds' indices
+  std::vector<std::vector<uint32_t>> residual_copies_of_mesh_;  ///< per training mesh: its residual-noise copies
   size_t training_mesh_count_ = 0;
   std::vector<PatchRef> validation_;
 };

@@ -54,6 +54,9 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   data.read("residual_noise_scale", c.data.residual_noise_scale);
   if (c.data.residual_noise_scale < 0 || c.data.residual_noise_scale >= 1)
     throw Error(data.where("residual_noise_scale") + " must be in [0, 1), not " + std::to_string(c.data.residual_noise_scale));
+  data.read("residual_noise_share", c.data.residual_noise_share);
+  if (!(c.data.residual_noise_share > 0 && c.data.residual_noise_share <= 1))
+    throw Error(data.where("residual_noise_share") + " must be in (0, 1], not " + std::to_string(c.data.residual_noise_share));
 
   const ConfigNode aug = root.section("augment");
   aug.read("swap_axes", c.augment.swap_axes);
@@ -157,7 +160,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       "models: [{}]\noutput_is_final: true\nmodel:\n  stem: {}\n  width: {}\n  input_size: {}\n  classifier_net: {}\n"
       "height_map:\n  radius_scale: {}\n  frame_center: {}\n"
       "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  patches_per_epoch: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
-      "  validation_patches_per_mesh: {}\n  exclude_prefix: \"{}\"\n  residual_noise_scale: {}\n"
+      "  validation_patches_per_mesh: {}\n  exclude_prefix: \"{}\"\n  residual_noise_scale: {}\n  residual_noise_share: {}\n"
       "augment:\n  swap_axes: {}\n  flip_axes: {}\n"
       "loss:\n  feature_target: {}\n  classifier: {}\n  membership_weight: {}\n  sign_invariant: {}\n"
       "optimizer:\n  lr: {}\n  beta1: {}\n  beta2: {}\n  weight_decay: {}\n  lr_decay: {}\n  lr_decay_every: {}\n"
@@ -167,7 +170,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       c.height_map.radius_scale,
       frame_center_name(c.height_map.frame_center),
       c.data.manifest, c.data.patches_per_mesh, c.data.patches_per_epoch, val, c.data.validation_fraction, c.data.validation_patches_per_mesh, c.data.exclude_prefix,
-      c.data.residual_noise_scale,
+      c.data.residual_noise_scale, c.data.residual_noise_share,
       c.augment.swap_axes, c.augment.flip_axes, feature_target_name(c.loss.feature_target), classifier_loss_name(c.loss.classifier),
       c.loss.membership_weight, c.loss.sign_invariant,
       c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,

@@ -36,6 +36,8 @@ struct TrainDataParams {
   /// > 0: each training cloud also trains as a copy with its noise scaled by this, for the
   /// nearly clean patches that the filter's later passes give the nets (data/patch_dataset.h). 0: none.
   double residual_noise_scale = 0;
+  /// With copies: the share of each mesh's training patches that come from them, in (0, 1].
+  double residual_noise_share = 0.5;
 };
 
 /// How the feature net's targets are posed.

@@ -51,6 +51,7 @@ PatchDatasetParams dataset_params(const TrainConfig& c) {
   p.validation_meshes = c.data.validation_meshes;
   p.exclude_prefix = c.data.exclude_prefix;
   p.residual_noise_scale = c.data.residual_noise_scale;
+  p.residual_noise_share = c.data.residual_noise_share;
   p.validation_fraction = c.data.validation_fraction;
   p.validation_patches_per_mesh = c.data.validation_patches_per_mesh;
   p.swap_axes = c.augment.swap_axes;

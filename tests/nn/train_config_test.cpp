@@ -71,6 +71,12 @@ TEST_CASE("bad training configs give errors naming the key", "[train][config][er
   const auto residual = parse_train_configs("models: [nonfeature]\nnonfeature: {data: {residual_noise_scale: 0.2}}\n", "t.yaml");
   CHECK(residual[0].data.residual_noise_scale == 0.2);
   CHECK(parse_train_configs(train_config_to_yaml(residual[0]), "resolved")[0].data.residual_noise_scale == 0.2);
+  CHECK(residual[0].data.residual_noise_share == 0.5);  // copies take half of a mesh's patches by default
+  REQUIRE_THROWS_WITH(parse_train_configs("models: [nonfeature]\nnonfeature:\n  data: {residual_noise_share: 0}\n", "t.yaml"),
+                      Contains("nonfeature.data.residual_noise_share") && Contains("line 3") && Contains("(0, 1]"));
+  const auto share = parse_train_configs(
+      "models: [nonfeature]\nnonfeature: {data: {residual_noise_scale: 0.2, residual_noise_share: 0.25}}\n", "t.yaml");
+  CHECK(parse_train_configs(train_config_to_yaml(share[0]), "resolved")[0].data.residual_noise_share == 0.25);
 }
 
 TEST_CASE("the shipped configs load", "[train][config]") {

@@ -17,6 +17,7 @@ data:
   validation_patches_per_mesh: 500
   exclude_prefix: ""
   residual_noise_scale: 0.2
+  residual_noise_share: 0.25
 augment:
   swap_axes: true
   flip_axes: true

@@ -17,6 +17,7 @@ data:
   validation_patches_per_mesh: 500
   exclude_prefix: ""
   residual_noise_scale: 0.2
+  residual_noise_share: 0.25
 augment:
   swap_axes: true
   flip_axes: true
@@ -33,7 +34,7 @@ optimizer:
   lr_decay: 0.5
   lr_decay_every: 30
 run:
-  output: "build/runs/cpu/nonfeature"
+  output: "build/runs/nf-share25/nonfeature"
   epochs: 100
   batch_size: 64
   seed: 1
