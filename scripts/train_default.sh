@@ -3,7 +3,7 @@
 # net of configs/cpu.yaml, on the train split (datasets/splits/train.txt) at four noise levels
 # plus 300 procedural CAD-like shapes and 100 smooth ones with thin parts (five of them held
 # out for validation), then writes models/default/manifest.json.
-# About 2.5 hours on 2 cores (the run in models/training/cpu: 107, 28 and 31 minutes of
+# About 2.5 hours on 2 cores (the run in models/training/cpu: 107, 28 and 28 minutes of
 # training by the seconds column of its metrics.csv; the classifier shared the machine for part
 # of its run, and alone takes about 16). Checkpoints go to build/runs/cpu every epoch; run
 # the script again after an interruption and it resumes where it stopped.
