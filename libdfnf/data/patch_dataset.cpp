@@ -38,9 +38,12 @@ bool eligible(PatchTask task, bool pair_targets, const PointLabels& labels, size
   return false;
 }
 
+// 64 random bits as a uniform draw in [0, 1).
+double unit_interval(uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
+
 // A uniform draw in [0, 1) from a hash, for the per-point hold-out.
 double unit_hash(uint64_t seed, const std::string& mesh, size_t i) {
-  return static_cast<double>(derive_seed(seed, mesh, 1000003ull + i) >> 11) * 0x1.0p-53;
+  return unit_interval(derive_seed(seed, mesh, 1000003ull + i));
 }
 
 // Appends `count` patches: a uniform cloud of `clouds`, then a uniform point of points_of(cloud).
@@ -60,7 +63,7 @@ template <class PointsOf>
 void draw_training_patches(const std::vector<uint32_t>& clouds, const std::vector<uint32_t>& copies, double copy_share,
                            size_t count, PointsOf points_of, std::mt19937_64& rng, std::vector<PatchRef>& out) {
   for (size_t s = 0; s < count; ++s) {
-    const bool from_copy = !copies.empty() && static_cast<double>(rng() >> 11) * 0x1.0p-53 < copy_share;
+    const bool from_copy = !copies.empty() && unit_interval(rng()) < copy_share;
     draw_patches(from_copy ? copies : clouds, 1, points_of, rng, out);
   }
 }

@@ -133,17 +133,16 @@ TEST_CASE("residual-noise copies train on the same points with a fifth of the no
   CHECK(from_copy > 30);  // 100 patches, split evenly between the cloud and its copy
   CHECK(from_copy < 70);
   // residual_noise_share sets the copies' part of the patches.
-  p.patches_per_mesh = 2000;
   for (const double share : {0.1, 0.75, 1.0}) {
-    p.residual_noise_share = share;
-    const PatchDataset shared(p);
+    PatchDatasetParams shared_params = p;
+    shared_params.patches_per_mesh = 2000;
+    shared_params.residual_noise_share = share;
+    const PatchDataset shared(shared_params);
     size_t copies = 0;
     for (const PatchRef& r : shared.epoch_patches(2)) copies += r.cloud == 1;
     INFO("share " << share);
     CHECK(copies == Approx(2000 * share).margin(90));  // about 4 standard deviations at share 0.5
   }
-  p.patches_per_mesh = 100;
-  p.residual_noise_share = 0.5;
   for (const PatchRef& r : data.validation_patches()) CHECK(r.cloud == 2);
   // The copy's maps are those of clean + 0.2 (noisy − clean), row by row, and its targets are
   // the same points' surface normals.
