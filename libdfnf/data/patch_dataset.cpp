@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <random>
+#include <set>
 
 #include "core/error.h"
 #include "core/threads.h"
@@ -108,6 +109,9 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
     if (std::none_of(entries.begin(), entries.end(), [&](const ManifestEntry& e) { return e.mesh == name; }))
       throw Error(params.manifest + ": validation mesh '" + name + "' is not in this dataset");
   const bool hold_out_meshes = !params.validation_meshes.empty();
+  std::set<std::string> meshes_with_features;
+  for (const ManifestEntry& e : entries)
+    if (e.feature > 0) meshes_with_features.insert(e.mesh);
   std::map<std::string, uint32_t> mesh_index;
   // The clean samples of the last mesh read: a mesh's noise levels share its clean.ply, and
   // the manifest lists them together.
@@ -139,7 +143,8 @@ PatchDataset::PatchDataset(const PatchDatasetParams& params) : params_(params) {
     if (!cloud->train_points.empty()) training_clouds_of_mesh_[it->second].push_back(index);
     if (!cloud->validation_points.empty()) validation_clouds_of_mesh[it->second].push_back(index);
     std::unique_ptr<Cloud> copy;
-    if (params.residual_noise_scale > 0 && !cloud->train_points.empty()) {
+    const bool copied = !params.residual_noise_featured_only || meshes_with_features.count(e.mesh);
+    if (params.residual_noise_scale > 0 && copied && !cloud->train_points.empty()) {
       const std::string path = (root / e.clean).string();
       if (path != clean_path) {
         clean = read_point_cloud(path).points;

@@ -44,6 +44,9 @@ struct PatchDatasetParams {
   /// With copies: the share of each mesh's training patches drawn from them, in (0, 1]; the
   /// rest come from its noisy clouds.
   double residual_noise_share = 0.5;
+  /// With copies: true copies only the clouds of meshes that have feature points (the manifest's
+  /// `feature` column, any level), so shapes without creases train on their noisy clouds alone.
+  bool residual_noise_featured_only = false;
   double validation_fraction = 0.1;  ///< used when validation_meshes is empty
   size_t validation_patches_per_mesh = 500;
   bool swap_axes = true, flip_axes = true;

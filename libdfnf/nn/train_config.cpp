@@ -57,6 +57,11 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   data.read("residual_noise_share", c.data.residual_noise_share);
   if (!(c.data.residual_noise_share > 0 && c.data.residual_noise_share <= 1))
     throw Error(data.where("residual_noise_share") + " must be in (0, 1], not " + std::to_string(c.data.residual_noise_share));
+  std::string copied_meshes = c.data.residual_noise_featured_only ? "with_features" : "all";
+  data.read("residual_noise_meshes", copied_meshes);
+  if (copied_meshes != "all" && copied_meshes != "with_features")
+    throw Error(data.where("residual_noise_meshes") + " must be all or with_features, not '" + copied_meshes + "'");
+  c.data.residual_noise_featured_only = copied_meshes == "with_features";
 
   const ConfigNode aug = root.section("augment");
   aug.read("swap_axes", c.augment.swap_axes);
@@ -161,6 +166,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       "height_map:\n  radius_scale: {}\n  frame_center: {}\n"
       "data:\n  manifest: \"{}\"\n  patches_per_mesh: {}\n  patches_per_epoch: {}\n  validation_meshes: [{}]\n  validation_fraction: {}\n"
       "  validation_patches_per_mesh: {}\n  exclude_prefix: \"{}\"\n  residual_noise_scale: {}\n  residual_noise_share: {}\n"
+      "  residual_noise_meshes: {}\n"
       "augment:\n  swap_axes: {}\n  flip_axes: {}\n"
       "loss:\n  feature_target: {}\n  classifier: {}\n  membership_weight: {}\n  sign_invariant: {}\n"
       "optimizer:\n  lr: {}\n  beta1: {}\n  beta2: {}\n  weight_decay: {}\n  lr_decay: {}\n  lr_decay_every: {}\n"
@@ -170,7 +176,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       c.height_map.radius_scale,
       frame_center_name(c.height_map.frame_center),
       c.data.manifest, c.data.patches_per_mesh, c.data.patches_per_epoch, val, c.data.validation_fraction, c.data.validation_patches_per_mesh, c.data.exclude_prefix,
-      c.data.residual_noise_scale, c.data.residual_noise_share,
+      c.data.residual_noise_scale, c.data.residual_noise_share, c.data.residual_noise_featured_only ? "with_features" : "all",
       c.augment.swap_axes, c.augment.flip_axes, feature_target_name(c.loss.feature_target), classifier_loss_name(c.loss.classifier),
       c.loss.membership_weight, c.loss.sign_invariant,
       c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,

@@ -38,6 +38,8 @@ struct TrainDataParams {
   double residual_noise_scale = 0;
   /// With copies: the share of each mesh's training patches that come from them, in (0, 1].
   double residual_noise_share = 0.5;
+  /// Which meshes get copies: "all", or "with_features" (those with feature points in the manifest).
+  bool residual_noise_featured_only = false;
 };
 
 /// How the feature net's targets are posed.

@@ -52,6 +52,7 @@ PatchDatasetParams dataset_params(const TrainConfig& c) {
   p.exclude_prefix = c.data.exclude_prefix;
   p.residual_noise_scale = c.data.residual_noise_scale;
   p.residual_noise_share = c.data.residual_noise_share;
+  p.residual_noise_featured_only = c.data.residual_noise_featured_only;
   p.validation_fraction = c.data.validation_fraction;
   p.validation_patches_per_mesh = c.data.validation_patches_per_mesh;
   p.swap_axes = c.augment.swap_axes;

@@ -144,6 +144,20 @@ TEST_CASE("residual-noise copies train on the same points with a fifth of the no
     CHECK(copies == Approx(2000 * share).margin(90));  // about 4 standard deviations at share 0.5
   }
   for (const PatchRef& r : data.validation_patches()) CHECK(r.cloud == 2);
+  // residual_noise_featured_only copies only meshes with feature points in the manifest.
+  {
+    PatchDatasetParams featured = p;
+    featured.residual_noise_featured_only = true;
+    CHECK(PatchDataset(featured).clouds() == 3);  // the tetrahedron has feature points
+    std::vector<ManifestEntry> entries = read_manifest(manifest);
+    for (ManifestEntry& e : entries)
+      if (e.mesh == "tetrahedron") e.feature = 0;
+    featured.manifest = dir.file("ds/no_features.tsv");
+    write_manifest(featured.manifest, entries);
+    const PatchDataset uncopied(featured);
+    CHECK(uncopied.clouds() == 2);
+    for (const PatchRef& r : uncopied.epoch_patches(2)) CHECK(r.cloud == 0);
+  }
   // The copy's maps are those of clean + 0.2 (noisy − clean), row by row, and its targets are
   // the same points' surface normals.
   const TinyClouds clouds(dir);

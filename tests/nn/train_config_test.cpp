@@ -77,6 +77,13 @@ TEST_CASE("bad training configs give errors naming the key", "[train][config][er
   const auto share = parse_train_configs(
       "models: [nonfeature]\nnonfeature: {data: {residual_noise_scale: 0.2, residual_noise_share: 0.25}}\n", "t.yaml");
   CHECK(parse_train_configs(train_config_to_yaml(share[0]), "resolved")[0].data.residual_noise_share == 0.25);
+  CHECK_FALSE(share[0].data.residual_noise_featured_only);  // every mesh gets copies by default
+  REQUIRE_THROWS_WITH(parse_train_configs("models: [nonfeature]\nnonfeature:\n  data: {residual_noise_meshes: cad}\n", "t.yaml"),
+                      Contains("nonfeature.data.residual_noise_meshes") && Contains("line 3") && Contains("with_features"));
+  const auto featured = parse_train_configs(
+      "models: [nonfeature]\nnonfeature: {data: {residual_noise_scale: 0.2, residual_noise_meshes: with_features}}\n", "t.yaml");
+  CHECK(featured[0].data.residual_noise_featured_only);
+  CHECK(parse_train_configs(train_config_to_yaml(featured[0]), "resolved")[0].data.residual_noise_featured_only);
 }
 
 TEST_CASE("the shipped configs load", "[train][config]") {
