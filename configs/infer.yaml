@@ -10,7 +10,6 @@ inference:
   max_shift: 6.0            # × σ̂, the farthest a point may move in all
   stop_shift: 0.25          # × σ̂, a pass that moves points less (RMS) ends filtering
   total_shift: 1.0          # × σ̂, the RMS distance from the input that ends filtering; 0 = none
-  residual_noise: 0         # × r_avg, the noise left after a pass (σ̂ measured again) that ends filtering; 0 = never
   perturb: true             # the paper's perturbation of feature points' map centres
   batch_size: 1024          # maps per network call
   vote: true                # plane voting over every point

@@ -23,9 +23,8 @@ struct InferenceParams {
   /// Noise-adaptive filtering: σ̂ is measured on the input, about quadric fits so that curvature
   /// is not read as noise (geometry/surface_noise.h); no point moves further than
   /// max_shift·σ̂ from where it started, filtering stops after a pass whose RMS move is below
-  /// stop_shift·σ̂, once the points are total_shift·σ̂ (RMS) from the input, or once the noise
-  /// left about the surface is at most residual_noise·r_avg. A clean cloud (σ̂ ≈ 0) passes
-  /// nearly untouched. false: κ full passes.
+  /// stop_shift·σ̂, or once the points are total_shift·σ̂ (RMS) from the input. A clean cloud
+  /// (σ̂ ≈ 0) passes nearly untouched. false: κ full passes.
   bool adaptive = true;
   double max_shift = 6.0;           ///< × σ̂, the farthest a point may move in all (adaptive)
   double stop_shift = 0.25;         ///< × σ̂, a pass that moves points less ends filtering (adaptive)
@@ -33,12 +32,6 @@ struct InferenceParams {
   /// σ along the normals moves the points by about σ (RMS), and moving them further erodes the
   /// surface. The pass that crosses it is scaled back onto it. 0 = no such budget.
   double total_shift = 1.0;
-  /// × r_avg of the filtered cloud (adaptive): after a pass that did not end filtering otherwise,
-  /// σ̂ is measured again on the moved points, and a value at or under this ends filtering.
-  /// 0 (the default) = never. 0.06 suits curved shapes at low noise, where a second pass's drift
-  /// costs more than the noise it removes, but stops flat-faced CAD shapes at 1 % noise one
-  /// pass early (docs/tuning/stage_ablation.md, "The noise left after a pass").
-  double residual_noise = 0;
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
   size_t batch_size = 1024;         ///< maps per network call
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)

@@ -239,14 +239,6 @@ std::string adaptive_stop_reason(const InferenceParams& params, int iteration, i
   return "";
 }
 
-std::string residual_stop_reason(const InferenceParams& params, int iteration, double left, double r_avg) {
-  if (!(params.residual_noise > 0) || left > params.residual_noise * r_avg) return "";
-  char text[160];
-  std::snprintf(text, sizeof text, "pass %d left noise %.3g about the surface, at most %.3g × its spacing %.3g", iteration,
-                left, params.residual_noise, r_avg);
-  return text;
-}
-
 void vote_point_normals(const Points& cloud, const KdTree& tree, double r_avg, double plane_noise,
                         const InferenceParams& params, const std::vector<size_t>* rows, const Normals& plain,
                         PassResult& pass, StageTimes& times) {

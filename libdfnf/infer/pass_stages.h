@@ -61,10 +61,6 @@ void vote_point_normals(const Points& cloud, const KdTree& tree, double r_avg, d
 std::string adaptive_stop_reason(const InferenceParams& params, int iteration, int passes, double moved, double travelled,
                                  double noise);
 
-/// Why adaptive filtering ends after pass `iteration` because the noise `left` about the surface
-/// of the moved points is at most residual_noise × their spacing `r_avg`, or "" if it is not.
-std::string residual_stop_reason(const InferenceParams& params, int iteration, double left, double r_avg);
-
 /// The perturbed centres of step 4: p̃_i for feature points, p_i for the others, for `rows`
 /// (entries of other points are p_i). `neighbors_radius` is the patch radius; `scores` are ϖ;
 /// `cloud` is not changed.

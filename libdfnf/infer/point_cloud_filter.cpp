@@ -125,8 +125,8 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
                               StageTimes* times, const ProgressCallback& on_progress) {
   if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
   if (params.adaptive &&
-      !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0 && params.residual_noise >= 0))
-    throw Error("inference: max_shift, stop_shift, total_shift and residual_noise must be 0 or positive");
+      !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
+    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
   StageTimes local;
   StageTimes& t = times ? *times : local;
   const int passes = params.move_points ? params.iterations : 1;
@@ -161,16 +161,6 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
       pass.noise = noise;
       const double travelled = adaptive && params.total_shift > 0 ? scale_back(cloud, start, params.total_shift * noise, pass.typical) : 0;
       if (adaptive) pass.stopped = adaptive_stop_reason(params, iteration, passes, pass.moved, travelled, noise);
-      if (adaptive && params.residual_noise > 0 && pass.stopped.empty()) {
-        const KdTree moved_tree(cloud);
-        AverageSpacingParams spacing = params.spacing;
-        spacing.threads = params.threads;
-        std::vector<uint8_t> typical;
-        const double r_moved = compute_average_spacing(cloud, moved_tree, spacing, &typical);
-        SurfaceNoiseParams noise_params;
-        noise_params.threads = params.threads;
-        pass.stopped = residual_stop_reason(params, iteration, estimate_surface_noise(cloud, noise_params, &typical), r_moved);
-      }
       t.update += since(begin);
     }
     if (on_progress) on_progress(iteration, planned, params.move_points ? "update" : "voting", 1.0);

@@ -568,8 +568,8 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   const InferenceParams& params = s.params;
   if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
   if (params.adaptive &&
-      !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0 && params.residual_noise >= 0))
-    throw Error("inference: max_shift, stop_shift, total_shift and residual_noise must be 0 or positive");
+      !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
+    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
   torch::set_num_threads(resolve_threads(params.threads));
   s.progress = on_progress;
   const size_t n = s.points_total;  // the inliers, where outliers were excluded
@@ -891,12 +891,6 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
       update(noise, adaptive, summary.moved, travelled);
       summary.noise = noise;
       if (adaptive) summary.stopped = adaptive_stop_reason(params, iteration, passes, summary.moved, travelled, noise);
-      if (adaptive && params.residual_noise > 0 && summary.stopped.empty()) {
-        const double pass_r_avg = r_avg;
-        measure_spacing();  // of the moved points; the next pass measures them again
-        summary.stopped = residual_stop_reason(params, iteration, surface_noise(), r_avg);
-        r_avg = s.r_avg = pass_r_avg;
-      }
       t.update += since(begin);
     }
     summary.stragglers = s.stragglers;

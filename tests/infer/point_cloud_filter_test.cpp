@@ -177,15 +177,8 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     CHECK(std::sqrt(sum / noisy.size()) == Approx(adaptive.total_shift * held.noise).epsilon(1e-6));
     CHECK(seen == std::vector<int>{1});  // 1 % noise moves the points past 0.3 σ̂ in one pass
     CHECK_THAT(held.stopped, Contains("from the input, past 0.3"));
-    // The noise left after a pass: σ̂ of the moved points at most residual_noise × their spacing
-    // ends filtering, saying so; 0 lets every pass run.
+    // Without the budget every pass runs here, and the last says so.
     adaptive.total_shift = 0;
-    adaptive.residual_noise = 1e9;
-    Points settled = noisy;
-    const PassResult quiet = filter_counting(settled);
-    CHECK(seen == std::vector<int>{1});
-    CHECK_THAT(quiet.stopped, Contains("pass 1 left noise"));
-    adaptive.residual_noise = 0;
     Points every = noisy;
     const PassResult all = filter_counting(every);
     CHECK(seen == std::vector<int>{1, 2, 3});

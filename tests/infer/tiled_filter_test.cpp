@@ -89,12 +89,10 @@ TEST_CASE("tiles with halos give every point the untiled result", "[infer][tiles
   params.threads = 1;
   params.iterations = 3;
 
-  // The third run stops on the noise left after pass 1: the tiles measure it as one cloud does.
-  for (const int run : {0, 1, 2}) {
+  for (const int run : {0, 1}) {
     const bool move = run > 0;
-    INFO((move ? "filtering" : "normals only") << (run == 2 ? ", stopped by the noise left" : ""));
+    INFO((move ? "filtering" : "normals only"));
     params.move_points = move;
-    params.residual_noise = run == 2 ? 1e9 : InferenceParams{}.residual_noise;
     Points untiled = noisy;
     int untiled_passes = 0;
     std::string stopped;
