@@ -20,7 +20,7 @@ spacing:
   k: 6                      # r_avg: mean distance to the k nearest neighbours
   band: 4.0                 # ... over the points whose own spacing is within this factor of the median
 voting:
-  radius: 2.5               # R_v, × r_avg
+  radius: 2.0               # R_v, × r_avg
   fit_radius: 5.0           # R_f, × r_avg
   fit_normal_sigma: 0.7
   fit_iterations: 3

@@ -37,7 +37,7 @@
 namespace dfnf {
 
 struct NormalVotingParams {
-  double radius = 2.5;           ///< R_v, × r_avg: the candidates, the voters and their spatial scale
+  double radius = 2.0;           ///< R_v, × r_avg: the candidates, the voters and their spatial scale
   double fit_radius = 5.0;       ///< R_f, × r_avg: the refit's ball and spatial scale
   double fit_normal_sigma = 0.7; ///< the refit's normal agreement, against the refitted normal
   int fit_iterations = 3;        ///< reweighted PCA steps of the refit

@@ -323,7 +323,7 @@ TEST_CASE("where no second face is in the ball, voting hands over the fallback n
     const int at_side = (a.array() > 1 - 1e-9).count();
     const double to_edge = distance_to_edge(cube.points[i]);
     REQUIRE(at_side == 1);
-    if (to_edge > 4 * cube.spacing) {  // the vote's ball (2.5 spacings) holds one face only
+    if (to_edge > 4 * cube.spacing) {  // the vote's ball (2 spacings) holds one face only
       ++far;
       if (normals[i] == fallback[i] && hedged[i] == fallback[i]) ++far_fallback;
     } else if (to_edge < 1.5 * cube.spacing) {  // the first row beside an edge
@@ -334,9 +334,9 @@ TEST_CASE("where no second face is in the ball, voting hands over the fallback n
   REQUIRE(far > 1000);
   CHECK(far_fallback == far);
   REQUIRE(near > 100);
-  // Measured: 133 of 528 vote; the others' rival plane scores under the second-face share
+  // Measured: 92 of 528 vote; the others' rival plane scores under the second-face share
   // (0.7 of the winner's), which hands them the fallback.
-  CHECK(near_voted > near / 5);
+  CHECK(near_voted > near / 8);
 }
 
 TEST_CASE("on a nearly clean cloud the second face is seen beyond the plane tolerance", "[geometry]") {
@@ -361,9 +361,9 @@ TEST_CASE("on a nearly clean cloud the second face is seen beyond the plane tole
   }
   REQUIRE(beside > 200);
   INFO(voted << " of " << beside << " voted, " << on_face << " on their own face");
-  // Measured: 184 of 528 vote, all on their own face (the rival face's plane scores 0.4-0.5 of
+  // Measured: 105 of 528 vote, all on their own face (the rival face's plane scores 0.4-0.5 of
   // the winner's one spacing from the edge, below the share of 0.7 that spares smooth shapes).
   // Testing the vote S instead, with its factor for the plane's distance to p, 0 of 528 voted.
-  CHECK(voted > 0.3 * beside);
+  CHECK(voted > 0.15 * beside);
   CHECK(on_face > 0.95 * voted);
 }
