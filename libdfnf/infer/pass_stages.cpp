@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/error.h"
 #include "core/threads.h"
 #include "geometry/kd_tree.h"
 #include "geometry/normal_voting.h"
@@ -219,6 +220,12 @@ void estimate_point_normals(const Points& cloud, const KdTree& tree, const PassM
     if (!pass.feature[plain_rows[k]]) pass.normals[plain_rows[k]] = dominant[k];
   }
   times.normals += since(start);
+}
+
+void check_pass_params(const InferenceParams& params) {
+  if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
+  if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
+    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
 }
 
 std::string adaptive_stop_reason(const InferenceParams& params, int iteration, int passes, double moved, double travelled,

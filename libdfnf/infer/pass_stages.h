@@ -55,6 +55,10 @@ void vote_point_normals(const Points& cloud, const KdTree& tree, double r_avg, d
                         const InferenceParams& params, const std::vector<size_t>* rows, const Normals& plain,
                         PassResult& pass, StageTimes& times);
 
+/// Throws dfnf::Error unless κ ≥ 1 and, when adaptive, max_shift, stop_shift and total_shift
+/// are 0 or positive: the checks that the whole-cloud and the tiled filter share.
+void check_pass_params(const InferenceParams& params);
+
 /// Why adaptive filtering ends after pass `iteration` of at most `passes`, or "" if it goes on:
 /// `travelled` > 0 (the RMS distance from the input, past total_shift × `noise`, before it was
 /// scaled back), `moved` (this pass's RMS move) under stop_shift × `noise`, or the last pass.

@@ -123,10 +123,7 @@ double scale_back(Points& cloud, const Points& start, double budget, const std::
 
 PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferenceParams& params, const PassCallback& on_pass,
                               StageTimes* times, const ProgressCallback& on_progress) {
-  if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
-  if (params.adaptive &&
-      !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
-    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
+  check_pass_params(params);
   StageTimes local;
   StageTimes& t = times ? *times : local;
   const int passes = params.move_points ? params.iterations : 1;

@@ -566,10 +566,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   State& s = *state_;
   s.models = &models;
   const InferenceParams& params = s.params;
-  if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
-  if (params.adaptive &&
-      !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
-    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
+  check_pass_params(params);
   torch::set_num_threads(resolve_threads(params.threads));
   s.progress = on_progress;
   const size_t n = s.points_total;  // the inliers, where outliers were excluded

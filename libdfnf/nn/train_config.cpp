@@ -26,6 +26,9 @@ std::string classifier_loss_name(ClassifierLoss loss) { return loss == Classifie
 
 namespace {
 
+// data.residual_noise_meshes: which meshes get residual-noise copies.
+const char* copied_meshes_name(bool featured_only) { return featured_only ? "with_features" : "all"; }
+
 TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_final) {
   TrainConfig c;
   c.kind = kind;
@@ -57,7 +60,7 @@ TrainConfig parse_one(const ConfigNode& root, ModelKind kind, bool output_is_fin
   data.read("residual_noise_share", c.data.residual_noise_share);
   if (!(c.data.residual_noise_share > 0 && c.data.residual_noise_share <= 1))
     throw Error(data.where("residual_noise_share") + " must be in (0, 1], not " + std::to_string(c.data.residual_noise_share));
-  std::string copied_meshes = c.data.residual_noise_featured_only ? "with_features" : "all";
+  std::string copied_meshes = copied_meshes_name(c.data.residual_noise_featured_only);
   data.read("residual_noise_meshes", copied_meshes);
   if (copied_meshes != "all" && copied_meshes != "with_features")
     throw Error(data.where("residual_noise_meshes") + " must be all or with_features, not '" + copied_meshes + "'");
@@ -176,7 +179,7 @@ std::string train_config_to_yaml(const TrainConfig& c) {
       c.height_map.radius_scale,
       frame_center_name(c.height_map.frame_center),
       c.data.manifest, c.data.patches_per_mesh, c.data.patches_per_epoch, val, c.data.validation_fraction, c.data.validation_patches_per_mesh, c.data.exclude_prefix,
-      c.data.residual_noise_scale, c.data.residual_noise_share, c.data.residual_noise_featured_only ? "with_features" : "all",
+      c.data.residual_noise_scale, c.data.residual_noise_share, copied_meshes_name(c.data.residual_noise_featured_only),
       c.augment.swap_axes, c.augment.flip_axes, feature_target_name(c.loss.feature_target), classifier_loss_name(c.loss.classifier),
       c.loss.membership_weight, c.loss.sign_invariant,
       c.optimizer.lr, c.optimizer.beta1, c.optimizer.beta2,
