@@ -19,10 +19,10 @@ filters:
   # CGAL bilateral_smooth_point_set, from PCA normals; one iteration is one CGAL call
   bilateral: {k: 30, sharpness_deg: 25, iterations: 3, initial: {k: 100}}
   # CGAL wlop_simplify_and_regularize_point_set, every point kept
-  wlop: {radius: 4, iterations: 35}
+  wlop: {radius: 3.5, iterations: 20}
   # rounds (kappa) x: PCA normals, then dfnf's weighted position update
-  pca+update: {rounds: 1, normals: {k: 100}, update: {k: 20, iterations: 10, normal_sigma: 0.35, sheet_scale: 2, min_sheet: 0.1}}
+  pca+update: {rounds: 1, normals: {k: 100}, update: {k: 20, iterations: 10, normal_sigma: 0.5, sheet_scale: 2, min_sheet: 0.1}}
   # the same with bilateral normals
-  bf+update: {rounds: 6, normals: {radius: 5, sigma_deg: 20, iterations: 5, initial: {k: 100}}, update: {k: 20, iterations: 10, normal_sigma: 0.35, sheet_scale: 2, min_sheet: 0.1}}
+  bf+update: {rounds: 2, normals: {radius: 5, sigma_deg: 20, iterations: 5, initial: {k: 100}}, update: {k: 20, iterations: 10, normal_sigma: 0.5, sheet_scale: 2, min_sheet: 0.1}}
   # Lu et al. 2018: rounds x: PCA normals, then the plain update (no normal or sheet weights)
-  pca+lu2018: {rounds: 1, normals: {k: 100}, update: {k: 20, iterations: 10}}
+  pca+lu2018: {rounds: 1, normals: {k: 100}, update: {k: 10, iterations: 10}}

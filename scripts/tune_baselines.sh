@@ -17,9 +17,8 @@
 #     DFNF_BUILD_DIR   the build folder with train/dfnf-dataset and infer/dfnf-compare (build)
 #     DFNF_THREADS     threads per run (0 = all cores; default 1)
 # --dry-run prints the runs without running them; --collect tabulates the runs that finished
-# (an interrupted grid) without starting others. Measured on 2 cores shared with a training run,
-# at nice 19: the first run (every method) 19 minutes, the second 31; the other three are
-# lighter (PCA, jet, jet smoothing, bilateral and the two PCA-driven updates only).
+# (an interrupted grid) without starting others. Alone on 2 cores with DFNF_THREADS=2 the nine
+# runs take 10 minutes, the first (every method) 3.5 of them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${DFNF_BUILD_DIR:-build}
@@ -70,8 +69,9 @@ def flow(d):
 weighted = {"k": 20, "iterations": 10, "normal_sigma": 0.35, "sheet_scale": 2, "min_sheet": 0.1}
 bf_normals = {"radius": 5, "sigma_deg": 20, "iterations": 5, "initial": {"k": 100}}
 # Each grid starts with the struct defaults, so that the first run is the untuned reference.
-# VCM, BF, BF+update and WLOP cost the most (WLOP 30 to 60 s a cloud, more than the rest of a
-# run together) and are the furthest behind the best baselines: they keep their defaults.
+# VCM and BF normals cost the most and are the furthest behind the best estimators: they keep
+# their defaults. The update-driven filters also vary the update's own σ_n and k, and WLOP its
+# radius and iterations (explored first with dfnf-compare on the same clouds).
 grids = {
     ("normals", "pca"): product(k=[100, 50, 150]),
     ("normals", "jet"): product(k=[100, 50, 150], degree=[2]),
@@ -80,10 +80,13 @@ grids = {
     ("filters", "jet-smooth"): product(k=[100, 50, 150], degree=[2]),
     ("filters", "bilateral"): [dict(k=k, sharpness_deg=25, iterations=i, initial={"k": 100})
                                for k, i in [(60, 3), (30, 3), (60, 1), (100, 3)]],
-    ("filters", "wlop"): [dict(radius=4, iterations=35)],
-    ("filters", "pca+update"): [dict(rounds=n, normals={"k": k}, update=weighted)
-                                for n, k in [(6, 100), (1, 100), (2, 100), (4, 100), (2, 150)]],
-    ("filters", "bf+update"): [dict(rounds=6, normals=bf_normals, update=weighted)],
+    ("filters", "wlop"): [dict(radius=r, iterations=i) for r, i in [(4, 35), (3, 35), (3, 20), (3.5, 20), (3, 10)]],
+    ("filters", "pca+update"): [dict(rounds=n, normals={"k": k}, update=dict(weighted, **u))
+                                for n, k, u in [(6, 100, {}), (1, 100, {}), (2, 100, {}), (4, 100, {}), (2, 150, {}),
+                                                (1, 100, {"normal_sigma": 0.5}), (1, 100, {"normal_sigma": 0.7}),
+                                                (1, 100, {"k": 30, "normal_sigma": 0.5}), (2, 100, {"normal_sigma": 0.5})]],
+    ("filters", "bf+update"): [dict(rounds=n, normals=bf_normals, update=dict(weighted, **u))
+                               for n, u in [(6, {}), (2, {}), (1, {}), (2, {"normal_sigma": 0.5})]],
     ("filters", "pca+lu2018"): [dict(rounds=n, normals={"k": 100}, update={"k": k, "iterations": i})
                                 for n, k, i in [(1, 20, 10), (2, 20, 10), (1, 10, 10), (4, 20, 10), (2, 10, 10)]],
 }
@@ -119,10 +122,12 @@ for g in range(size):
             continue
         if not os.path.exists(jsonl):
             start = time.time()
-            subprocess.run(cmd + ["--jsonl", jsonl + ".part"], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            # dfnf-compare writes only .jsonl names; the finished file is renamed into place.
+            partial = jsonl[:-len(".jsonl")] + ".part.jsonl"
+            subprocess.run(cmd + ["--jsonl", partial], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
             with open(jsonl + ".seconds", "w") as f:
                 f.write(f"{time.time() - start:.1f}\n")
-            os.rename(jsonl + ".part", jsonl)
+            os.rename(partial, jsonl)
         run_seconds += float(open(jsonl + ".seconds").read())
         for line in open(jsonl):
             cloud = json.loads(line)
@@ -141,8 +146,8 @@ def mean(xs):
 
 md = ["## Baseline tuning on training meshes", "",
       f"Made by `{command_line}` (the runs took {minutes:.0f} minutes on {os.cpu_count()} cores). Clouds: seed 7, 20,000 points, "
-      "1 % noise; cad = " + ", ".join(open(f"{sets['cad']}/split.txt").read().split()) + "; smooth = " +
-      ", ".join(open(f"{sets['smooth']}/split.txt").read().split()) + ". Score: the mean of the two sets' means, "
+      "1 % noise; cad = " + ", ".join(open(f"{sets['cad']}.split.txt").read().split()) + "; smooth = " +
+      ", ".join(open(f"{sets['smooth']}.split.txt").read().split()) + ". Score: the mean of the two sets' means, "
       "surface-GT MSAE (rad²) for the normal estimators, RMSE ×1e-3 for the filters. **bold**: chosen, written to "
       "configs/baselines.yaml.", ""]
 best = {}

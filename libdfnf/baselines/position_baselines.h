@@ -11,7 +11,7 @@
 ///   - WLOP (CGAL wlop_simplify_and_regularize_point_set, Huang 2009): all points kept
 ///     (select 100 %), neighbour radius 4·r_avg, 35 iterations. Its output order does not
 ///     follow the input, so only position metrics apply to it. Not CGAL's default radius,
-///     8·r_avg, which more than doubles the error (docs/tuning/position_baselines.md);
+///     8·r_avg, which is too wide for these clouds (docs/tuning/position_baselines.md);
 ///   - "pca+update" and "bf+update": κ = `rounds` times, estimate PCA or BF normals on the
 ///     current cloud, then the position update (filter/position_update.h, with its normal and
 ///     sheet weights); the final normals are estimated once more on the filtered cloud;
