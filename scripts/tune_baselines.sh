@@ -69,8 +69,8 @@ def flow(d):
 weighted = {"k": 20, "iterations": 10, "normal_sigma": 0.35, "sheet_scale": 2, "min_sheet": 0.1}
 bf_normals = {"radius": 5, "sigma_deg": 20, "iterations": 5, "initial": {"k": 100}}
 # Each grid starts with the struct defaults, so that the first run is the untuned reference.
-# VCM and BF normals cost the most and are the furthest behind the best estimators: they keep
-# their defaults. The update-driven filters also vary the update's own σ_n and k, and WLOP its
+# VCM and BF normals keep their defaults, at which they trail PCA and jet on these clouds. The
+# update-driven filters also vary the update's own σ_n and k, and WLOP its
 # radius and iterations (explored first with dfnf-compare on the same clouds).
 grids = {
     ("normals", "pca"): product(k=[100, 50, 150]),
