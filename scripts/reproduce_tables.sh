@@ -12,11 +12,14 @@
 #   results/density.md   fandisk at 10K, 50K and 100K points (1 % noise);
 #   results/outliers.md  fandisk at 1 % noise with 0, 3, 6 and 9 % outliers;
 #   results/outliers_step.md  the same with dfnf's outlier step (dfnf-infer --outliers);
+#   results/unseen.md    meshes in neither split (datasets/splits/unseen.txt), CAD-like and
+#                        smooth at 1 % noise: a check that the ratios hold on shapes no one
+#                        tuned on;
 #   results/scans.md     real scans (libcgal-demo's data/points_3) and two synthetic scans of
 #                        relief shapes: harm on the clean scan, and
 #                        the noise removed at 0.5 % and 1 % against the classical filters.
 # About 70 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/);
-# DFNF_TABLES=cad,scans (a comma list of cad, smooth, virtual_scans, density, outliers, scans)
+# DFNF_TABLES=cad,scans (a comma list of cad, smooth, virtual_scans, unseen, density, outliers, scans)
 # remakes only those.
 #   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/default)
 set -euo pipefail
@@ -27,7 +30,7 @@ written=""
 want() { [[ ",$tables," == *",all,"* || ",$tables," == *",$1,"* ]]; }
 [ -n "${tables//,/}" ] || { echo "DFNF_TABLES: no table named" >&2; exit 2; }
 for t in ${tables//,/ }; do
-  case $t in all|cad|smooth|virtual_scans|density|outliers|scans) ;; *) echo "DFNF_TABLES: unknown table '$t'" >&2; exit 2 ;; esac
+  case $t in all|cad|smooth|virtual_scans|unseen|density|outliers|scans) ;; *) echo "DFNF_TABLES: unknown table '$t'" >&2; exit 2 ;; esac
 done
 bash scripts/setup.sh
 bash datasets/get_meshes.sh >/dev/null
@@ -42,9 +45,11 @@ test_set=build/datasets/test_tables
 { want cad || want smooth || want outliers; } && [ ! -f "$test_set/manifest.tsv" ] &&
   "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/test.txt --output "$test_set" \
     --levels 0.01,0.015 >/dev/null
-group() { sed -n "/^# $1/,/^# $2/p" datasets/splits/test.txt | grep -v '^#' | grep -v '^$' | paste -sd, -; }
-cad=$(group CAD smooth)
-smooth=$(sed -n '/^# smooth/,$p' datasets/splits/test.txt | grep -v '^#' | grep -v '^$' | paste -sd, -)
+# The meshes of a split file's "# CAD-like" and "# smooth" groups, comma-separated.
+cad_group() { sed -n '/^# CAD/,/^# smooth/p' "$1" | grep -v '^#' | grep -v '^$' | paste -sd, -; }
+smooth_group() { sed -n '/^# smooth/,$p' "$1" | grep -v '^#' | grep -v '^$' | paste -sd, -; }
+cad=$(cad_group datasets/splits/test.txt)
+smooth=$(smooth_group datasets/splits/test.txt)
 
 if want cad; then
   "$bin" -d "$test_set" -m "$model" --mesh "$cad" --levels 0.01,0.015 \
@@ -72,6 +77,27 @@ if want virtual_scans; then
     --note "$(note "dfnf-dataset --scan-viewpoints 4, dfnf-compare --levels 0.005")" \
     -o results/virtual_scans.md --jsonl results/raw/virtual_scans.jsonl
   written+=" results/virtual_scans.md"
+fi
+
+# Meshes in neither split: the same tables at 1 % noise, one section per group.
+if want unseen; then
+  unseen_set=build/datasets/unseen_tables
+  [ -f "$unseen_set/manifest.tsv" ] ||
+    "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/unseen.txt --output "$unseen_set" \
+      --levels 0.01 >/dev/null
+  unseen_cad=$(cad_group datasets/splits/unseen.txt)
+  unseen_smooth=$(smooth_group datasets/splits/unseen.txt)
+  "$bin" -d "$unseen_set" -m "$model" --mesh "$unseen_cad" --levels 0.01 \
+    --tables normals,filtered-normals,rmse,chamfer,classification \
+    --title "CAD-like meshes in neither split" --note "$(note "dfnf-compare --mesh $unseen_cad --levels 0.01")" \
+    -o build/datasets/unseen_cad.md --jsonl results/raw/unseen_cad.jsonl
+  "$bin" -d "$unseen_set" -m "$model" --mesh "$unseen_smooth" --levels 0.01 \
+    --tables normals,filtered-normals,rmse,chamfer \
+    --title "Smooth meshes in neither split" --note "$(note "dfnf-compare --mesh $unseen_smooth --levels 0.01")" \
+    -o build/datasets/unseen_smooth.md --jsonl results/raw/unseen_smooth.jsonl
+  { cat build/datasets/unseen_cad.md; echo; cat build/datasets/unseen_smooth.md; } > results/unseen.md.tmp
+  mv results/unseen.md.tmp results/unseen.md
+  written+=" results/unseen.md"
 fi
 
 if want density; then
