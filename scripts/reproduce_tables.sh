@@ -18,7 +18,7 @@
 #   results/scans.md     real scans (libcgal-demo's data/points_3) and two synthetic scans of
 #                        relief shapes: harm on the clean scan, and
 #                        the noise removed at 0.5 % and 1 % against the classical filters.
-# About 70 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/);
+# About 40 minutes on 2 cores. DFNF_BUILD_DIR picks the build folder (default build/);
 # DFNF_TABLES=cad,scans (a comma list of cad, smooth, virtual_scans, unseen, density, outliers, scans)
 # remakes only those.
 #   scripts/reproduce_tables.sh [MODEL_DIR]    (default models/default)
@@ -82,6 +82,10 @@ fi
 # Meshes in neither split: the same tables at 1 % noise, one section per group.
 if want unseen; then
   unseen_set=build/datasets/unseen_tables
+  if grep -qxFf <(grep -hv -e '^#' -e '^$' datasets/splits/train.txt datasets/splits/test.txt) \
+      <(grep -v -e '^#' -e '^$' datasets/splits/unseen.txt); then
+    echo "datasets/splits/unseen.txt: a mesh is also in train.txt or test.txt" >&2; exit 1
+  fi
   [ -f "$unseen_set/manifest.tsv" ] ||
     "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/unseen.txt --output "$unseen_set" \
       --levels 0.01 >/dev/null

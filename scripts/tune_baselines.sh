@@ -35,9 +35,9 @@ for set_name in cad smooth; do
   if [ ! -f "$data/manifest.tsv" ] && [ -z "$dry_run" ]; then
     mkdir -p "$data"
     tr ' ' '\n' <<<"${set_meshes[$set_name]}" > "$data.split.txt"
-    # No test mesh may enter.
-    if grep -qxFf <(grep -v -e '^#' -e '^$' datasets/splits/test.txt) "$data.split.txt"; then
-      echo "$data.split.txt: a tuning mesh is in datasets/splits/test.txt" >&2; exit 1
+    # No test mesh, nor a mesh of the generalisation check, may enter.
+    if grep -qxFf <(grep -hv -e '^#' -e '^$' datasets/splits/test.txt datasets/splits/unseen.txt) "$data.split.txt"; then
+      echo "$data.split.txt: a tuning mesh is in datasets/splits/test.txt or unseen.txt" >&2; exit 1
     fi
     sed -e "s#^  split: .*#  split: $data.split.txt#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
       configs/dataset.yaml > "$data.dataset.yaml"
