@@ -27,6 +27,7 @@
 #include "filter/statistical_outliers.h"
 #include "geometry/cloud_degeneracy.h"
 #include "geometry/orient_normals.h"
+#include "geometry/surface_noise.h"
 #include "infer/inference_config.h"
 #include "infer/model_set.h"
 #include "infer/point_cloud_filter.h"
@@ -80,6 +81,18 @@ std::vector<dfnf::OutputPath> output_paths(const std::string& output, const dfnf
   if (save_iterations)
     for (int k = 1; k <= passes; ++k) outputs.push_back({iteration_path(output, k), "--save-iterations", {"ply", "pcd", "xyz"}});
   return outputs;
+}
+
+// The fewest points a run can work with: r_avg's neighbours, and when points move, the noise
+// fits' and the update's. Throws dfnf::Error naming the input when the cloud has fewer.
+void check_point_count(const std::string& input, size_t points, const dfnf::InferenceParams& params) {
+  const size_t normals_only = static_cast<size_t>(params.spacing.k) + 1;
+  const size_t filtering =
+      std::max({normals_only, static_cast<size_t>(dfnf::SurfaceNoiseParams{}.k) + 1, static_cast<size_t>(params.update.k) + 1});
+  const size_t needed = params.move_points ? filtering : normals_only;
+  if (points < needed)
+    throw dfnf::Error(fmt::format("{}: {} point{}; dfnf-infer needs at least {} to filter a cloud, {} with --normals-only",
+                                  input, points, points == 1 ? "" : "s", filtering, normals_only));
 }
 
 // The log lines of one pass: its scales and moves, the noise it measured (first pass), why
@@ -197,6 +210,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
   }
   resolve_orient(orient, carried);
   dfnf::TiledFilter filter(group, tiled, params);
+  if (main_rank) check_point_count(input, cloud.size(), params);
   if (main_rank) {
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
     warn_replaced_fields(input, carried);
@@ -317,6 +331,16 @@ int main(int argc, char** argv) {
   app.add_option("--tiles", tiled.folder,
                  "the tiles' folder, shared by every rank, removed at the end (default: OUTPUT.tiles)");
   if (const int code = dfnf::parse_command_line(app, argc, argv); code >= 0) return code;
+  try {  // malformed option values are usage errors, found before any work
+    if (orient.method != "auto") dfnf::check_orient_method(orient.method);
+    dfnf::check_column_map(read_options.columns);
+    if (tiled.tile_points != 0 && tiled.tile_points < dfnf::kMinimumTilePoints)
+      throw dfnf::Error(fmt::format("--tile-points: at least {}, or 0 for the whole cloud, not {}", dfnf::kMinimumTilePoints,
+                                    tiled.tile_points));
+  } catch (const dfnf::Error& e) {
+    std::fprintf(stderr, "dfnf-infer: %s\nRun with --help for more information.\n", e.what());
+    return dfnf::kExitUsage;
+  }
   dfnf::exit_on_interrupt();
   params.threads = dfnf::cap_threads(params.threads);
   if (normals_only) params.move_points = false;
@@ -366,6 +390,7 @@ int main(int argc, char** argv) {
       std::printf("wrote %s (%zu points, unmoved, with the plane's normal)\n", output.c_str(), result.size());
       return dfnf::kExitOk;
     }
+    check_point_count(input, cloud.size(), params);  // a plane of any size has its answer above
     std::vector<uint8_t> outlier(cloud.size(), 0);
     if (flag_outliers) {
       dfnf::OutlierParams op;

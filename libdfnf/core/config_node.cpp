@@ -2,11 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "core/error.h"
 #include "io/input_file.h"
@@ -48,6 +50,10 @@ void read_scalar(const YAML::Node& parent, const std::string& key, T& value, con
     value = child.as<T>();
   } catch (const YAML::Exception&) {
     throw Error(origin + ": key '" + full + "'" + line_of(child) + " must be " + what);
+  }
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(value))  // YAML's .nan and .inf: no parameter means either
+      throw Error(origin + ": key '" + full + "'" + line_of(child) + " must be a finite number, not " + child.Scalar());
   }
 }
 

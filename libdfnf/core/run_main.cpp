@@ -1,5 +1,7 @@
 #include "core/run_main.h"
 
+#include <spdlog/sinks/sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
@@ -39,6 +41,37 @@ std::string out_of_memory_detail(const std::string& text) {
   std::snprintf(detail, sizeof detail, "LibTorch could not allocate %.2f GiB", bytes / (1024.0 * 1024.0 * 1024.0));
   return detail;
 }
+
+// The default logger of every binary: information on stdout, warnings and errors on stderr,
+// so that `> log` keeps the progress record and `2> errors` what went wrong. Installed before
+// main(); a binary or a test may set its own logger after it.
+class LevelSplitSink final : public spdlog::sinks::sink {
+ public:
+  void log(const spdlog::details::log_msg& message) override {
+    (message.level >= spdlog::level::warn ? errors_ : information_)->log(message);
+  }
+  void flush() override {
+    information_->flush();
+    errors_->flush();
+  }
+  void set_pattern(const std::string& pattern) override {
+    information_->set_pattern(pattern);
+    errors_->set_pattern(pattern);
+  }
+  void set_formatter(std::unique_ptr<spdlog::formatter> formatter) override {
+    information_->set_formatter(formatter->clone());
+    errors_->set_formatter(std::move(formatter));
+  }
+
+ private:
+  std::shared_ptr<spdlog::sinks::sink> information_ = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
+  std::shared_ptr<spdlog::sinks::sink> errors_ = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+};
+
+const bool kSplitLoggerInstalled = [] {
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>("", std::make_shared<LevelSplitSink>()));
+  return true;
+}();
 
 extern "C" void on_interrupt(int) {
   remove_temporary_files();

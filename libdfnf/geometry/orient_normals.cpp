@@ -33,7 +33,9 @@ std::vector<Item>::iterator orient_component(std::vector<Item>& items, std::vect
 }
 
 size_t orient_mst(const Points& points, Normals& normals, int k) {
-  if (points.size() <= static_cast<size_t>(k)) throw Error("orient: mst needs more than k = " + std::to_string(k) + " points");
+  // A cloud of k points or fewer: the graph joins every point to every other.
+  if (points.size() < 2) return 0;
+  k = std::min<int>(k, static_cast<int>(points.size()) - 1);
   std::vector<Item> items(points.size());
   for (size_t i = 0; i < points.size(); ++i)
     items[i] = Item(Kernel::Point_3(points[i].x(), points[i].y(), points[i].z()),

@@ -5,7 +5,7 @@
 ///   - "mst": CGAL mst_orient_normals (Hoppe 1992): a minimum spanning tree over the k-nearest
 ///     neighbour graph, seeded at the point with the largest z, which is turned to +z; a cloud
 ///     in several pieces (a graph of several components) gets one tree per piece, each seeded
-///     at its own highest point;
+///     at its own highest point; a cloud of k points or fewer joins every point to every other;
 ///   - "viewpoint:x,y,z": each normal turned toward the viewpoint (a scanner's position).
 #include <string>
 #include <vector>

@@ -420,7 +420,9 @@ struct TiledFilter::State {
 };
 
 TiledFilter::TiledFilter(Distributed& group, const TiledRunParams& run, const InferenceParams& params) {
-  if (run.tile_points < 1000) throw Error("tiles: tile_points must be at least 1000, not " + std::to_string(run.tile_points));
+  if (run.tile_points < kMinimumTilePoints)
+    throw Error("tiles: tile_points must be at least " + std::to_string(kMinimumTilePoints) + ", not " +
+                std::to_string(run.tile_points));
   if (run.folder.empty()) throw Error("tiles: no folder for the tiles was given");
   // Everything in the folder at the end is then the run's own, and removing it removes no file
   // of the user's.

@@ -39,6 +39,9 @@ class Distributed;
 class TileStore;
 struct OutlierParams;
 
+/// The fewest core points a tile may be asked to hold.
+constexpr size_t kMinimumTilePoints = 1000;
+
 struct TiledRunParams {
   size_t tile_points = 500000;  ///< core points per tile, at most
   std::string folder;           ///< the TileStore's folder, new or empty, shared by the ranks; removed at the end
@@ -63,7 +66,7 @@ using TileProgress = std::function<void(int pass, int passes, const char* stage,
 
 class TiledFilter {
  public:
-  /// Throws dfnf::Error for tile_points below 1000, or a folder that exists and is not empty
+  /// Throws dfnf::Error for tile_points below kMinimumTilePoints, or a folder that exists and is not empty
   /// (rank 0 checks) or cannot be made.
   TiledFilter(Distributed& group, const TiledRunParams& run, const InferenceParams& params);
   ~TiledFilter();

@@ -44,6 +44,13 @@ TEST_CASE("unknown and ill-typed keys are errors naming the key and line", "[cor
     int n = 0;
     REQUIRE_THROWS_WITH(root.section("a").read("n", n), Contains("'a.n'") && Contains("line 2") && Contains("integer"));
   }
+  SECTION("not a finite number") {
+    for (const char* text : {"a:\n  x: .nan\n", "a:\n  x: -.inf\n"}) {
+      const ConfigNode root = ConfigNode::parse(text, "test.yaml");
+      double x = 1;
+      REQUIRE_THROWS_WITH(root.section("a").read("x", x), Contains("'a.x'") && Contains("line 2") && Contains("finite"));
+    }
+  }
   SECTION("syntax error") {
     REQUIRE_THROWS_WITH(ConfigNode::parse("a: [1, 2\n", "bad.yaml"), Contains("bad.yaml") && Contains("line"));
   }

@@ -38,6 +38,19 @@ TEST_CASE("MST orientation makes a sphere's normals consistent, keeping the orde
   CHECK(outward == normals.size());  // seeded at the top, turned to +z: outward everywhere
 }
 
+TEST_CASE("MST orientation of a cloud with fewer points than neighbours joins them all", "[geometry]") {
+  // Five points of a small cap of the unit sphere, normals flipped at random: with k = 18 the
+  // graph is the complete one, and every normal comes out pointing away from the centre.
+  const Points points{{0, 0, 1}, {0.1, 0, 0.995}, {-0.1, 0, 0.995}, {0, 0.1, 0.995}, {0, -0.1, 0.995}};
+  Normals normals;
+  for (size_t i = 0; i < points.size(); ++i) normals.push_back((i % 2 ? -1.0 : 1.0) * points[i].normalized());
+  CHECK(orient_normals(points, normals, {"mst", 18}) == 0);
+  for (size_t i = 0; i < points.size(); ++i) CHECK(normals[i].dot(points[i]) > 0.99);
+  Points one{{0, 0, 1}};
+  Normals down{{0, 0, -1}};
+  CHECK(orient_normals(one, down, {"mst", 18}) == 0);  // nothing to join; the sign stays
+}
+
 TEST_CASE("MST orientation orients every piece of a cloud in two pieces", "[geometry]") {
   Normals first, second;
   const SurfaceSamples a = scrambled_sphere(first);

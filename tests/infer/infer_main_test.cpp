@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -29,15 +30,21 @@ struct Finished {
   std::string log;  ///< stdout and stderr
 };
 
-Finished run(const std::vector<std::string>& args, const std::string& folder) {
+// `errors_only`: the log holds stderr alone, stdout goes to /dev/null.
+Finished run(const std::vector<std::string>& args, const std::string& folder, bool errors_only = false) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   const std::string log = (std::filesystem::path(folder) / "log.txt").string();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  if (errors_only) {
+    posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  } else {
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  }
   const auto start = std::chrono::steady_clock::now();
   pid_t pid = 0;
   REQUIRE(posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ) == 0);
@@ -96,6 +103,47 @@ TEST_CASE("dfnf-infer: a usage error exits 2, --version and --help exit 0", "[in
   const Finished help = run({DFNF_INFER_BINARY, "--help"}, dir.path.string());
   CHECK(help.code == 0);
   CHECK(help.log.find("Exit codes") != std::string::npos);
+}
+
+TEST_CASE("dfnf-infer: a malformed option value exits 2 before any work", "[infer][errors]") {
+  dfnf::test::TempDir dir;
+  dfnf::test::write_text(dir.file("w.xyz"), "0 0 0\n1 0 0\n0 1 0\n");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{{{"--orient", "bogus"}, "bogus"},
+                                                                            {{"--orient", "viewpoint:1,2"}, "viewpoint"},
+                                                                            {{"--columns", "x,y"}, "--columns"},
+                                                                            {{"--tile-points", "10"}, "--tile-points"}};
+  for (const auto& [options, named] : cases) {
+    std::vector<std::string> args{DFNF_INFER_BINARY, "-m", dir.file("no-models"), "-i", dir.file("w.xyz"), "-o",
+                                  dir.file("out.ply")};
+    args.insert(args.end(), options.begin(), options.end());
+    const Finished done = run(args, dir.path.string(), /*errors_only=*/true);
+    INFO(done.log);
+    CHECK(done.code == 2);
+    CHECK(done.log.find(named) != std::string::npos);
+  }
+  CHECK_FALSE(std::filesystem::exists(dir.file("out.ply")));
+}
+
+TEST_CASE("dfnf-infer: a cloud too small to filter is an error on stderr that names the file", "[infer][errors]") {
+  dfnf::test::TempDir dir;
+  std::ofstream few(dir.file("few.xyz"));
+  for (int i = 0; i < 19; ++i) few << 0.1 * i << ' ' << 0.01 * i * i << ' ' << std::sin(i) << '\n';
+  few.close();
+  const std::string models = std::string(DFNF_SOURCE_DIR) + "/models/default";
+  const Finished filtered =
+      run({DFNF_INFER_BINARY, "-m", models, "-i", dir.file("few.xyz"), "-o", dir.file("out.ply")}, dir.path.string(),
+          /*errors_only=*/true);
+  INFO(filtered.log);
+  CHECK(filtered.code == 1);
+  CHECK(filtered.log.find(dir.file("few.xyz")) != std::string::npos);
+  CHECK(filtered.log.find("at least 21") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir.file("out.ply")));
+  // Normals alone need fewer, and the orientation's tree joins them all.
+  const Finished normals = run({DFNF_INFER_BINARY, "-m", models, "-i", dir.file("few.xyz"), "-o", dir.file("out.ply"),
+                                "--normals-only"}, dir.path.string());
+  INFO(normals.log);
+  CHECK(normals.code == 0);
+  CHECK(dfnf::read_point_cloud(dir.file("out.ply")).size() == 19);
 }
 
 TEST_CASE("dfnf-infer: a bad --config file exits 1 and names the file, whatever is wrong with it", "[infer][errors]") {
