@@ -3,7 +3,9 @@
 # distance along the inward normal to the nearest face that faces the other way (a face centre
 # within a cone of half-opening about 27° about the ray, widened by 2 σ), in units of
 # σ = LEVEL × the bounding-box diagonal. Prints the 10 %, 25 % and 50 % quantiles per mesh. A
-# wall a few σ thick cannot be told apart from its other side once noise of σ is added.
+# wall a few σ thick cannot be told apart from its other side once noise of σ is added. Faces
+# are compared by their centres, so the figure suits finely tessellated meshes; on one of a few
+# large triangles an opposite centre often lies outside every cone, and the quantile reads inf.
 #   scripts/wall_thickness.sh [LEVEL] MESH...   (a name from the datasets/get_meshes.sh cache, or an .off path)
 set -euo pipefail
 cd "$(dirname "$0")/.."
