@@ -187,8 +187,6 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
               const dfnf::CloudWriteOptions& write_options, const dfnf::InferenceParams& params, dfnf::OrientParams orient,
               bool save_iterations, bool flag_outliers) {
   const bool main_rank = group.is_main();
-  if (orient.method != "auto") dfnf::check_orient_method(orient.method);
-  dfnf::check_column_map(read_options.columns);
   if (main_rank) {
     std::vector<dfnf::OutputPath> outputs = output_paths(output, params, save_iterations);
     outputs.push_back({tiled.folder, "--tiles", {}, true});
@@ -210,8 +208,8 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
   }
   resolve_orient(orient, carried);
   dfnf::TiledFilter filter(group, tiled, params);
-  if (main_rank) check_point_count(input, cloud.size(), params);
   if (main_rank) {
+    check_point_count(input, cloud.size(), params);
     spdlog::info("{}: {} points; models from {}", input, cloud.size(), model_dir);
     warn_replaced_fields(input, carried);
     if (const std::string warning = dfnf::degeneracy_warning(dfnf::detect_degeneracy(cloud), input, cloud.size());
@@ -358,8 +356,6 @@ int main(int argc, char** argv) {
       return run_tiled(*group, tiled, model_dir, input, output, read_options, write_options, params, orient,
                        save_iterations, flag_outliers);
     }
-    if (orient.method != "auto") dfnf::check_orient_method(orient.method);
-    dfnf::check_column_map(read_options.columns);
     const int passes = params.move_points ? params.iterations : 1;
     dfnf::check_outputs(output_paths(output, params, save_iterations), {{input, "--input"}});
     dfnf::configure_torch_runtime(params.threads);

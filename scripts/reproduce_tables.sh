@@ -45,9 +45,11 @@ test_set=build/datasets/test_tables
 { want cad || want smooth || want outliers; } && [ ! -f "$test_set/manifest.tsv" ] &&
   "$build/train/dfnf-dataset" --config configs/dataset.yaml --split datasets/splits/test.txt --output "$test_set" \
     --levels 0.01,0.015 >/dev/null
-# The meshes of a split file's "# CAD-like" and "# smooth" groups, comma-separated.
-cad_group() { sed -n '/^# CAD/,/^# smooth/p' "$1" | grep -v '^#' | grep -v '^$' | paste -sd, -; }
-smooth_group() { sed -n '/^# smooth/,$p' "$1" | grep -v '^#' | grep -v '^$' | paste -sd, -; }
+# The mesh names of split files (their lines less comments and blanks); of a split file's
+# "# CAD-like" and "# smooth" groups, comma-separated.
+meshes_of() { grep -hv -e '^#' -e '^$' "$@"; }
+cad_group() { sed -n '/^# CAD/,/^# smooth/p' "$1" | meshes_of | paste -sd, -; }
+smooth_group() { sed -n '/^# smooth/,$p' "$1" | meshes_of | paste -sd, -; }
 cad=$(cad_group datasets/splits/test.txt)
 smooth=$(smooth_group datasets/splits/test.txt)
 
@@ -82,8 +84,7 @@ fi
 # Meshes in neither split: the same tables at 1 % noise, one section per group.
 if want unseen; then
   unseen_set=build/datasets/unseen_tables
-  if grep -qxFf <(grep -hv -e '^#' -e '^$' datasets/splits/train.txt datasets/splits/test.txt) \
-      <(grep -v -e '^#' -e '^$' datasets/splits/unseen.txt); then
+  if grep -qxFf <(meshes_of datasets/splits/train.txt datasets/splits/test.txt) <(meshes_of datasets/splits/unseen.txt); then
     echo "datasets/splits/unseen.txt: a mesh is also in train.txt or test.txt" >&2; exit 1
   fi
   [ -f "$unseen_set/manifest.tsv" ] ||
