@@ -21,7 +21,9 @@
 ///   - Gaussian noise of σ = 2 r_avg on a sphere: σ̂ = 0.94 σ (0.57 σ with no refinement);
 ///   - the seed-7 training clouds at 0.5–2 % noise (docs/tuning/noise_estimate.md): 0.87–1.11 σ
 ///     on every mesh but cheese, whose clean samples alone read as much as its noise (anchor at
-///     2 %: 1.07 σ, against 0.49 σ with no refinement).
+///     2 %: 1.07 σ, against 0.49 σ with no refinement);
+///   - the same meshes with 5,000 points at 0.5 %: 1.03–1.29 σ, cheese 3.0 σ (a sparse cloud's
+///     estimate is high, so filtering moves it further than its noise).
 /// Detail of the shape finer than the fit's reach (small holes, ridges, window recesses) is
 /// not a quadric across m points either, and reads as noise. Across fine_k + 1 = 9 points it
 /// nearly is, while noise reads about the same there. So σ̂ is measured at both scales, and
