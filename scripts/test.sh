@@ -9,8 +9,11 @@ bash scripts/setup.sh
 bash datasets/get_meshes.sh >/dev/null
 if [ "${1:-}" = "--sanitize" ]; then
   flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+  # -g1: line tables only, so that reports keep their files and lines; full -g takes a third
+  # longer to build and twice the disk (docs/testing.md).
   DFNF_BUILD_DIR=build-sanitize DFNF_BUILD_TYPE=RelWithDebInfo bash scripts/build.sh -DDFNF_BUILD_TESTS=ON \
-    -DDFNF_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
+    -DDFNF_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG" \
+    "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
   cd build-sanitize
   # LibTorch keeps allocations alive until exit, which LeakSanitizer would report as leaks.
   export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
