@@ -11,8 +11,8 @@
 # smooth shapes smooth7-0000..0004), drawn with seed 7 where training draws seed 1. Needs a
 # build (scripts/build.sh; the binaries of $DFNF_BUILD_DIR, default build/).
 # env DFNF_NOISE: the noise level as a fraction of the diagonal (default 0.01).
-# env DFNF_POINTS: area samples per mesh (default 20000; another count gets folders of its own,
-#     build/tuning/SET-ptsN/), for clouds as sparse as a small scan.
+# env DFNF_POINTS: area samples per mesh, for clouds as sparse as a small scan, in folders of
+#     their own (build/tuning/SET-ptsN/); unset, configs/dataset.yaml's num_points (20,000).
 # env DFNF_FILTERED_ONLY=1: skip the --normals-only runs (their MSAE column then reads nan).
 # env DFNF_SCAN_VIEWPOINTS=N: virtual scans from N viewpoints (noise along the lines of sight,
 #     occlusion, grazing samples dropped) instead of area samples; 0 (the default) = area samples.
@@ -43,10 +43,13 @@ level=${DFNF_NOISE:-0.01}
 levels="0.01,0.005,0.015,0.02"
 case ",$levels," in *",$level,"*) ;; *) echo "DFNF_NOISE=$level: use one of $levels" >&2; exit 2 ;; esac
 viewpoints=${DFNF_SCAN_VIEWPOINTS:-0}
-points=${DFNF_POINTS:-20000}
-[[ "$points" =~ ^[1-9][0-9]*$ ]] || { echo "DFNF_POINTS=$points: give a positive count of points" >&2; exit 2; }
 data=build/tuning/$set_name
-[ "$points" = 20000 ] || data=$data-pts$points
+points=()
+if [ -n "${DFNF_POINTS:-}" ]; then
+  [[ "$DFNF_POINTS" =~ ^[1-9][0-9]*$ ]] || { echo "DFNF_POINTS=$DFNF_POINTS: give a positive count of points" >&2; exit 2; }
+  points=(-e "s#^  num_points: .*#  num_points: $DFNF_POINTS#")
+  data=$data-pts$DFNF_POINTS
+fi
 [ "$viewpoints" = 0 ] || data=$data-scan$viewpoints
 runs=$data/runs-$level
 mkdir -p "$data"
@@ -56,8 +59,7 @@ if ! grep -q "^[^#].*	0.02	" "$data/manifest.tsv" 2>/dev/null; then
   # seed 7 for the noise, the rotations and the procedural shapes alike
   sed -e "s#^  split: .*#  split: $split#" -e "s#^  output: .*#  output: $data#" -e 's#^  seed: .*#  seed: 7#' \
     -e "s#^  count: .*#  count: $cad_count#" -e "s#^  smooth_count: .*#  smooth_count: $smooth_count#" \
-    -e 's#^  levels_per_shape: .*#  levels_per_shape: 0#' -e "s#^  num_points: .*#  num_points: $points#" \
-    configs/dataset.yaml > "$data.dataset.yaml"
+    -e 's#^  levels_per_shape: .*#  levels_per_shape: 0#' "${points[@]}" configs/dataset.yaml > "$data.dataset.yaml"
   "$bin/train/dfnf-dataset" --config "$data.dataset.yaml" --levels "$levels" \
     --scan-viewpoints "$viewpoints" >/dev/null
 fi
