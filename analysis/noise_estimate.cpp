@@ -1,8 +1,11 @@
 // How well σ̂ (geometry/surface_noise.h) reads the noise of a dataset's clouds: per cloud of a
 // manifest, the σ that dfnf-dataset added (per axis), r_avg, and σ̂ from the k-nearest quadric
-// fit alone and after the cylinder refinements, each also as a ratio to σ.
+// fit alone and after the cylinder refinements, each also as a ratio to σ. With --scales, per
+// cloud σ ÷ r_avg, then σ̂ ÷ σ refined at each k given, one scale alone, and last the shipped
+// two-scale σ̂ ÷ σ (scripts/noise_scales.sh fits the two scales' line from these).
 //
 //   build/analysis/noise_estimate --manifest build/tuning/cad/manifest.tsv [--meshes anchor,mpi] [--levels 0.005,0.02]
+//   build/analysis/noise_estimate --manifest build/tuning/cad/manifest.tsv --scales 8,20
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -30,6 +33,8 @@ int main(int argc, char** argv) {
   app.add_option("--k", ks, "with --clouds: the fits' neighbour counts (default 20)")->delimiter(',');
   app.add_option("--meshes", meshes, "only these meshes (default: all)")->delimiter(',');
   app.add_option("--levels", levels, "only these noise levels (default: all)")->delimiter(',');
+  std::vector<int> scales;
+  app.add_option("--scales", scales, "with --manifest: σ̂ ÷ σ refined at each of these k alone (no fine scale)")->delimiter(',');
   CLI11_PARSE(app, argc, argv);
   try {
     if (!clouds.empty()) {
@@ -54,8 +59,16 @@ int main(int argc, char** argv) {
     }
     if (manifest_path.empty()) throw Error("noise_estimate: --manifest or --clouds is needed");
     const std::filesystem::path folder = std::filesystem::path(manifest_path).parent_path();
-    std::printf("| mesh | level | σ | r_avg | σ̂, k nearest | ratio | σ̂, refined | ratio |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
+    if (scales.empty()) {
+      std::printf("| mesh | level | σ | r_avg | σ̂, k nearest | ratio | σ̂, refined | ratio |\n");
+      std::printf("|---|---|---|---|---|---|---|---|\n");
+    } else {
+      std::printf("| mesh | level | σ ÷ r_avg |");
+      for (int k : scales) std::printf(" σ̂ ÷ σ, k = %d |", k);
+      std::printf(" σ̂ ÷ σ, two scales |\n|---|---|---|");
+      for (size_t i = 0; i <= scales.size(); ++i) std::printf("---|");
+      std::printf("\n");
+    }
     for (const ManifestEntry& row : read_manifest(manifest_path)) {
       if (!meshes.empty() && std::find(meshes.begin(), meshes.end(), row.mesh) == meshes.end()) continue;
       if (!levels.empty() && std::none_of(levels.begin(), levels.end(),
@@ -65,6 +78,18 @@ int main(int argc, char** argv) {
       SurfaceNoiseParams nearest;
       nearest.refinements = 0;
       nearest.fine_k = 0;
+      if (!scales.empty()) {
+        std::printf("| %s | %g | %.3f |", row.mesh.c_str(), row.level, row.sigma / row.r_avg);
+        for (int k : scales) {
+          SurfaceNoiseParams one;
+          one.k = k;
+          one.fine_k = 0;
+          std::printf(" %.3f |", estimate_surface_noise(points, one) / row.sigma);
+        }
+        std::printf(" %.3f |\n", estimate_surface_noise(points) / row.sigma);
+        std::fflush(stdout);
+        continue;
+      }
       const double plain = estimate_surface_noise(points, nearest), refined = estimate_surface_noise(points);
       std::printf("| %s | %g | %.4g | %.4g | %.4g | %.3f | %.4g | %.3f |\n", row.mesh.c_str(), row.level, row.sigma,
                   row.r_avg, plain, plain / row.sigma, refined, refined / row.sigma);
