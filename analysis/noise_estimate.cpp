@@ -2,7 +2,7 @@
 // manifest, the σ that dfnf-dataset added (per axis), r_avg, and σ̂ from the k-nearest quadric
 // fit alone and after the cylinder refinements, each also as a ratio to σ. With --scales, per
 // cloud σ ÷ r_avg, then σ̂ ÷ σ refined at each k given, one scale alone, and last the shipped
-// two-scale σ̂ ÷ σ (scripts/noise_scales.sh fits the two scales' line from these).
+// two-scale σ̂ ÷ σ.
 //
 //   build/analysis/noise_estimate --manifest build/tuning/cad/manifest.tsv [--meshes anchor,mpi] [--levels 0.005,0.02]
 //   build/analysis/noise_estimate --manifest build/tuning/cad/manifest.tsv --scales 8,20

@@ -110,8 +110,7 @@ double noise_at_one_scale(const Points& points, const KdTree& tree, const Surfac
 
 double combine_noise_scales(double coarse, double fine, double r_avg, const SurfaceNoiseParams& params) {
   if (params.fine_k == 0 || !(r_avg > 0)) return coarse;
-  // On noise alone the fine scale reads no more than the coarse one, so the divisor is at most 1.
-  const double expected = std::clamp(params.fine_ratio - params.fine_slope * coarse / r_avg, 0.5, 1.0);
+  const double expected = std::max(0.5, params.fine_ratio - params.fine_slope * coarse / r_avg);
   return std::min(coarse, fine / expected);
 }
 

@@ -19,17 +19,17 @@
 /// that frame's tangent plane*: a cylinder, which cuts no height within height_span·σ̂.
 ///   - exact samples of a plane, a sphere or a cylinder: σ̂ ≈ 0 (up to the cubic term);
 ///   - Gaussian noise of σ = 2 r_avg on a sphere: σ̂ = 0.94 σ (0.57 σ with no refinement);
-///   - the seed-7 training clouds at 0.5–2 % noise (docs/tuning/noise_estimate.md): 0.84–1.08 σ
+///   - the seed-7 training clouds at 0.5–2 % noise (docs/tuning/noise_estimate.md): 0.87–1.11 σ
 ///     on every mesh but cheese, whose clean samples alone read as much as its noise (anchor at
-///     2 %: 1.05 σ, against 0.49 σ with no refinement); the same meshes with 5,000 points:
-///     0.99–1.28 σ (0.99–1.12 at 0.5 %), cheese 2.0–2.8 σ.
-/// Detail of the shape finer than the fit's reach (small holes, ridges, window recesses) and,
-/// on a sparse cloud, the shape's own bending across m points are not a quadric either, and
-/// read as noise. Across fine_k + 1 = 9 points they nearly are, while noise reads about the
-/// same there. So σ̂ is measured at both scales, and where the fine one falls short of what
-/// noise on a smooth surface gives, σ̂ is lowered in proportion (SurfaceNoiseParams::fine_ratio):
-/// cheese's clean samples read 0.30 r_avg at 21 points and 0.06 at 9, the clean building scan
-/// 0.25 and 0.16, anchor with 5,000 points at 0.5 % noise 1.28 σ and 1.08 σ.
+///     2 %: 1.07 σ, against 0.49 σ with no refinement);
+///   - the same meshes with 5,000 points at 0.5 %: 1.03–1.29 σ, cheese 3.0 σ (a sparse cloud's
+///     estimate is high, so filtering moves it further than its noise).
+/// Detail of the shape finer than the fit's reach (small holes, ridges, window recesses) is
+/// not a quadric across m points either, and reads as noise. Across fine_k + 1 = 9 points it
+/// nearly is, while noise reads about the same there. So σ̂ is measured at both scales, and
+/// where the fine one falls short of what noisy clouds give, σ̂ is lowered in proportion
+/// (SurfaceNoiseParams::fine_ratio): cheese's clean samples read 0.30 r_avg at 21 points and
+/// 0.06 at 9, the clean building scan 0.25 and 0.16, a noisy icosahedron 0.35 and 0.32.
 /// The normals are not needed, so a net's error does not enter either.
 #include <cstdint>
 #include <vector>
@@ -51,13 +51,12 @@ struct SurfaceNoiseParams {
   /// the fine one. 0 = the k scale alone; else at least 7.
   int fine_k = 8;
   /// Where the noise is the shape's own: σ̂_fine / σ̂_k, with x = σ̂_k / r_avg, is expected to be
-  /// fine_ratio − fine_slope·x (the median line through the procedural smooth shapes' clouds,
-  /// 5,000 and 20,000 points at 0.5–2 % noise, docs/tuning/noise_estimate.md). The noise is
-  /// σ̂_k scaled down by how far the ratio falls under that line:
-  /// min(σ̂_k, σ̂_fine / (fine_ratio − fine_slope·x)), the divisor held within 0.5 and 1 (on
-  /// noise alone the fine scale reads no more than the coarse one).
-  double fine_ratio = 1.095;
-  double fine_slope = 0.21;
+  /// at least fine_ratio − fine_slope·x (a line under nine in ten of the noisy training clouds
+  /// at 0.5–2 % noise, docs/tuning/noise_estimate.md). The noise is σ̂_k scaled down by how
+  /// far the ratio falls under that line: min(σ̂_k, σ̂_fine / (fine_ratio − fine_slope·x)),
+  /// the divisor held at 0.5 or more.
+  double fine_ratio = 0.913;
+  double fine_slope = 0.124;
 };
 
 /// The noise of the two scales: `coarse` (σ̂ with k neighbours), lowered by `fine` (σ̂ with

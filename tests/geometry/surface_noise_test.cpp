@@ -101,9 +101,6 @@ TEST_CASE("the fine scale keeps a shape's own detail out of the noise, and noise
   CHECK(combine_noise_scales(0.01, 0.005 * expected, 0.02, scales) == Approx(0.005));
   CHECK(combine_noise_scales(0.01, 0.005 * expected, 0, scales) == 0.01);
   CHECK(combine_noise_scales(0.01, 0.0045, 0.02, coarse_only) == 0.01);
-  // Where the line passes 1 (little noise against the spacing), the fine reading stands as it is.
-  REQUIRE(scales.fine_ratio - scales.fine_slope * 0.1 > 1);
-  CHECK(combine_noise_scales(0.01, 0.0095, 0.1, scales) == Approx(0.0095));
   SurfaceNoiseParams bad;
   bad.fine_k = 5;
   REQUIRE_THROWS_WITH(estimate_surface_noise(noisy, bad), Contains("fine_k = 5"));
