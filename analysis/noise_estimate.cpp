@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include "core/error.h"
 #include "data/manifest.h"
@@ -20,6 +21,25 @@
 #include "io/point_cloud_io.h"
 
 using namespace dfnf;
+
+namespace {
+
+// σ̂ of `points` from fits over k neighbours, at that one scale (no fine one).
+double one_scale_noise(const Points& points, int k) {
+  SurfaceNoiseParams params;
+  params.k = k;
+  params.fine_k = 0;
+  return estimate_surface_noise(points, params);
+}
+
+// The separator row of a Markdown table of `columns` columns.
+std::string separator(size_t columns) {
+  std::string row = "|";
+  for (size_t i = 0; i < columns; ++i) row += "---|";
+  return row;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"how well the surface noise estimate reads a dataset's noise"};
@@ -41,17 +61,12 @@ int main(int argc, char** argv) {
       if (ks.empty()) ks = {20};
       std::printf("| cloud | points | r_avg |");
       for (int k : ks) std::printf(" σ̂ ÷ r_avg, k = %d |", k);
-      std::printf("\n|---|---|---|%s\n", [&] { std::string s; for (size_t i = 0; i < ks.size(); ++i) s += "---|"; return s; }().c_str());
+      std::printf("\n%s\n", separator(3 + ks.size()).c_str());
       for (const std::string& path : clouds) {
         const Points points = read_point_cloud(path).points;
         const double r_avg = compute_average_spacing(points);
         std::printf("| %s | %zu | %.4g |", path.c_str(), points.size(), r_avg);
-        for (int k : ks) {
-          SurfaceNoiseParams params;
-          params.k = k;
-          params.fine_k = 0;
-          std::printf(" %.3f |", estimate_surface_noise(points, params) / r_avg);
-        }
+        for (int k : ks) std::printf(" %.3f |", one_scale_noise(points, k) / r_avg);
         std::printf("\n");
         std::fflush(stdout);
       }
@@ -60,14 +75,11 @@ int main(int argc, char** argv) {
     if (manifest_path.empty()) throw Error("noise_estimate: --manifest or --clouds is needed");
     const std::filesystem::path folder = std::filesystem::path(manifest_path).parent_path();
     if (scales.empty()) {
-      std::printf("| mesh | level | σ | r_avg | σ̂, k nearest | ratio | σ̂, refined | ratio |\n");
-      std::printf("|---|---|---|---|---|---|---|---|\n");
+      std::printf("| mesh | level | σ | r_avg | σ̂, k nearest | ratio | σ̂, refined | ratio |\n%s\n", separator(8).c_str());
     } else {
       std::printf("| mesh | level | σ ÷ r_avg |");
       for (int k : scales) std::printf(" σ̂ ÷ σ, k = %d |", k);
-      std::printf(" σ̂ ÷ σ, two scales |\n|---|---|---|");
-      for (size_t i = 0; i <= scales.size(); ++i) std::printf("---|");
-      std::printf("\n");
+      std::printf(" σ̂ ÷ σ, two scales |\n%s\n", separator(4 + scales.size()).c_str());
     }
     for (const ManifestEntry& row : read_manifest(manifest_path)) {
       if (!meshes.empty() && std::find(meshes.begin(), meshes.end(), row.mesh) == meshes.end()) continue;
@@ -75,21 +87,16 @@ int main(int argc, char** argv) {
                                           [&](double l) { return std::abs(l - row.level) < 1e-12; }))
         continue;
       const Points points = read_point_cloud((folder / row.noisy).string()).points;
-      SurfaceNoiseParams nearest;
-      nearest.refinements = 0;
-      nearest.fine_k = 0;
       if (!scales.empty()) {
         std::printf("| %s | %g | %.3f |", row.mesh.c_str(), row.level, row.sigma / row.r_avg);
-        for (int k : scales) {
-          SurfaceNoiseParams one;
-          one.k = k;
-          one.fine_k = 0;
-          std::printf(" %.3f |", estimate_surface_noise(points, one) / row.sigma);
-        }
+        for (int k : scales) std::printf(" %.3f |", one_scale_noise(points, k) / row.sigma);
         std::printf(" %.3f |\n", estimate_surface_noise(points) / row.sigma);
         std::fflush(stdout);
         continue;
       }
+      SurfaceNoiseParams nearest;
+      nearest.refinements = 0;
+      nearest.fine_k = 0;
       const double plain = estimate_surface_noise(points, nearest), refined = estimate_surface_noise(points);
       std::printf("| %s | %g | %.4g | %.4g | %.4g | %.3f | %.4g | %.3f |\n", row.mesh.c_str(), row.level, row.sigma,
                   row.r_avg, plain, plain / row.sigma, refined, refined / row.sigma);
