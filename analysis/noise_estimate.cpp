@@ -6,6 +6,9 @@
 //
 //   build/analysis/noise_estimate --manifest build/tuning/cad/manifest.tsv [--meshes anchor,mpi] [--levels 0.005,0.02]
 //   build/analysis/noise_estimate --manifest build/tuning/cad/manifest.tsv --scales 8,20
+//   build/analysis/noise_estimate --clouds kitten.xyz --noise 0.005 --k 8,20
+// (--noise: Gaussian noise of that × the bounding-box diagonal added first, seed 1 as
+// bench/scan_benchmark adds it; the table then gives σ ÷ r_avg, σ̂ ÷ σ per k and two-scale.)
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -19,6 +22,7 @@
 #include "geometry/average_spacing.h"
 #include "geometry/surface_noise.h"
 #include "io/point_cloud_io.h"
+#include "noise/gaussian_noise.h"
 
 using namespace dfnf;
 
@@ -55,18 +59,25 @@ int main(int argc, char** argv) {
   app.add_option("--levels", levels, "only these noise levels (default: all)")->delimiter(',');
   std::vector<int> scales;
   app.add_option("--scales", scales, "with --manifest: σ̂ ÷ σ refined at each of these k alone (no fine scale)")->delimiter(',');
+  double noise = 0;
+  app.add_option("--noise", noise, "with --clouds: add Gaussian noise of this × the bounding-box diagonal first")
+      ->check(CLI::NonNegativeNumber);
   CLI11_PARSE(app, argc, argv);
   try {
     if (!clouds.empty()) {
       if (ks.empty()) ks = {20};
-      std::printf("| cloud | points | r_avg |");
-      for (int k : ks) std::printf(" σ̂ ÷ r_avg, k = %d |", k);
-      std::printf("\n%s\n", separator(3 + ks.size()).c_str());
+      std::printf("| cloud | points | r_avg |%s", noise > 0 ? " σ ÷ r_avg |" : "");
+      for (int k : ks) std::printf(noise > 0 ? " σ̂ ÷ σ, k = %d |" : " σ̂ ÷ r_avg, k = %d |", k);
+      std::printf("%s\n%s\n", noise > 0 ? " σ̂ ÷ σ, two scales |" : "", separator(3 + ks.size() + (noise > 0 ? 2 : 0)).c_str());
       for (const std::string& path : clouds) {
-        const Points points = read_point_cloud(path).points;
+        const Points clean = read_point_cloud(path).points;
+        const double sigma = noise * bounding_box_diagonal(clean);
+        const Points points = noise > 0 ? add_gaussian_noise(clean, sigma, 1) : clean;
         const double r_avg = compute_average_spacing(points);
         std::printf("| %s | %zu | %.4g |", path.c_str(), points.size(), r_avg);
-        for (int k : ks) std::printf(" %.3f |", one_scale_noise(points, k) / r_avg);
+        if (noise > 0) std::printf(" %.3f |", sigma / r_avg);
+        for (int k : ks) std::printf(" %.3f |", one_scale_noise(points, k) / (noise > 0 ? sigma : r_avg));
+        if (noise > 0) std::printf(" %.3f |", estimate_surface_noise(points) / sigma);
         std::printf("\n");
         std::fflush(stdout);
       }

@@ -97,13 +97,14 @@ void check_point_count(const std::string& input, size_t points, const dfnf::Infe
 
 // The log lines of one pass: its scales and moves, the noise it measured (first pass), why
 // filtering stopped, and the tiles' isolated points.
-void log_pass(int iteration, int passes, double r_avg, double feature_share, double moved, double noise,
+void log_pass(int iteration, int passes, double r_avg, double feature_share, double moved, double noise, int update_k,
               const std::string& stopped, size_t stragglers, const dfnf::InferenceParams& params) {
   spdlog::info("pass {}/{}: r_avg {:.4g}, {:.1f} % feature points, moved {:.3g} (RMS)", iteration, passes, r_avg,
                100.0 * feature_share, moved);
   if (iteration == 1 && params.adaptive && params.move_points)
-    spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}", noise,
-                 noise / r_avg, params.max_shift * noise);
+    spdlog::info("noise about the surface: {:.3g} ({:.2f} r_avg); no point moves further than {:.3g}; the update "
+                 "takes {} neighbours",
+                 noise, noise / r_avg, params.max_shift * noise, update_k);
   if (!stopped.empty()) spdlog::info("filtering stopped: {}", stopped);
   if (stragglers > 0)
     spdlog::info("{} isolated points (neighbours beyond 4 × their tile's typical reach) were computed from their "
@@ -240,7 +241,7 @@ int run_tiled(dfnf::Distributed& group, const dfnf::TiledRunParams& tiled, const
         if (main_rank) {
           progress.clear();
           log_pass(iteration, passes, pass.r_avg, static_cast<double>(pass.features) / pass.points, pass.moved,
-                   pass.noise, pass.stopped, pass.stragglers, params);
+                   pass.noise, pass.update_k, pass.stopped, pass.stragglers, params);
           spdlog::info("largest tile with its halo: {} points", pass.largest_tile);
           if (save_iterations)
             write_tiles(filter, iteration_path(output, iteration), carried, nullptr, write_options, flag_outliers);
@@ -415,7 +416,7 @@ int main(int argc, char** argv) {
           for (uint8_t f : pass.feature) features += f;
           progress.clear();  // log lines never run over the progress line
           log_pass(iteration, passes, pass.r_avg, static_cast<double>(features) / points.size(), pass.moved, pass.noise,
-                   pass.stopped, 0, params);
+                   pass.update_k, pass.stopped, 0, params);
           if (save_iterations)
             dfnf::write_point_cloud(iteration_path(output, iteration), to_output(points, pass, flags, carried), write_options);
         },

@@ -87,6 +87,7 @@ if(DFNF_BUILD_LEARNING)
     infer/inference_options_test.cpp
     infer/infer_main_test.cpp
     infer/model_set_test.cpp
+    infer/pass_stages_test.cpp
     infer/point_cloud_filter_test.cpp
     infer/tiled_filter_test.cpp
     comparison/compare_methods_test.cpp

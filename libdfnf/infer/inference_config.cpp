@@ -28,6 +28,7 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   in.read("max_shift", p.max_shift);
   in.read("stop_shift", p.stop_shift);
   in.read("total_shift", p.total_shift);
+  in.read("full_update_noise", p.full_update_noise);
   in.read("perturb", p.perturb);
   unsigned long batch = p.batch_size;
   in.read("batch_size", batch);
@@ -42,6 +43,7 @@ InferenceParams parse_inference_config(const std::string& yaml, const std::strin
   require(p.max_shift >= 0, in, "max_shift", "0 or positive");
   require(p.stop_shift >= 0, in, "stop_shift", "0 or positive");
   require(p.total_shift >= 0, in, "total_shift", "0 (none) or positive");
+  require(p.full_update_noise >= 0, in, "full_update_noise", "0 (update.k always) or positive");
   require(p.threads >= 0, in, "threads", "0 (all cores) or positive");
 
   const ConfigNode sp = root.section("spacing");

@@ -4,7 +4,7 @@
 /// (infer/inference_params.h) section by section and holds exactly its defaults:
 ///
 ///     inference:  feature_threshold, iterations, move_points, perturb, batch_size,
-///                 adaptive, max_shift, stop_shift, total_shift, vote, hedge, threads
+///                 adaptive, max_shift, stop_shift, total_shift, full_update_noise, vote, hedge, threads
 ///     spacing:    k, band                             (geometry/average_spacing.h)
 ///     voting:     radius, fit_radius, ..., exact_noise (geometry/normal_voting.h)
 ///     update:     k, iterations, normal_sigma, sheet_scale, min_sheet

@@ -14,6 +14,9 @@ namespace dfnf {
 /// ϖ_t of the paper, used when neither the user nor the classifier's file gives one.
 constexpr double kPaperFeatureThreshold = 0.85;
 
+/// The fewest neighbours that the noise-adapted position update takes (full_update_noise).
+constexpr int kMinAdaptiveUpdateK = 8;
+
 struct InferenceParams {
   /// ϖ_t > 0 (1 or more: no feature points); 0: the threshold stored with the classifier
   /// (chosen on its validation meshes), else kPaperFeatureThreshold.
@@ -32,6 +35,12 @@ struct InferenceParams {
   /// σ along the normals moves the points by about σ (RMS), and moving them further erodes the
   /// surface. The pass that crosses it is scaled back onto it. 0 = no such budget.
   double total_shift = 1.0;
+  /// × r_avg (adaptive): the position update takes update.k neighbours where σ̂ is this or more;
+  /// on a quieter cloud, k falls in proportion to σ̂, to kMinAdaptiveUpdateK at the least. Each
+  /// neighbour's tangent plane sags off the surface by the square of its distance times the
+  /// curvature, which on a sparse or quiet cloud outweighs what more neighbours average out.
+  /// 0 = update.k always.
+  double full_update_noise = 0.8;
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
   size_t batch_size = 1024;         ///< maps per network call
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)

@@ -224,8 +224,18 @@ void estimate_point_normals(const Points& cloud, const KdTree& tree, const PassM
 
 void check_pass_params(const InferenceParams& params) {
   if (params.iterations < 1) throw Error("inference: iterations (kappa) must be at least 1");
-  if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0))
-    throw Error("inference: max_shift, stop_shift and total_shift must be 0 or positive");
+  if (params.adaptive && !(params.max_shift >= 0 && params.stop_shift >= 0 && params.total_shift >= 0 &&
+                           params.full_update_noise >= 0))
+    throw Error("inference: max_shift, stop_shift, total_shift and full_update_noise must be 0 or positive");
+}
+
+int noise_adapted_update_k(const InferenceParams& params, double noise, double r_avg) {
+  const int full = params.update.k;
+  if (!params.adaptive || !params.move_points || !(params.full_update_noise > 0) || !(r_avg > 0)) return full;
+  const double share = noise / (params.full_update_noise * r_avg);
+  if (!(share < 1)) return full;
+  const int k = static_cast<int>(std::lround(full * share));
+  return std::min(full, std::max(kMinAdaptiveUpdateK, k));  // a k under the floor stays as set
 }
 
 std::string adaptive_stop_reason(const InferenceParams& params, int iteration, int passes, double moved, double travelled,

@@ -59,6 +59,12 @@ void vote_point_normals(const Points& cloud, const KdTree& tree, double r_avg, d
 /// are 0 or positive: the checks that the whole-cloud and the tiled filter share.
 void check_pass_params(const InferenceParams& params);
 
+/// The position update's neighbours for a cloud of noise `noise` and spacing `r_avg`
+/// (InferenceParams::full_update_noise): update.k when adaptive filtering is off, full_update_noise
+/// is 0 or noise ≥ full_update_noise·r_avg; else round(update.k·noise / (full_update_noise·r_avg)),
+/// at least kMinAdaptiveUpdateK (and never above update.k).
+int noise_adapted_update_k(const InferenceParams& params, double noise, double r_avg);
+
 /// Why adaptive filtering ends after pass `iteration` of at most `passes`, or "" if it goes on:
 /// `travelled` > 0 (the RMS distance from the input, past total_shift × `noise`, before it was
 /// scaled back), `moved` (this pass's RMS move) under stop_shift × `noise`, or the last pass.

@@ -131,6 +131,7 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
   const Points start = adaptive ? cloud : Points{};
   Points before;
   double noise = 0;
+  int update_k = params.update.k;
   PassResult pass;
   int planned = params.move_points ? passes + 1 : 1;  // + the normals of the final positions
   // Within a moving pass the normals take 85 % of its time and the update the rest.
@@ -150,12 +151,15 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
         SurfaceNoiseParams noise_params;
         noise_params.threads = params.threads;
         noise = estimate_surface_noise(cloud, noise_params, &pass.typical);
+        update_k = noise_adapted_update_k(params, noise, pass.r_avg);
       }
+      update.k = update_k;
       before = cloud;
       update_positions(cloud, pass.sharp, update, &pass.typical);
       pass.moved = adaptive ? cap_moves(cloud, start, before, params.max_shift * noise, pass.typical)
                             : cap_moves(cloud, before, before, std::numeric_limits<double>::infinity(), pass.typical);
       pass.noise = noise;
+      pass.update_k = update_k;
       const double travelled = adaptive && params.total_shift > 0 ? scale_back(cloud, start, params.total_shift * noise, pass.typical) : 0;
       if (adaptive) pass.stopped = adaptive_stop_reason(params, iteration, passes, pass.moved, travelled, noise);
       t.update += since(begin);
@@ -171,6 +175,7 @@ PassResult filter_point_cloud(Points& cloud, ModelSet& models, const InferencePa
     const PassResult ended = pass;
     pass = estimate_normals(cloud, models, params, &t, stage_of(planned, 1.0));
     pass.noise = ended.noise;
+    pass.update_k = ended.update_k;
     pass.moved = ended.moved;
     pass.stopped = ended.stopped;
   }
@@ -226,6 +231,7 @@ PassResult filter_point_cloud_excluding(Points& cloud, const std::vector<uint8_t
     full.r_avg = part.r_avg;
     full.noise = part.noise;
     full.moved = part.moved;
+    full.update_k = part.update_k;
     full.stopped = part.stopped;
     full.normals.assign(cloud.size(), Vec3::UnitZ());
     full.sharp.assign(cloud.size(), Vec3::UnitZ());

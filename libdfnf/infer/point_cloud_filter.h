@@ -42,6 +42,7 @@ struct PassResult {
   // Set by filter_point_cloud when points move:
   double noise = 0;            ///< σ̂ of the input (adaptive filtering; 0 otherwise)
   double moved = 0;            ///< RMS distance the typical points moved in this pass's update
+  int update_k = 0;            ///< neighbours of this pass's position update (noise_adapted_update_k)
   std::string stopped;         ///< on the pass that ended adaptive filtering: why it stopped
 };
 

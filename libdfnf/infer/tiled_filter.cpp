@@ -727,9 +727,10 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   };
 
   // --- the position update, its caps, and the RMS moves.
-  const auto update = [&](double noise, bool adaptive, double& moved, double& travelled) {
+  const auto update = [&](double noise, int update_k, bool adaptive, double& moved, double& travelled) {
     PositionUpdateParams update_params = params.update;
     update_params.threads = params.threads;
+    update_params.k = update_k;
     const int k = update_params.k;
     if (k < 1 || n <= static_cast<size_t>(k))
       throw Error("position update: the cloud has " + std::to_string(n) + " points; k = " + std::to_string(k) +
@@ -877,6 +878,7 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
   const bool adaptive = params.move_points && params.adaptive;
   s.planned = params.move_points ? passes + 1 : 1;
   double noise = 0;
+  int update_k = params.update.k;
   TiledPassSummary summary;
   for (int iteration = 1; iteration <= passes; ++iteration) {
     s.pass = iteration;
@@ -885,10 +887,14 @@ void TiledFilter::run(ModelSet& models, const std::function<void(int, const Tile
     summary = {r_avg, 0.0, 0.0, points_, features, 0, 0, ""};
     if (params.move_points) {
       const auto begin = Clock::now();
-      if (adaptive && iteration == 1) noise = surface_noise();
+      if (adaptive && iteration == 1) {
+        noise = surface_noise();
+        update_k = noise_adapted_update_k(params, noise, r_avg);
+      }
       double travelled = 0;
-      update(noise, adaptive, summary.moved, travelled);
+      update(noise, update_k, adaptive, summary.moved, travelled);
       summary.noise = noise;
+      summary.update_k = update_k;
       if (adaptive) summary.stopped = adaptive_stop_reason(params, iteration, passes, summary.moved, travelled, noise);
       t.update += since(begin);
     }

@@ -58,6 +58,7 @@ struct TiledPassSummary {
   /// rank's stages hold at once.
   size_t largest_tile = 0;
   std::string stopped;
+  int update_k = 0;  ///< neighbours of the pass's position update (noise_adapted_update_k)
 };
 
 /// `(pass, passes, stage, tile, tiles)` as each tile of a sweep starts (tile from 0) and, with

@@ -17,6 +17,7 @@ TEST_CASE("configs/infer.yaml holds exactly InferenceParams' defaults", "[infer]
   CHECK(file.max_shift == d.max_shift);
   CHECK(file.stop_shift == d.stop_shift);
   CHECK(file.total_shift == d.total_shift);
+  CHECK(file.full_update_noise == d.full_update_noise);
   CHECK(file.perturb == d.perturb);
   CHECK(file.batch_size == d.batch_size);
   CHECK(file.vote == d.vote);
@@ -58,6 +59,8 @@ TEST_CASE("an inference config sets what it names and rejects bad keys and value
   CHECK_THROWS_WITH(parse_inference_config("inference: {feature_threshold: -0.5}\n", "t.yaml"), Contains("feature_threshold"));
   CHECK_THROWS_WITH(parse_inference_config("inference: {max_shift: -1}\n", "t.yaml"), Contains("inference.max_shift"));
   CHECK_THROWS_WITH(parse_inference_config("inference: {total_shift: -1}\n", "t.yaml"), Contains("inference.total_shift"));
+  CHECK_THROWS_WITH(parse_inference_config("inference: {full_update_noise: -0.5}\n", "t.yaml"),
+                    Contains("inference.full_update_noise"));
   CHECK_THROWS_WITH(parse_inference_config("inference: {residual_noise: 0.06}\n", "t.yaml"),
                     Contains("inference.residual_noise"));  // no longer a key: named, not ignored
   CHECK_THROWS_WITH(parse_inference_config("voting: {credible_rival: -1}\n", "t.yaml"), Contains("voting.credible_rival"));

@@ -14,6 +14,7 @@
 #include "geometry/surface_noise.h"
 #include "ground_truth/sample_mesh.h"
 #include "infer/model_set.h"
+#include "infer/pass_stages.h"
 #include "io/point_cloud_io.h"
 #include "io/read_mesh.h"
 #include "core/triangle_mesh.h"
@@ -185,6 +186,33 @@ TEST_CASE("end to end: tiny trained models filter a small real cloud, keeping co
     CHECK_THAT(all.stopped, Contains("the most passes"));
     adaptive.total_shift = -1;
     REQUIRE_THROWS_WITH(filter_point_cloud(budgeted, models, adaptive), Contains("total_shift"));
+    adaptive.total_shift = 0;
+    // The update's neighbours follow the noise, from pass 1's σ̂ and r_avg: all of update.k from
+    // full_update_noise·r_avg up, in proportion below it, and never fewer than the floor.
+    double first_noise = 0, first_r_avg = 0;
+    const auto update_ks = [&](double full_update_noise, std::vector<int>& ks) {
+      adaptive.full_update_noise = full_update_noise;
+      Points cloud = noisy;
+      ks.clear();
+      filter_point_cloud(cloud, models, adaptive, [&](int k, const Points&, const PassResult& p) {
+        ks.push_back(p.update_k);
+        if (k > 1) return;
+        CHECK(p.update_k == noise_adapted_update_k(adaptive, p.noise, p.r_avg));
+        first_noise = p.noise;
+        first_r_avg = p.r_avg;
+      });
+      return cloud;
+    };
+    std::vector<int> full_ks, floor_ks, half_ks;
+    const Points all_k = update_ks(0, full_ks);  // 0: update.k always
+    CHECK(full_ks == std::vector<int>(3, adaptive.update.k));
+    const Points fewest = update_ks(100, floor_ks);
+    CHECK(floor_ks == std::vector<int>(3, kMinAdaptiveUpdateK));
+    CHECK(fewest != all_k);
+    update_ks(2 * first_noise / first_r_avg, half_ks);  // σ̂ is half the full noise: half of k
+    CHECK(half_ks == std::vector<int>(3, adaptive.update.k / 2));
+    adaptive.full_update_noise = -1;
+    REQUIRE_THROWS_WITH(filter_point_cloud(budgeted, models, adaptive), Contains("full_update_noise"));
   }
   // Excluded points (outliers) stay in order and only join the filtered surface at the end; the
   // rest is filtered without them.
