@@ -10,7 +10,7 @@ inference:
   max_shift: 6.0            # × σ̂, the farthest a point may move in all
   stop_shift: 0.25          # × σ̂, a pass that moves points less (RMS) ends filtering
   total_shift: 1.0          # × σ̂, the RMS distance from the input that ends filtering; 0 = none
-  full_update_noise: 0.8    # × r_avg: below this σ̂ the update takes fewer than update.k neighbours; 0 = never
+  full_update_noise: 0      # × r_avg: below this σ̂ the update takes fewer than update.k neighbours; 0 = never
   perturb: true             # the paper's perturbation of feature points' map centres
   batch_size: 1024          # maps per network call
   vote: true                # plane voting over every point

@@ -39,8 +39,9 @@ struct InferenceParams {
   /// on a quieter cloud, k falls in proportion to σ̂, to kMinAdaptiveUpdateK at the least. Each
   /// neighbour's tangent plane sags off the surface by the square of its distance times the
   /// curvature, which on a sparse or quiet cloud outweighs what more neighbours average out.
-  /// 0 = update.k always.
-  double full_update_noise = 0.8;
+  /// 0 (the default) = update.k always; 0.8 suits sparse clouds of curved shapes and costs
+  /// dense scans of flat-faced ones (docs/tuning/position_update.md).
+  double full_update_noise = 0;
   bool perturb = true;              ///< step 4 (the paper's perturbation strategy)
   size_t batch_size = 1024;         ///< maps per network call
   bool vote = true;                 ///< plane voting over every point (geometry/normal_voting.h)
