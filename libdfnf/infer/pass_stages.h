@@ -55,8 +55,8 @@ void vote_point_normals(const Points& cloud, const KdTree& tree, double r_avg, d
                         const InferenceParams& params, const std::vector<size_t>* rows, const Normals& plain,
                         PassResult& pass, StageTimes& times);
 
-/// Throws dfnf::Error unless κ ≥ 1 and, when adaptive, max_shift, stop_shift and total_shift
-/// are 0 or positive: the checks that the whole-cloud and the tiled filter share.
+/// Throws dfnf::Error unless κ ≥ 1 and, when adaptive, max_shift, stop_shift, total_shift and
+/// full_update_noise are 0 or positive: the checks that the whole-cloud and the tiled filter share.
 void check_pass_params(const InferenceParams& params);
 
 /// The position update's neighbours for a cloud of noise `noise` and spacing `r_avg`
