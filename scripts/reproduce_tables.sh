@@ -142,7 +142,9 @@ if want scans; then
     echo
     echo "$(note "scan_benchmark --scans $scans --levels 0,0.005,0.01")"
     echo "RMS distance to the clean scan's surface ÷ its spacing (level 0: the harm of filtering the clean scan);"
-    echo "Chamfer ×1e-5. The classical filters run as configs/baselines.yaml sets them ([docs/evaluation.md](../docs/evaluation.md#real-scans))."
+    echo "Chamfer ×1e-5. The classical filters run as configs/baselines.yaml sets them (tuned on 20,000-point clouds), and rows marked"
+    echo "[5k] or [2k] as configs/baselines-pts5000.yaml or -pts2000.yaml do, for the scans nearer to that point count"
+    echo "([docs/evaluation.md](../docs/evaluation.md#real-scans))."
     echo
     "$build/bench/scan_benchmark" --scans "$scans" --levels 0,0.005,0.01 --model "$model"
   } > results/scans.md.tmp

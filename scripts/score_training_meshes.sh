@@ -14,6 +14,7 @@
 # env DFNF_POINTS: area samples per mesh, for clouds as sparse as a small scan, in folders of
 #     their own (build/tuning/SET-ptsN/); unset, configs/dataset.yaml's num_points (20,000).
 # env DFNF_FILTERED_ONLY=1: skip the --normals-only runs (their MSAE column then reads nan).
+# env DFNF_DRAW_ONLY=1: draw the clouds (if not drawn yet) and stop, scoring nothing.
 # env DFNF_SCAN_VIEWPOINTS=N: virtual scans from N viewpoints (noise along the lines of sight,
 #     occlusion, grazing samples dropped) instead of area samples; 0 (the default) = area samples.
 # Writes build/tuning/SET/ (the clouds; build/tuning/SET-scanN/ for virtual scans) and
@@ -63,6 +64,7 @@ if ! grep -q "^[^#].*	0.02	" "$data/manifest.tsv" 2>/dev/null; then
   "$bin/train/dfnf-dataset" --config "$data.dataset.yaml" --levels "$levels" \
     --scan-viewpoints "$viewpoints" >/dev/null
 fi
+[ "${DFNF_DRAW_ONLY:-0}" = 1 ] && exit 0
 mkdir -p "$runs"
 for mesh in $meshes; do
   noisy=$data/$mesh/noise_$level.ply

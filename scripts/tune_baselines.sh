@@ -16,6 +16,12 @@
 #   scripts/tune_baselines.sh [--dry-run]
 #     DFNF_BUILD_DIR   the build folder with train/dfnf-dataset and infer/dfnf-compare (build)
 #     DFNF_THREADS     threads per run (0 = all cores; default 1)
+#     DFNF_POINTS=N    a profile for sparse clouds: the same meshes with N area samples each (the
+#                      clouds of `DFNF_POINTS=N scripts/score_training_meshes.sh`, build/tuning/
+#                      SET-ptsN), scored at 0.5 % and 1 % noise, the levels of bench/scan_benchmark.
+#                      Only the filters are tuned, on a grid of smaller neighbourhoods that starts
+#                      at configs/baselines.yaml's choice; the winners go to
+#                      configs/baselines-ptsN.yaml and the grid to docs/tuning/baselines-ptsN.md.
 # --dry-run prints the runs without running them; --collect tabulates the runs that finished
 # (an interrupted grid) without starting others. Alone on 2 cores with DFNF_THREADS=2 the nine
 # runs take 10 minutes, the first (every method) 3.5 of them.
@@ -29,9 +35,21 @@ for tool in train/dfnf-dataset infer/dfnf-compare; do
 done
 
 declare -A set_meshes=([cad]="anchor cheese oblong mpi" [smooth]="bunny00 armadillo bear cow dino homer knot1")
+points=${DFNF_POINTS:-}
+[ -z "$points" ] || [[ "$points" =~ ^[1-9][0-9]*$ ]] || { echo "DFNF_POINTS=$points: give a positive count of points" >&2; exit 2; }
 datasets=()
 for set_name in cad smooth; do
   data=$build/tuning/$set_name
+  if [ -n "$points" ]; then
+    # The sparse clouds are score_training_meshes.sh's own: it draws them (all four levels, in
+    # its order, so that the two scripts share one manifest).
+    data=$data-pts$points
+    if [ ! -f "$data/manifest.tsv" ] && [ -z "$dry_run" ]; then
+      DFNF_BUILD_DIR=$build DFNF_POINTS=$points DFNF_DRAW_ONLY=1 scripts/score_training_meshes.sh "$set_name"
+    fi
+    datasets+=("$data")
+    continue
+  fi
   if [ ! -f "$data/manifest.tsv" ] && [ -z "$dry_run" ]; then
     mkdir -p "$data"
     tr ' ' '\n' <<<"${set_meshes[$set_name]}" > "$data.split.txt"
@@ -46,14 +64,15 @@ for set_name in cad smooth; do
   datasets+=("$data")
 done
 
-runs=$build/tuning/baselines
+runs=$build/tuning/baselines${points:+-pts$points}
 mkdir -p "$runs"
-command_line="DFNF_BUILD_DIR=$build DFNF_THREADS=$threads scripts/tune_baselines.sh${dry_run:+ $dry_run}"
-python3 - "$build" "$runs" "$threads" "$dry_run" "$command_line" "${datasets[@]}" <<'PY'
+command_line="DFNF_BUILD_DIR=$build DFNF_THREADS=$threads${points:+ DFNF_POINTS=$points} scripts/tune_baselines.sh${dry_run:+ $dry_run}"
+python3 - "$build" "$runs" "$threads" "$dry_run" "$command_line" "$points" "${datasets[@]}" <<'PY'
 import hashlib, json, os, re, subprocess, sys, time
 
-build, runs, threads, dry_run, command_line, *datasets = sys.argv[1:]
-sets = {os.path.basename(d): d for d in datasets}
+build, runs, threads, dry_run, command_line, points, *datasets = sys.argv[1:]
+sets = {re.sub(r"-pts[0-9]+$", "", os.path.basename(d)): d for d in datasets}
+levels = "0.005,0.01" if points else "0.01"
 
 # Each method's grid: YAML flow mappings for its section of configs/baselines.yaml. Their
 # product is kept small: neighbourhood sizes around the defaults, iterations and rounds.
@@ -90,6 +109,23 @@ grids = {
     ("filters", "pca+lu2018"): [dict(rounds=n, normals={"k": 100}, update={"k": k, "iterations": i})
                                 for n, k, i in [(1, 20, 10), (2, 20, 10), (1, 10, 10), (4, 20, 10), (2, 10, 10)]],
 }
+if points:
+    # Sparse clouds: the filters alone (bench/scan_benchmark runs no normal estimator), each grid
+    # starting at configs/baselines.yaml's choice and going down in neighbourhood size, where a
+    # surface's bend within the neighbourhood outweighs the noise it averages out.
+    grids = {
+        ("filters", "jet-smooth"): product(k=[50, 30, 20, 15, 10], degree=[2]),
+        ("filters", "bilateral"): [dict(k=k, sharpness_deg=25, iterations=i, initial={"k": n})
+                                   for k, i, n in [(30, 3, 100), (20, 3, 100), (15, 3, 50), (30, 1, 100), (20, 1, 50),
+                                                   (20, 3, 50), (20, 1, 30), (15, 1, 30), (10, 1, 30), (20, 1, 20)]],
+        ("filters", "pca+update"): [dict(rounds=r, normals={"k": n}, update=dict(weighted, normal_sigma=0.5, k=k))
+                                    for r, n, k in [(1, 100, 20), (1, 50, 20), (1, 50, 14), (1, 50, 10), (1, 30, 10),
+                                                    (1, 100, 14), (2, 50, 14), (1, 50, 7), (1, 30, 14), (1, 30, 7),
+                                                    (1, 20, 10), (1, 20, 7), (1, 15, 7), (1, 10, 7), (1, 15, 5)]],
+        ("filters", "pca+lu2018"): [dict(rounds=r, normals={"k": n}, update={"k": k, "iterations": 10})
+                                    for r, n, k in [(1, 100, 10), (1, 50, 10), (1, 50, 7), (1, 30, 7), (2, 50, 7),
+                                                    (1, 20, 7), (1, 30, 5), (1, 20, 5), (1, 15, 5), (1, 10, 5)]],
+    }
 size = max(len(g) for g in grids.values())
 print(f"{sum(len(g) for g in grids.values())} grid points in {size} runs over {len(sets)} sets", file=sys.stderr)
 
@@ -110,7 +146,7 @@ for g in range(size):
     filters = ",".join(m for (s, m) in chosen if s == "filters")
     for set_name, data in sets.items():
         jsonl = f"{runs}/{tag}_{set_name}.jsonl"
-        cmd = [f"{build}/infer/dfnf-compare", "-d", data, "--levels", "0.01", "--no-dfnf", "--no-oracle",
+        cmd = [f"{build}/infer/dfnf-compare", "-d", data, "--levels", levels, "--no-dfnf", "--no-oracle",
                "--baselines", config, "--normals", normals, "--filters", filters, "--tables", "timing",
                "-j", threads, "-o", f"{runs}/{tag}_{set_name}.md"]
         if dry_run == "--dry-run":
@@ -144,12 +180,14 @@ minutes = run_seconds / 60
 def mean(xs):
     return sum(xs) / len(xs)
 
-md = ["## Baseline tuning on training meshes", "",
-      f"Made by `{command_line}` (the runs took {minutes:.0f} minutes on {os.cpu_count()} cores). Clouds: seed 7, 20,000 points, "
-      "1 % noise; cad = " + ", ".join(open(f"{sets['cad']}.split.txt").read().split()) + "; smooth = " +
+clouds = f"{int(points):,} points, 0.5 % and 1 % noise (a set's mean is over both levels' clouds)" if points else "20,000 points, 1 % noise"
+written = f"configs/baselines-pts{points}.yaml" if points else "configs/baselines.yaml"
+md = ["## Baseline tuning on training meshes" + (f", {int(points):,} points each" if points else ""), "",
+      f"Made by `{command_line}` (the runs took {minutes:.0f} minutes on {os.cpu_count()} cores). Clouds: seed 7, {clouds}"
+      "; cad = " + ", ".join(open(f"{sets['cad']}.split.txt").read().split()) + "; smooth = " +
       ", ".join(open(f"{sets['smooth']}.split.txt").read().split()) + ". Score: the mean of the two sets' means, "
       "surface-GT MSAE (rad²) for the normal estimators, RMSE ×1e-3 for the filters. **bold**: chosen, written to "
-      "configs/baselines.yaml.", ""]
+      f"{written}.", ""]
 best = {}
 for (section, method), grid in grids.items():
     rows = []
@@ -176,8 +214,19 @@ for (section, method), grid in grids.items():
     md += [f"| not run: `{m}` | – | – | – | – |" for m in missing]
     md.append("")
 os.makedirs("docs/tuning", exist_ok=True)
-with open("docs/tuning/baselines.md", "w") as f:
+grid_doc = f"docs/tuning/baselines-pts{points}.md" if points else "docs/tuning/baselines.md"
+with open(grid_doc, "w") as f:
     f.write("\n".join(md))
+if points:
+    lines = [f"# bench/scan_benchmark's classical filters for clouds of about {int(points):,} points: the choices of",
+             f"# `{command_line}` on training meshes with {int(points):,} area samples each, at 0.5 % and 1 %",
+             f"# noise ({grid_doc}). Keys as in configs/baselines.yaml; the normal estimators keep its values.",
+             "filters:"]
+    lines += [f"  {m}: {flow(best[('filters', m)][0])}" for (s, m) in grids if ('filters', m) in best]
+    with open(written, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"wrote {grid_doc} and {written}; the runs took {minutes:.1f} minutes", file=sys.stderr)
+    sys.exit(0)
 
 # The chosen points replace each method's line in configs/baselines.yaml; comments stay.
 path = "configs/baselines.yaml"

@@ -54,6 +54,23 @@ TEST_CASE("the shipped baseline config loads and round-trips through its YAML", 
     CHECK(describe_position_baseline(m, again.filters) == describe_position_baseline(m, c.filters));
 }
 
+TEST_CASE("the sparse-cloud profiles load, set the filters alone, and use smaller neighbourhoods", "[baselines][config]") {
+  const std::string dir = std::string(DFNF_SOURCE_DIR) + "/configs/";
+  const BaselineConfig dense = load_baseline_config(dir + "baselines.yaml");
+  const BaselineConfig defaults;
+  for (const char* name : {"baselines-pts5000.yaml", "baselines-pts2000.yaml"}) {
+    INFO(name);
+    const BaselineConfig sparse = load_baseline_config(dir + name);
+    // No normals section: the estimators keep the struct defaults.
+    for (const std::string& m : normal_baseline_names())
+      CHECK(describe_normal_baseline(m, sparse.normals) == describe_normal_baseline(m, defaults.normals));
+    CHECK(sparse.filters.jet.k < dense.filters.jet.k);
+    CHECK(sparse.filters.bilateral.k <= dense.filters.bilateral.k);
+    CHECK(sparse.filters.pca_update.normals.k < dense.filters.pca_update.normals.k);
+    CHECK(sparse.filters.pca_update.update.k < dense.filters.pca_update.update.k);
+  }
+}
+
 TEST_CASE("a bad baseline config names the file, key and line", "[baselines][config][errors]") {
   SECTION("unknown method") {
     REQUIRE_THROWS_WITH(parse_baseline_config("filters:\n  rimls: {k: 3}\n", "b.yaml"),
