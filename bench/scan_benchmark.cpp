@@ -76,12 +76,10 @@ struct BaselineProfile {
 // "N=FILE" -> the profile of FILE for N points; an error names the entry.
 BaselineProfile parse_sparse_profile(const std::string& entry, int threads) {
   const std::size_t eq = entry.find('=');
-  std::size_t points = 0;
-  try {
-    if (eq != std::string::npos) points = std::stoul(entry.substr(0, eq));
-  } catch (const std::exception&) {
-    points = 0;
-  }
+  const std::string count = entry.substr(0, eq);
+  const bool digits = eq != std::string::npos && !count.empty() && count.size() < 10 &&
+                      count.find_first_not_of("0123456789") == std::string::npos;
+  const std::size_t points = digits ? std::stoul(count) : 0;
   if (points == 0) throw Error("--sparse-baselines: '" + entry + "' is not POINTS=FILE with POINTS > 0");
   BaselineProfile profile{points, "", load_baseline_config(entry.substr(eq + 1))};
   profile.label = points % 1000 == 0 ? "[" + std::to_string(points / 1000) + "k]" : "[" + std::to_string(points) + "]";

@@ -218,9 +218,10 @@ grid_doc = f"docs/tuning/baselines-pts{points}.md" if points else "docs/tuning/b
 with open(grid_doc, "w") as f:
     f.write("\n".join(md))
 if points:
-    lines = [f"# bench/scan_benchmark's classical filters for clouds of about {int(points):,} points: the choices of",
-             f"# `{command_line}` on training meshes with {int(points):,} area samples each, at 0.5 % and 1 %",
-             f"# noise ({grid_doc}). Keys as in configs/baselines.yaml; the normal estimators keep its values.",
+    lines = [f"# bench/scan_benchmark's classical filters for clouds of about {int(points):,} points, chosen by",
+             f"# `{command_line}`",
+             f"# on training meshes with {int(points):,} area samples each, at 0.5 % and 1 % noise ({grid_doc}).",
+             "# Keys as in configs/baselines.yaml; with no normals section the estimators keep their struct defaults.",
              "filters:"]
     lines += [f"  {m}: {flow(best[('filters', m)][0])}" for (s, m) in grids if ('filters', m) in best]
     with open(written, "w") as f:
